@@ -1,0 +1,34 @@
+//! Vehicle ride models and their exact simulation.
+//!
+//! - [`elements`]: linear multibody elements assembled into M, C, K and a state space;
+//! - [`models`]: the 8-DOF full car with seat of SPEC §1, and quarter/half cars;
+//! - [`vehicle`]: the paper's parameters, design variables, bounds and design W;
+//! - [`road`]: step, cosine bumps and measured profiles with per-wheel delays (SPEC §2);
+//! - [`sim`]: exact LTI simulation and continuous-time maxima;
+//! - [`metrics`]: the six ride metrics (SPEC §3);
+//! - [`modal`]: natural frequencies, damping ratios and mode labels.
+//!
+//! ```
+//! use ride::{evaluate, Design, Road, SimOptions, Vehicle};
+//! let w = evaluate(&Vehicle::default(), &Design::W, &Road::paper_step(), SimOptions::default())?;
+//! println!("SA = {:.4} m/s², TF = {:.0} N", w.metrics.SA, w.metrics.TF);
+//! # Ok::<(), ride::RideError>(())
+//! ```
+#![warn(missing_docs)]
+
+pub mod elements;
+pub mod error;
+pub mod kernels;
+pub mod metrics;
+pub mod modal;
+pub mod models;
+pub mod outputs;
+pub mod road;
+pub mod sim;
+pub mod vehicle;
+
+pub use error::RideError;
+pub use metrics::{evaluate, simulator, Evaluation, Metric, RideMetrics};
+pub use road::{Road, RoadProfile};
+pub use sim::{History, SimOptions, Simulator};
+pub use vehicle::{Design, DesignBounds, Range, Vehicle, DESIGN_UNITS, DESIGN_VARIABLES};

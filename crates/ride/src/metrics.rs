@@ -1,0 +1,170 @@
+//! The six ride metrics of SPEC §3 and the evaluation of a design on a road.
+//!
+//! Comfort: SA = max|z̈p|, PA = max|θ̈|, RA = max|φ̈|. Safety, each a sum over the four wheels
+//! of that wheel's own maximum: TF = Σ max|k_t(r_i − z_i) + c_t(ṙ_i − ż_i)|,
+//! TV = Σ max|ż_i|, SD = Σ max|u_i − z_i|. All maxima are over continuous time t ≥ 0.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::RideError;
+use crate::models::FullCar;
+use crate::road::Road;
+use crate::sim::{Peak, PeakResult, SimOptions, Simulator};
+use crate::vehicle::{Design, Vehicle};
+
+/// One of the six ride metrics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum Metric {
+    /// Seat acceleration SA, m/s².
+    SeatAcceleration,
+    /// Body pitch acceleration PA, rad/s².
+    PitchAcceleration,
+    /// Body roll acceleration RA, rad/s².
+    RollAcceleration,
+    /// Dynamic tyre force TF (sum over wheels), N.
+    TyreForce,
+    /// Wheel velocity TV (sum over wheels), m/s.
+    WheelVelocity,
+    /// Suspension deflection SD (sum over wheels), m.
+    SuspensionDeflection,
+}
+
+impl Metric {
+    /// All six, in the order SA PA RA TF TV SD.
+    pub const ALL: [Metric; 6] = [
+        Metric::SeatAcceleration,
+        Metric::PitchAcceleration,
+        Metric::RollAcceleration,
+        Metric::TyreForce,
+        Metric::WheelVelocity,
+        Metric::SuspensionDeflection,
+    ];
+
+    /// The code used in files and flags (SPEC §6).
+    pub fn code(self) -> &'static str {
+        ["SA", "PA", "RA", "TF", "TV", "SD"][self as usize]
+    }
+
+    /// The metric for a code (case-insensitive).
+    pub fn from_code(code: &str) -> Option<Metric> {
+        Self::ALL.into_iter().find(|m| m.code().eq_ignore_ascii_case(code))
+    }
+
+    /// SI unit.
+    pub fn unit(self) -> &'static str {
+        ["m/s²", "rad/s²", "rad/s²", "N", "m/s", "m"][self as usize]
+    }
+
+    /// A readable name.
+    pub fn name(self) -> &'static str {
+        [
+            "seat acceleration",
+            "body pitch acceleration",
+            "body roll acceleration",
+            "dynamic tyre force",
+            "wheel velocity",
+            "suspension deflection",
+        ][self as usize]
+    }
+
+    /// Whether it belongs to the ride comfort group (SA, PA, RA).
+    pub fn is_comfort(self) -> bool {
+        (self as usize) < 3
+    }
+}
+
+/// The six metric values of one design on one road.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[allow(non_snake_case)]
+pub struct RideMetrics {
+    /// Seat acceleration, m/s².
+    pub SA: f64,
+    /// Pitch acceleration, rad/s².
+    pub PA: f64,
+    /// Roll acceleration, rad/s².
+    pub RA: f64,
+    /// Tyre force, N.
+    pub TF: f64,
+    /// Wheel velocity, m/s.
+    pub TV: f64,
+    /// Suspension deflection, m.
+    pub SD: f64,
+}
+
+impl RideMetrics {
+    /// The value of one metric.
+    pub fn get(&self, m: Metric) -> f64 {
+        self.to_array()[m as usize]
+    }
+
+    /// Values in the order SA PA RA TF TV SD.
+    pub fn to_array(&self) -> [f64; 6] {
+        [self.SA, self.PA, self.RA, self.TF, self.TV, self.SD]
+    }
+
+    /// From values in the order SA PA RA TF TV SD.
+    pub fn from_array(v: [f64; 6]) -> Self {
+        Self { SA: v[0], PA: v[1], RA: v[2], TF: v[3], TV: v[4], SD: v[5] }
+    }
+}
+
+/// The full result of evaluating one design: metrics, per-output peaks and the solver's work.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// The six metrics.
+    pub metrics: RideMetrics,
+    /// Peaks of the 15 ride outputs (SA, PA, RA, TF1..4, TV1..4, SD1..4).
+    pub peaks: Vec<Peak>,
+    /// Time after which no metric can change, s.
+    pub decay_time: f64,
+    /// Grid step, s.
+    pub step: f64,
+    /// Grid steps taken.
+    pub steps: usize,
+}
+
+impl Evaluation {
+    fn from_peaks(r: PeakResult) -> Self {
+        let p = &r.peaks;
+        let sum = |from: usize| p[from..from + 4].iter().map(|q| q.value).sum::<f64>();
+        Self {
+            metrics: RideMetrics {
+                SA: p[0].value,
+                PA: p[1].value,
+                RA: p[2].value,
+                TF: sum(3),
+                TV: sum(7),
+                SD: sum(11),
+            },
+            peaks: r.peaks,
+            decay_time: r.decay_time,
+            step: r.step,
+            steps: r.steps,
+        }
+    }
+}
+
+/// Builds the simulator of a design's full car with its 15 ride outputs.
+pub fn simulator(vehicle: &Vehicle, design: &Design, opts: SimOptions) -> Result<Simulator, RideError> {
+    let car = FullCar::new(vehicle, design)?;
+    Simulator::new(&car.mechanism, |ss| car.ride_outputs(ss), opts)
+}
+
+/// Evaluates one design on one road: the six ride metrics (SPEC §3), exact in continuous time.
+///
+/// ```
+/// use ride::{evaluate, Design, Road, SimOptions, Vehicle};
+/// let e = evaluate(&Vehicle::default(), &Design::W, &Road::paper_step(), SimOptions::default())?;
+/// assert!((e.metrics.SA - 5.2355).abs() / 5.2355 < 0.005); // the paper's Table 4
+/// # Ok::<(), ride::RideError>(())
+/// ```
+pub fn evaluate(
+    vehicle: &Vehicle,
+    design: &Design,
+    road: &Road,
+    opts: SimOptions,
+) -> Result<Evaluation, RideError> {
+    road.validate(vehicle.tyre_damping)?;
+    let sim = simulator(vehicle, design, opts)?;
+    Ok(Evaluation::from_peaks(sim.peaks(&road.input(vehicle))?))
+}

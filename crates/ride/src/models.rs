@@ -1,0 +1,177 @@
+//! Vehicle ride models built from elements: the 8-DOF full car with seat (SPEC §1), and the
+//! quarter car (2-DOF) and half car (4-DOF pitch plane) used to check the assembly against
+//! closed-form natural frequencies.
+
+use crate::elements::{Coordinate, Mechanism, Point, SpringDamper, StateSpace, Tyre};
+use crate::error::RideError;
+use crate::outputs::LinearOutput;
+use crate::vehicle::{Design, Vehicle};
+
+/// Coordinate indices of the full car (SPEC §1).
+pub mod coord {
+    /// Body heave z, m.
+    pub const HEAVE: usize = 0;
+    /// Body pitch θ, rad.
+    pub const PITCH: usize = 1;
+    /// Body roll φ, rad.
+    pub const ROLL: usize = 2;
+    /// Wheel heave z1..z4 (FR, FL, RR, RL) are `WHEEL + i`, m.
+    pub const WHEEL: usize = 3;
+    /// Seat heave zp, m.
+    pub const SEAT: usize = 7;
+}
+
+/// Names of the eight coordinates of the full car, in order.
+pub const COORDINATE_NAMES: [&str; 8] = ["z", "theta", "phi", "z1", "z2", "z3", "z4", "zp"];
+
+/// Wheel labels in order 1..4.
+pub const WHEEL_NAMES: [&str; 4] = ["FR", "FL", "RR", "RL"];
+
+/// The 8-DOF full car of SPEC §1 for one vehicle and one design.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullCar {
+    /// The fixed parameters.
+    pub vehicle: Vehicle,
+    /// The design variables.
+    pub design: Design,
+    /// The assembled elements: springs 0..4 are the suspensions FR, FL, RR, RL, spring 4 the
+    /// seat; tyres 0..4 the tyres FR, FL, RR, RL on road inputs 0..4.
+    pub mechanism: Mechanism,
+}
+
+impl FullCar {
+    /// Builds the full car from elements after validating the vehicle and the design.
+    pub fn new(vehicle: &Vehicle, design: &Design) -> Result<Self, RideError> {
+        vehicle.validate()?;
+        design.validate()?;
+        let v = vehicle;
+        let coordinates = [
+            ("z", v.sprung_mass),
+            ("theta", v.pitch_inertia),
+            ("phi", v.roll_inertia),
+            ("z1", v.front_wheel_mass),
+            ("z2", v.front_wheel_mass),
+            ("z3", v.rear_wheel_mass),
+            ("z4", v.rear_wheel_mass),
+            ("zp", v.seat_mass),
+        ]
+        .into_iter()
+        .map(|(name, inertia)| Coordinate { name: name.into(), inertia })
+        .collect();
+        let mut springs = Vec::with_capacity(5);
+        let mut tyres = Vec::with_capacity(4);
+        for (i, (l, s)) in wheel_points(v).into_iter().enumerate() {
+            let front = i < 2;
+            springs.push(SpringDamper {
+                name: format!("suspension {}", WHEEL_NAMES[i]),
+                upper: Point::on_body(coord::HEAVE, coord::PITCH, coord::ROLL, l, s),
+                lower: Point::coordinate(coord::WHEEL + i),
+                stiffness: if front { design.k_front } else { design.k_rear },
+                damping: if front { design.c_front } else { design.c_rear },
+            });
+            tyres.push(Tyre {
+                name: format!("tyre {}", WHEEL_NAMES[i]),
+                wheel: coord::WHEEL + i,
+                road: i,
+                stiffness: v.tyre_stiffness,
+                damping: v.tyre_damping,
+            });
+        }
+        springs.push(SpringDamper {
+            name: "seat".into(),
+            upper: Point::on_body(
+                coord::HEAVE,
+                coord::PITCH,
+                coord::ROLL,
+                v.seat_longitudinal_offset,
+                v.seat_lateral_offset,
+            ),
+            lower: Point::coordinate(coord::SEAT),
+            stiffness: design.k_seat,
+            damping: design.c_seat,
+        });
+        let mechanism = Mechanism { coordinates, springs, tyres };
+        mechanism.validate()?;
+        Ok(Self { vehicle: *vehicle, design: *design, mechanism })
+    }
+
+    /// The 15 ride outputs of the state space `ss` of [`Self::mechanism`], in the order SA, PA, RA, TF1..4, TV1..4, SD1..4 (SPEC §3).
+    pub fn ride_outputs(&self, ss: &StateSpace) -> Vec<LinearOutput> {
+        let m = &self.mechanism;
+        let mut out = vec![
+            LinearOutput::acceleration(ss, coord::SEAT),
+            LinearOutput::acceleration(ss, coord::PITCH),
+            LinearOutput::acceleration(ss, coord::ROLL),
+        ];
+        out.extend((0..4).map(|i| LinearOutput::tyre_force(m, i)));
+        out.extend((0..4).map(|i| LinearOutput::velocity(m, coord::WHEEL + i)));
+        out.extend((0..4).map(|i| LinearOutput::deflection(m, i)));
+        out
+    }
+}
+
+/// Longitudinal and lateral offsets (l, s) of the four suspension points FR, FL, RR, RL.
+pub fn wheel_points(v: &Vehicle) -> [(f64, f64); 4] {
+    let (a, b, h) = (v.cg_to_front_axle, v.cg_to_rear_axle, v.track_width / 2.0);
+    [(a, h), (a, -h), (-b, h), (-b, -h)]
+}
+
+/// A quarter car: sprung mass `ms` on suspension (k, c), unsprung mass `mu` on a tyre `kt`.
+pub fn quarter_car(ms: f64, mu: f64, k: f64, c: f64, kt: f64) -> Mechanism {
+    Mechanism {
+        coordinates: vec![
+            Coordinate { name: "z".into(), inertia: ms },
+            Coordinate { name: "z1".into(), inertia: mu },
+        ],
+        springs: vec![SpringDamper {
+            name: "suspension".into(),
+            upper: Point::coordinate(0),
+            lower: Point::coordinate(1),
+            stiffness: k,
+            damping: c,
+        }],
+        tyres: vec![Tyre { name: "tyre".into(), wheel: 1, road: 0, stiffness: kt, damping: 0.0 }],
+    }
+}
+
+/// Parameters of the 4-DOF half car (pitch plane): body heave/pitch, front and rear wheel.
+#[derive(Debug, Clone, Copy)]
+pub struct HalfCarParams {
+    /// Body mass, kg.
+    pub ms: f64,
+    /// Pitch inertia, kg·m².
+    pub iy: f64,
+    /// CG to front axle, m.
+    pub a: f64,
+    /// CG to rear axle, m.
+    pub b: f64,
+    /// Front and rear unsprung masses, kg.
+    pub mu: [f64; 2],
+    /// Front and rear suspension stiffness, N/m.
+    pub k: [f64; 2],
+    /// Front and rear suspension damping, N·s/m.
+    pub c: [f64; 2],
+    /// Tyre stiffness, N/m.
+    pub kt: f64,
+}
+
+/// The half car as elements: coordinates z, θ, z_front, z_rear.
+pub fn half_car(p: &HalfCarParams) -> Mechanism {
+    let names = [("z", p.ms), ("theta", p.iy), ("zf", p.mu[0]), ("zr", p.mu[1])];
+    let lever = [p.a, -p.b];
+    Mechanism {
+        coordinates: names.iter().map(|&(n, i)| Coordinate { name: n.into(), inertia: i }).collect(),
+        springs: (0..2)
+            .map(|i| SpringDamper {
+                name: format!("suspension {i}"),
+                upper: Point::on_beam(0, 1, lever[i]),
+                lower: Point::coordinate(2 + i),
+                stiffness: p.k[i],
+                damping: p.c[i],
+            })
+            .collect(),
+        tyres: (0..2)
+            .map(|i| Tyre { name: format!("tyre {i}"), wheel: 2 + i, road: i, stiffness: p.kt, damping: 0.0 })
+            .collect(),
+    }
+}

@@ -1,0 +1,227 @@
+//! The paper's vehicle: fixed parameters (Table 1), design variables and bounds (Table 2),
+//! and the reference design W.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{finite, non_negative, positive, RideError};
+
+/// Fixed parameters of the full car (the paper's Table 1). Every field is SI.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    /// Track width d, m (wheels at ±d/2).
+    pub track_width: f64,
+    /// Centre of gravity to front axle a, m.
+    pub cg_to_front_axle: f64,
+    /// Centre of gravity to rear axle b, m.
+    pub cg_to_rear_axle: f64,
+    /// Sprung mass m_s, kg.
+    pub sprung_mass: f64,
+    /// Pitch inertia I_x (about the lateral axis), kg·m².
+    pub pitch_inertia: f64,
+    /// Roll inertia I_y (about the longitudinal axis), kg·m².
+    pub roll_inertia: f64,
+    /// Seat (with passenger) mass m_p, kg.
+    pub seat_mass: f64,
+    /// Front unsprung mass m1 = m2, kg.
+    pub front_wheel_mass: f64,
+    /// Rear unsprung mass m3 = m4, kg.
+    pub rear_wheel_mass: f64,
+    /// Tyre stiffness k_t, N/m.
+    pub tyre_stiffness: f64,
+    /// Tyre damping c_t, N·s/m.
+    pub tyre_damping: f64,
+    /// Seat lateral offset e from the centre of gravity, m (positive to the right).
+    pub seat_lateral_offset: f64,
+    /// Seat longitudinal offset f from the centre of gravity, m (positive forward).
+    pub seat_longitudinal_offset: f64,
+}
+
+impl Default for Vehicle {
+    /// The paper's car (Table 1, Panzade 2005).
+    fn default() -> Self {
+        Self {
+            track_width: 1.450,
+            cg_to_front_axle: 1.524,
+            cg_to_rear_axle: 1.156,
+            sprung_mass: 2160.0,
+            pitch_inertia: 4140.0,
+            roll_inertia: 946.0,
+            seat_mass: 100.0,
+            front_wheel_mass: 85.0,
+            rear_wheel_mass: 60.0,
+            tyre_stiffness: 200_000.0,
+            tyre_damping: 0.0,
+            seat_lateral_offset: 0.375,
+            seat_longitudinal_offset: 0.234,
+        }
+    }
+}
+
+impl Vehicle {
+    /// Checks every parameter for physical sense; the error names the field.
+    pub fn validate(&self) -> Result<(), RideError> {
+        positive("vehicle.track_width", self.track_width)?;
+        positive("vehicle.cg_to_front_axle", self.cg_to_front_axle)?;
+        positive("vehicle.cg_to_rear_axle", self.cg_to_rear_axle)?;
+        positive("vehicle.sprung_mass", self.sprung_mass)?;
+        positive("vehicle.pitch_inertia", self.pitch_inertia)?;
+        positive("vehicle.roll_inertia", self.roll_inertia)?;
+        positive("vehicle.seat_mass", self.seat_mass)?;
+        positive("vehicle.front_wheel_mass", self.front_wheel_mass)?;
+        positive("vehicle.rear_wheel_mass", self.rear_wheel_mass)?;
+        positive("vehicle.tyre_stiffness", self.tyre_stiffness)?;
+        non_negative("vehicle.tyre_damping", self.tyre_damping)?;
+        finite("vehicle.seat_lateral_offset", self.seat_lateral_offset)?;
+        finite("vehicle.seat_longitudinal_offset", self.seat_longitudinal_offset)?;
+        Ok(())
+    }
+
+    /// Wheelbase a + b, m.
+    pub fn wheelbase(&self) -> f64 {
+        self.cg_to_front_axle + self.cg_to_rear_axle
+    }
+}
+
+/// The six design variables (SPEC §1), SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Design {
+    /// Front suspension stiffness k1 = k2, N/m.
+    pub k_front: f64,
+    /// Rear suspension stiffness k3 = k4, N/m.
+    pub k_rear: f64,
+    /// Front suspension damping c1 = c2, N·s/m.
+    pub c_front: f64,
+    /// Rear suspension damping c3 = c4, N·s/m.
+    pub c_rear: f64,
+    /// Seat stiffness k_p, N/m.
+    pub k_seat: f64,
+    /// Seat damping c_p, N·s/m.
+    pub c_seat: f64,
+}
+
+/// The names of the design variables, in the order of [`Design::to_array`].
+pub const DESIGN_VARIABLES: [&str; 6] = ["k_front", "k_rear", "c_front", "c_rear", "k_seat", "c_seat"];
+
+/// The unit of each design variable, in the order of [`DESIGN_VARIABLES`].
+pub const DESIGN_UNITS: [&str; 6] = ["N/m", "N/m", "N·s/m", "N·s/m", "N/m", "N·s/m"];
+
+impl Design {
+    /// The reference design W (Shirahatti et al., 2008; SPEC §5).
+    pub const W: Design = Design {
+        k_front: 96_861.0,
+        k_rear: 52_310.0,
+        c_front: 2460.0,
+        c_rear: 2281.0,
+        k_seat: 98_935.0,
+        c_seat: 615.0,
+    };
+
+    /// A design by name: only `w` (the reference design) is known.
+    pub fn named(name: &str) -> Option<Design> {
+        match name.to_ascii_lowercase().as_str() {
+            "w" => Some(Self::W),
+            _ => None,
+        }
+    }
+
+    /// The variables in the order of [`DESIGN_VARIABLES`].
+    pub fn to_array(&self) -> [f64; 6] {
+        [self.k_front, self.k_rear, self.c_front, self.c_rear, self.k_seat, self.c_seat]
+    }
+
+    /// The design from variables in the order of [`DESIGN_VARIABLES`].
+    pub fn from_array(x: [f64; 6]) -> Self {
+        Self { k_front: x[0], k_rear: x[1], c_front: x[2], c_rear: x[3], k_seat: x[4], c_seat: x[5] }
+    }
+
+    /// Checks that every stiffness and damping is finite and non-negative.
+    pub fn validate(&self) -> Result<(), RideError> {
+        for (name, v) in DESIGN_VARIABLES.iter().zip(self.to_array()) {
+            non_negative(name, v)?;
+        }
+        Ok(())
+    }
+}
+
+/// Lower and upper bound of one variable.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Range {
+    /// Lower bound.
+    pub lower: f64,
+    /// Upper bound.
+    pub upper: f64,
+}
+
+/// Bounds of the six design variables (the paper's Table 2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignBounds {
+    /// Bounds of k_front, N/m.
+    pub k_front: Range,
+    /// Bounds of k_rear, N/m.
+    pub k_rear: Range,
+    /// Bounds of c_front, N·s/m.
+    pub c_front: Range,
+    /// Bounds of c_rear, N·s/m.
+    pub c_rear: Range,
+    /// Bounds of k_seat, N/m.
+    pub k_seat: Range,
+    /// Bounds of c_seat, N·s/m.
+    pub c_seat: Range,
+}
+
+impl Default for DesignBounds {
+    /// The paper's bounds (Table 2, Panzade 2005).
+    fn default() -> Self {
+        let r = |lower, upper| Range { lower, upper };
+        Self {
+            k_front: r(75_000.0, 100_000.0),
+            k_rear: r(32_000.0, 70_000.0),
+            c_front: r(875.0, 3000.0),
+            c_rear: r(875.0, 3000.0),
+            k_seat: r(90_000.0, 120_000.0),
+            c_seat: r(400.0, 900.0),
+        }
+    }
+}
+
+impl DesignBounds {
+    /// The ranges in the order of [`DESIGN_VARIABLES`].
+    pub fn to_array(&self) -> [Range; 6] {
+        [self.k_front, self.k_rear, self.c_front, self.c_rear, self.k_seat, self.c_seat]
+    }
+
+    /// Lower bounds in the order of [`DESIGN_VARIABLES`].
+    pub fn lower(&self) -> [f64; 6] {
+        self.to_array().map(|r| r.lower)
+    }
+
+    /// Upper bounds in the order of [`DESIGN_VARIABLES`].
+    pub fn upper(&self) -> [f64; 6] {
+        self.to_array().map(|r| r.upper)
+    }
+
+    /// Checks that every bound is finite, non-negative and lower ≤ upper.
+    pub fn validate(&self) -> Result<(), RideError> {
+        for (name, r) in DESIGN_VARIABLES.iter().zip(self.to_array()) {
+            non_negative(&format!("bounds.{name}.lower"), r.lower)?;
+            non_negative(&format!("bounds.{name}.upper"), r.upper)?;
+            if r.lower > r.upper {
+                return Err(RideError::InvalidParameter {
+                    name: format!("bounds.{name}.lower"),
+                    value: r.lower,
+                    expected: format!("a value <= bounds.{name}.upper = {}", r.upper),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether `d` lies inside the bounds (inclusive).
+    pub fn contains(&self, d: &Design) -> bool {
+        self.to_array().iter().zip(d.to_array()).all(|(r, v)| r.lower <= v && v <= r.upper)
+    }
+}
