@@ -16,9 +16,10 @@
 //! At every grid point each output y and its derivative ẏ are exact. Where ẏ changes sign
 //! inside a step, the peak is located on the quintic Hermite interpolant built from the exact
 //! y, ẏ, ÿ at both ends; its error is below `(ωΔt)⁶/46080` of the amplitude of the fastest
-//! component, 1e-4 at the default `ωΔt ≤ 1.2`, and far less in practice (the step is set from
-//! an upper bound of the spectral radius). Halving the step moves no metric by more than
-//! a few 1e-6 relative (tested).
+//! component, 7e-5 at the default `ωΔt ≤ 1.2` (ω: 5 % above the highest undamped natural
+//! frequency, or the road's frequency if higher). Halving the step moves no metric by more
+//! than 2e-6 relative on the step road and 3.3e-5 on the 50 Hz bump road (tested to 1e-4;
+//! the contract is 5e-4).
 //!
 //! # Until the response has decayed
 //! After the last event the road is constant and the mechanical energy of `e`,
