@@ -145,7 +145,9 @@ fn history_agrees_with_the_exact_peaks() {
         assert!(sampled <= p.value * (1.0 + 1e-5), "output {j}: sampled {sampled} > exact {}", p.value);
         assert!(sampled >= p.value * (1.0 - 1e-4), "output {j}: sampled {sampled} vs exact {}", p.value);
     }
-    // Everything has settled on the raised road by the end: the car sits 5 cm higher.
-    let last = h.states.last().unwrap();
-    assert!((last[0] - 0.05).abs() < 1e-3 && (last[7] - 0.05).abs() < 1e-3);
+    // Everything settles on the raised road: the car ends up 5 cm higher.
+    let long = sim.history(&input, 0.01, 30.0).unwrap();
+    let last = long.states.last().unwrap();
+    assert!((last[0] - 0.05).abs() < 1e-6 && (last[7] - 0.05).abs() < 1e-6, "{last:?}");
+    assert_eq!(h.time.len(), 30001);
 }
