@@ -1,1 +1,55 @@
-fn main(){}
+//! Benchmarks of one design's full evaluation (all six metrics) and of batch throughput.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use ride::{evaluate, Design, DesignBounds, Road, SimOptions, Vehicle};
+
+fn designs(n: usize) -> Vec<Design> {
+    let b = DesignBounds::default();
+    let (lo, hi) = (b.lower(), b.upper());
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    (0..n)
+        .map(|_| Design::from_array(std::array::from_fn(|i| rng.gen_range(lo[i]..=hi[i]))))
+        .collect()
+}
+
+fn single(c: &mut Criterion) {
+    let v = Vehicle::default();
+    let mut g = c.benchmark_group("evaluate");
+    for (name, road) in [
+        ("step", Road::paper_step()),
+        ("bumps-low", Road::paper_bumps_low()),
+        ("bumps-high", Road::paper_bumps_high()),
+    ] {
+        g.bench_function(BenchmarkId::new("design_w", name), |b| {
+            b.iter(|| evaluate(&v, &Design::W, &road, SimOptions::default()).unwrap())
+        });
+    }
+    g.finish();
+}
+
+fn batch(c: &mut Criterion) {
+    let v = Vehicle::default();
+    let road = Road::paper_step();
+    let ds = designs(400);
+    let mut g = c.benchmark_group("batch_step_400");
+    g.throughput(Throughput::Elements(ds.len() as u64));
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        g.bench_function(BenchmarkId::new("threads", threads), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    ds.par_iter()
+                        .map(|d| evaluate(&v, d, &road, SimOptions::default()).unwrap().metrics)
+                        .collect::<Vec<_>>()
+                })
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, single, batch);
+criterion_main!(benches);

@@ -166,7 +166,11 @@ impl Mechanism {
         ))
     }
 
-    fn assemble(&self, spring: impl Fn(&SpringDamper) -> f64, tyre: impl Fn(&Tyre) -> f64) -> DMatrix<f64> {
+    fn assemble(
+        &self,
+        spring: impl Fn(&SpringDamper) -> f64,
+        tyre: impl Fn(&Tyre) -> f64,
+    ) -> DMatrix<f64> {
         let n = self.dof();
         let mut m = DMatrix::zeros(n, n);
         for s in &self.springs {
@@ -281,7 +285,13 @@ mod tests {
         let m = Mechanism {
             coordinates: vec![Coordinate { name: "z".into(), inertia: 1.0 }],
             springs: vec![],
-            tyres: vec![Tyre { name: "tyre FR".into(), wheel: 0, road: 0, stiffness: -1.0, damping: 0.0 }],
+            tyres: vec![Tyre {
+                name: "tyre FR".into(),
+                wheel: 0,
+                road: 0,
+                stiffness: -1.0,
+                damping: 0.0,
+            }],
         };
         let e = m.validate().unwrap_err().to_string();
         assert!(e.contains("stiffness of tyre FR") && e.contains("-1"), "{e}");

@@ -40,12 +40,13 @@ fn matvec_fixed<const M: usize>(a: &[f64], x: &[f64], y: &mut [f64]) {
     y.copy_from_slice(&acc);
 }
 
-/// `C = A B` for square column-major matrices.
+/// `C = A B` for column-major matrices, one [`matvec`] per column of B.
 #[inline(always)]
-fn matmul(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
-    let n = a.nrows();
-    let mut c = DMatrix::zeros(n, n);
-    for (bj, cj) in b.as_slice().chunks_exact(n).zip(c.as_mut_slice().chunks_exact_mut(n)) {
+pub fn matmul(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let (m, k) = a.shape();
+    assert_eq!(k, b.nrows(), "inner dimensions");
+    let mut c = DMatrix::zeros(m, b.ncols());
+    for (bj, cj) in b.as_slice().chunks_exact(k).zip(c.as_mut_slice().chunks_exact_mut(m)) {
         matvec(a.as_slice(), bj, cj);
     }
     c
@@ -55,7 +56,8 @@ fn matmul(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
 #[inline(always)]
 pub fn expm(a: &DMatrix<f64>) -> DMatrix<f64> {
     let n = a.nrows();
-    let norm1 = (0..n).map(|j| a.column(j).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
+    let norm1 =
+        (0..n).map(|j| a.column(j).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
     let s = if norm1 > 1.0 { norm1.log2().ceil() as i32 } else { 0 };
     let x = a * 0.5f64.powi(s);
     // Taylor coefficients 1/k!, k = 0..=18, in blocks of four: Σ_b (X⁴)^b · Σ_i c_{4b+i} Xⁱ.
@@ -67,19 +69,26 @@ pub fn expm(a: &DMatrix<f64>) -> DMatrix<f64> {
     let x3 = matmul(&x2, &x);
     let x4 = matmul(&x2, &x2);
     let powers = [&x, &x2, &x3];
-    let block = |b: usize| {
-        let mut m = DMatrix::identity(n, n) * coef[4 * b];
+    // Block b: c_{4b} I + c_{4b+1} X + c_{4b+2} X² + c_{4b+3} X³ (terms up to degree 18).
+    let block_into = |b: usize, m: &mut DMatrix<f64>| {
         for (i, p) in powers.iter().enumerate() {
-            if 4 * b + i + 1 <= 18 {
-                m += *p * coef[4 * b + i + 1];
+            let k = 4 * b + i + 1;
+            if k <= 18 {
+                for (mi, pi) in m.as_mut_slice().iter_mut().zip(p.as_slice()) {
+                    *mi += coef[k] * pi;
+                }
             }
         }
-        m
+        for i in 0..n {
+            m[(i, i)] += coef[4 * b];
+        }
     };
-    // Horner in X⁴ from the highest block (b = 4 holds only the X¹⁸… terms up to degree 18).
-    let mut r = block(4);
+    // Horner in X⁴ from the highest block.
+    let mut r = DMatrix::zeros(n, n);
+    block_into(4, &mut r);
     for b in (0..4).rev() {
-        r = matmul(&r, &x4) + block(b);
+        r = matmul(&r, &x4);
+        block_into(b, &mut r);
     }
     for _ in 0..s {
         r = matmul(&r, &r);
@@ -94,7 +103,9 @@ mod tests {
     #[test]
     fn expm_agrees_with_nalgebra_pade() {
         for (n, scale) in [(16, 3.0), (16, 0.2), (4, 40.0), (8, 1.0)] {
-            let a = DMatrix::from_fn(n, n, |i, j| scale * ((i * 7 + j * 13) % 11) as f64 / 11.0 - scale / 2.0);
+            let a = DMatrix::from_fn(n, n, |i, j| {
+                scale * ((i * 7 + j * 13) % 11) as f64 / 11.0 - scale / 2.0
+            });
             let ours = expm(&a);
             let theirs = a.clone().exp();
             let err = (&ours - &theirs).amax() / theirs.amax();

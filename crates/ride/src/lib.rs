@@ -15,6 +15,8 @@
 //! # Ok::<(), ride::RideError>(())
 //! ```
 #![warn(missing_docs)]
+// Index loops read best in the numerical kernels.
+#![allow(clippy::needless_range_loop)]
 
 pub mod elements;
 pub mod error;

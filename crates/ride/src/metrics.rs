@@ -145,7 +145,12 @@ impl Evaluation {
 }
 
 /// Builds the simulator of a design's full car with its 15 ride outputs.
-pub fn simulator(vehicle: &Vehicle, design: &Design, opts: SimOptions) -> Result<Simulator, RideError> {
+#[inline]
+pub fn simulator(
+    vehicle: &Vehicle,
+    design: &Design,
+    opts: SimOptions,
+) -> Result<Simulator, RideError> {
     let car = FullCar::new(vehicle, design)?;
     Simulator::new(&car.mechanism, |ss| car.ride_outputs(ss), opts)
 }
@@ -165,6 +170,33 @@ pub fn evaluate(
     opts: SimOptions,
 ) -> Result<Evaluation, RideError> {
     road.validate(vehicle.tyre_damping)?;
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2, checked just above.
+        return unsafe { evaluate_avx2(vehicle, design, road, opts) };
+    }
+    evaluate_impl(vehicle, design, road, opts)
+}
+
+/// [`evaluate_impl`] compiled for AVX2 (wider vectors, no FMA: the same bits).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn evaluate_avx2(
+    vehicle: &Vehicle,
+    design: &Design,
+    road: &Road,
+    opts: SimOptions,
+) -> Result<Evaluation, RideError> {
+    evaluate_impl(vehicle, design, road, opts)
+}
+
+#[inline(always)]
+fn evaluate_impl(
+    vehicle: &Vehicle,
+    design: &Design,
+    road: &Road,
+    opts: SimOptions,
+) -> Result<Evaluation, RideError> {
     let sim = simulator(vehicle, design, opts)?;
     Ok(Evaluation::from_peaks(sim.peaks(&road.input(vehicle))?))
 }

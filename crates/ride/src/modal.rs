@@ -46,7 +46,10 @@ pub fn modes(mech: &Mechanism, labels: &[&str]) -> Result<Vec<Mode>, RideError> 
     mech.validate()?;
     let n = mech.dof();
     if labels.len() != n {
-        return Err(RideError::InvalidModel(format!("{} labels for {n} coordinates", labels.len())));
+        return Err(RideError::InvalidModel(format!(
+            "{} labels for {n} coordinates",
+            labels.len()
+        )));
     }
     let a = mech.state_space().a;
     let eig = a.clone().complex_eigenvalues();
@@ -159,7 +162,8 @@ mod tests {
         let (ms, mu, k, c, kt) = (400.0, 40.0, 20_000.0, 1500.0, 180_000.0);
         for m in modes(&quarter_car(ms, mu, k, c, kt), &["body", "wheel"]).unwrap() {
             let wn = 2.0 * std::f64::consts::PI * m.natural_frequency;
-            let l = Complex64::new(-m.damping_ratio * wn, wn * (1.0 - m.damping_ratio.powi(2)).sqrt());
+            let l =
+                Complex64::new(-m.damping_ratio * wn, wn * (1.0 - m.damping_ratio.powi(2)).sqrt());
             let p11 = l * l * ms + l * c + k;
             let p22 = l * l * mu + l * c + k + kt;
             let p12 = -(l * c + k);
@@ -184,7 +188,8 @@ mod tests {
             kt: 190_000.0,
         };
         let labels = ["heave", "pitch", "wheel front", "wheel rear"];
-        let got: Vec<f64> = modes(&half_car(&p), &labels).unwrap().iter().map(|m| m.natural_frequency).collect();
+        let got: Vec<f64> =
+            modes(&half_car(&p), &labels).unwrap().iter().map(|m| m.natural_frequency).collect();
         let (h1, h2) = quarter_closed_form(p.ms / 2.0, p.mu[0], p.k[0], p.kt);
         // Pitch: ω⁴ − ω²(2ka²/I + (k+kt)/mu) + (2ka²(k+kt) − 2k²a²)/(I mu) = 0
         let (k, a, kt, i, mu) = (p.k[0], p.a, p.kt, p.iy, p.mu[0]);

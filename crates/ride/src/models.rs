@@ -160,7 +160,10 @@ pub fn half_car(p: &HalfCarParams) -> Mechanism {
     let names = [("z", p.ms), ("theta", p.iy), ("zf", p.mu[0]), ("zr", p.mu[1])];
     let lever = [p.a, -p.b];
     Mechanism {
-        coordinates: names.iter().map(|&(n, i)| Coordinate { name: n.into(), inertia: i }).collect(),
+        coordinates: names
+            .iter()
+            .map(|&(n, i)| Coordinate { name: n.into(), inertia: i })
+            .collect(),
         springs: (0..2)
             .map(|i| SpringDamper {
                 name: format!("suspension {i}"),
@@ -171,7 +174,13 @@ pub fn half_car(p: &HalfCarParams) -> Mechanism {
             })
             .collect(),
         tyres: (0..2)
-            .map(|i| Tyre { name: format!("tyre {i}"), wheel: 2 + i, road: i, stiffness: p.kt, damping: 0.0 })
+            .map(|i| Tyre {
+                name: format!("tyre {i}"),
+                wheel: 2 + i,
+                road: i,
+                stiffness: p.kt,
+                damping: 0.0,
+            })
             .collect(),
     }
 }

@@ -17,20 +17,32 @@ pub struct LinearOutput {
     pub d_r: DVector<f64>,
     /// Coefficients on the road velocities ṙ.
     pub d_v: DVector<f64>,
+    /// `c'` with `y_h = c'·ė` for the homogeneous part (`ė = A e`), where it is known
+    /// without inverting A: a velocity is a position entry of ė, an acceleration a velocity
+    /// entry. Used for a second, tighter decay bound on fast outputs.
+    pub rate: Option<DVector<f64>>,
 }
 
 impl LinearOutput {
     fn zeros(states: usize, roads: usize) -> Self {
-        Self { c: DVector::zeros(states), d_r: DVector::zeros(roads), d_v: DVector::zeros(roads) }
+        Self {
+            c: DVector::zeros(states),
+            d_r: DVector::zeros(roads),
+            d_v: DVector::zeros(roads),
+            rate: None,
+        }
     }
 
     /// Acceleration q̈_j of coordinate `j`.
     pub fn acceleration(ss: &StateSpace, j: usize) -> Self {
         let n = ss.a.nrows() / 2;
+        let mut rate = DVector::zeros(2 * n);
+        rate[n + j] = 1.0;
         Self {
             c: ss.a.row(n + j).transpose(),
             d_r: ss.b_r.row(n + j).transpose(),
             d_v: ss.b_v.row(n + j).transpose(),
+            rate: Some(rate),
         }
     }
 
@@ -39,6 +51,9 @@ impl LinearOutput {
         let n = m.dof();
         let mut o = Self::zeros(2 * n, m.roads());
         o.c[n + j] = 1.0;
+        let mut rate = DVector::zeros(2 * n);
+        rate[j] = 1.0;
+        o.rate = Some(rate);
         o
     }
 

@@ -46,7 +46,7 @@ pub enum RoadProfile {
 
 /// A road profile driven over at a constant speed.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct Road {
     /// Forward speed v, m/s.
     pub speed: f64,
@@ -128,6 +128,13 @@ impl RoadInput {
     }
 }
 
+impl Default for Road {
+    /// The paper's step road.
+    fn default() -> Self {
+        Self::paper_step()
+    }
+}
+
 impl Road {
     /// The paper's step road: h = 0.05 m, v = 20 m/s, ideal.
     pub fn paper_step() -> Self {
@@ -163,7 +170,10 @@ impl Road {
             let line = i + 2;
             let rec = rec.map_err(|e| io(format!("line {line}: {e}")))?;
             if rec.len() < 2 {
-                return Err(io(format!("line {line}: expected 2 fields (distance, height), found {}", rec.len())));
+                return Err(io(format!(
+                    "line {line}: expected 2 fields (distance, height), found {}",
+                    rec.len()
+                )));
             }
             let field = |k: usize, name: &str| -> Result<f64, RideError> {
                 let s = rec.get(k).unwrap_or("");
@@ -219,7 +229,7 @@ impl Road {
                     )));
                 }
                 for (i, w) in points.windows(2).enumerate() {
-                    if !(w[1].0 > w[0].0) {
+                    if w[1].0 <= w[0].0 || w[1].0.is_nan() {
                         return Err(RideError::InvalidRoad(format!(
                             "profile distances must increase strictly: point {} has distance {} after {}",
                             i + 2,
@@ -257,7 +267,11 @@ impl Road {
                 }
             }
             RoadProfile::Bumps { height, wavelength, count } => {
-                let bump = Piece { alpha: height / 2.0, gamma: -height / 2.0, ..Piece::constant(0.0, 0.0) };
+                let bump = Piece {
+                    alpha: height / 2.0,
+                    gamma: -height / 2.0,
+                    ..Piece::constant(0.0, 0.0)
+                };
                 let end = Piece::constant(*count as f64 * wavelength, 0.0);
                 (0.0, vec![bump, end], 2.0 * PI / wavelength)
             }
@@ -335,7 +349,8 @@ mod tests {
     fn ideal_step_with_tyre_damping_is_rejected() {
         let e = Road::paper_step().validate(100.0).unwrap_err().to_string();
         assert!(e.contains("road.ramp_length") && e.contains("infinite"), "{e}");
-        let ramped = Road { speed: 20.0, profile: RoadProfile::Step { height: 0.05, ramp_length: 0.1 } };
+        let ramped =
+            Road { speed: 20.0, profile: RoadProfile::Step { height: 0.05, ramp_length: 0.1 } };
         assert!(ramped.validate(100.0).is_ok());
     }
 }

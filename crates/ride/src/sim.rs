@@ -14,10 +14,10 @@
 //!
 //! # Maxima in continuous time
 //! At every grid point each output y and its derivative ẏ are exact. Where ẏ changes sign
-//! inside a step, the peak is located on the quintic Hermite interpolant built from the exact
-//! y, ẏ, ÿ at both ends; its error is below `(ωΔt)⁶/46080` of the amplitude of the fastest
-//! component, 7e-5 at the default `ωΔt ≤ 1.2` (ω: 5 % above the highest undamped natural
-//! frequency, or the road's frequency if higher). Halving the step moves no metric by more
+//! inside a step, the peak is located on the degree-7 Hermite interpolant built from the exact
+//! y, ẏ, ÿ, y⃛ at both ends; its error is below `(ωΔt)⁸/(8!·4⁴)` of the amplitude of the
+//! fastest component, 1.1e-5 at the default `ωΔt ≤ 1.8` (ω: 5 % above the highest undamped
+//! natural frequency, or the road's frequency if higher). Halving the step moves no metric by more
 //! than 2e-6 relative on the step road and 3.3e-5 on the 50 Hz bump road (tested to 1e-4;
 //! the contract is 5e-4).
 //!
@@ -33,8 +33,8 @@ use num_complex::Complex64;
 
 use crate::elements::{Mechanism, StateSpace};
 use crate::error::RideError;
+use crate::kernels::{expm, matmul, matvec};
 use crate::outputs::LinearOutput;
-use crate::kernels::{expm, matvec};
 use crate::road::{Piece, RoadInput};
 
 /// Options of the simulation.
@@ -43,7 +43,7 @@ pub struct SimOptions {
     /// Grid step, s; `None` chooses `radians_per_step / ω_max` from a bound on the fastest
     /// mode and the road frequency.
     pub step: Option<f64>,
-    /// Largest phase advance of the fastest component per step, rad (default 1.2).
+    /// Largest phase advance of the fastest component per step, rad (default 1.8).
     pub radians_per_step: f64,
     /// Simulated time after which an undecayed response is an error, s (default 600).
     pub max_time: f64,
@@ -51,7 +51,7 @@ pub struct SimOptions {
 
 impl Default for SimOptions {
     fn default() -> Self {
-        Self { step: None, radians_per_step: 1.2, max_time: 600.0 }
+        Self { step: None, radians_per_step: 1.8, max_time: 600.0 }
     }
 }
 
@@ -103,6 +103,7 @@ pub struct Simulator {
     c_t: DMatrix<f64>,
     ca_t: DMatrix<f64>,
     ca2_t: DMatrix<f64>,
+    ca3_t: DMatrix<f64>,
     dr: DMatrix<f64>,
     dv: DMatrix<f64>,
     a_lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
@@ -120,6 +121,7 @@ pub struct Simulator {
 
 impl Simulator {
     /// Prepares the mechanism and its outputs; fails if K is not positive definite.
+    #[inline]
     pub fn new(
         mech: &Mechanism,
         outputs: impl FnOnce(&StateSpace) -> Vec<LinearOutput>,
@@ -141,10 +143,9 @@ impl Simulator {
         })?;
         let k_inv = k_inv.inverse();
         let a_lu = ss.a.clone().lu();
-        let a_lu_copy = a_lu.clone();
-        let equilibrium = -a_lu.solve(&ss.b_r).ok_or_else(|| {
-            RideError::InvalidModel("the state matrix is singular".into())
-        })?;
+        let equilibrium = -a_lu
+            .solve(&ss.b_r)
+            .ok_or_else(|| RideError::InvalidModel("the state matrix is singular".into()))?;
         let nout = outputs.len();
         let w = mech.roads();
         let mut c_dense = DMatrix::zeros(nout, 2 * n);
@@ -155,32 +156,29 @@ impl Simulator {
             dr.set_row(i, &o.d_r.transpose());
             dv.set_row(i, &o.d_v.transpose());
         }
-        let ca_dense = &c_dense * &ss.a;
-        let equilibrium_out = &c_dense * &equilibrium + &dr;
-        let ca2 = &ca_dense * &ss.a;
-        let a_inv = a_lu.try_inverse().ok_or_else(|| RideError::InvalidModel("the state matrix is singular".into()))?;
-        let energy_norm = |c: &[f64]| {
-                let (q, v) = c.split_at(n);
-                let mut s = 0.0;
-                for i in 0..n {
-                    for j in 0..n {
-                        s += q[i] * k_inv[(i, j)] * q[j];
-                    }
-                    s += v[i] * v[i] / m_diag[i];
-                }
-                s.max(0.0).sqrt()
+        let ca_dense = matmul(&c_dense, &ss.a);
+        let equilibrium_out = matmul(&c_dense, &equilibrium) + &dr;
+        let ca2 = matmul(&ca_dense, &ss.a);
+        let mut kq = vec![0.0; n];
+        let mut energy_norm = |c: &[f64]| {
+            let (q, v) = c.split_at(n);
+            matvec(k_inv.as_slice(), q, &mut kq);
+            let s: f64 = (0..n).map(|i| q[i] * kq[i] + v[i] * v[i] / m_diag[i]).sum();
+            s.max(0.0).sqrt()
         };
-        // y = c·e = (A⁻ᵀc)·ė, and ė obeys the same equation as e: two energy bounds.
+        // y = c·e = c'·ė where c' is known, and ė obeys the same equation as e: two bounds.
         let bound_coef = outputs.iter().map(|o| energy_norm(o.c.as_slice())).collect();
         let rate_bound_coef = outputs
             .iter()
-            .map(|o| energy_norm((a_inv.transpose() * &o.c).as_slice()))
+            .map(|o| o.rate.as_ref().map_or(f64::INFINITY, |r| energy_norm(r.as_slice())))
             .collect();
         // The step follows the fastest mode: √λ_max(M^{-½}KM^{-½}) for the oscillations, and a
         // Gershgorin bound of M^{-½}CM^{-½} for the fastest decay an overdamped mode can have.
         let gersh = |x: &DMatrix<f64>| {
             (0..n)
-                .map(|i| (0..n).map(|j| x[(i, j)].abs() / (m_diag[i] * m_diag[j]).sqrt()).sum::<f64>())
+                .map(|i| {
+                    (0..n).map(|j| x[(i, j)].abs() / (m_diag[i] * m_diag[j]).sqrt()).sum::<f64>()
+                })
                 .fold(0.0, f64::max)
         };
         let omega_bound = frequency_scale(&k, &m_diag).max(gersh(&cmat));
@@ -193,13 +191,14 @@ impl Simulator {
             c: c_dense.clone(),
             c_t: c_dense.transpose(),
             ca_t: ca_dense.transpose(),
+            ca3_t: matmul(&ca2, &ss.a).transpose(),
             ca2_t: ca2.transpose(),
             ss,
             outputs,
             c_dense,
             dr,
             dv,
-            a_lu: a_lu_copy,
+            a_lu,
             equilibrium,
             equilibrium_out,
             k,
@@ -270,10 +269,8 @@ impl Simulator {
                 let d = if i == j { i_omega } else { Complex64::new(0.0, 0.0) };
                 d - Complex64::new(self.ss.a[(i, j)], 0.0)
             });
-            let rho = DVector::from_iterator(
-                w,
-                pieces.iter().map(|p| Complex64::new(p.gamma, -p.eta)),
-            );
+            let rho =
+                DVector::from_iterator(w, pieces.iter().map(|p| Complex64::new(p.gamma, -p.eta)));
             let b = DMatrix::from_fn(n2, w, |i, j| {
                 Complex64::new(self.ss.b_r[(i, j)], omega * self.ss.b_v[(i, j)])
             });
@@ -303,10 +300,15 @@ impl Simulator {
         let mut small = 0;
         for k in 1..200 {
             matvec(self.ss.a.as_slice(), term.as_slice(), next.as_mut_slice());
-            *next *= tau / k as f64;
             std::mem::swap(term, next);
-            *e += &*term;
-            let (t, s) = (term.amax(), e.amax());
+            let f = tau / k as f64;
+            let (mut t, mut s) = (0.0f64, 0.0f64);
+            for (ei, ti) in e.as_mut_slice().iter_mut().zip(term.as_mut_slice()) {
+                *ti *= f;
+                *ei += *ti;
+                t = t.max(ti.abs());
+                s = s.max(ei.abs());
+            }
             if t <= 1e-17 * s || t == 0.0 {
                 small += 1;
                 if small == 2 {
@@ -333,7 +335,9 @@ impl Simulator {
                     .map(|(ps, &init)| {
                         match ps.iter().rposition(|p| p.start <= t + 1e-12 * t.abs().max(1.0)) {
                             Some(k) => ps[k].shifted(t - ps[k].start, input.omega),
-                            None => Piece { start: t, alpha: init, beta: 0.0, gamma: 0.0, eta: 0.0 },
+                            None => {
+                                Piece { start: t, alpha: init, beta: 0.0, gamma: 0.0, eta: 0.0 }
+                            }
                         }
                     })
                     .collect();
@@ -366,7 +370,7 @@ impl Simulator {
     ///
     /// Each output is sampled on the grid; where a sample is a discrete local maximum of |y|
     /// (segment ends count, with their one neighbour), the two steps beside it are searched
-    /// on the quintic Hermite interpolant of the exact y, ẏ, ÿ.
+    /// on the degree-7 Hermite interpolant of the exact y and its first three derivatives.
     pub fn peaks(&self, input: &RoadInput) -> Result<PeakResult, RideError> {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
@@ -459,12 +463,20 @@ impl Simulator {
                         if ym < ys[prev][j].abs() {
                             continue;
                         }
-                        scan.refine(j, (&es[prev], taus[prev]), (&es[mid], taus[mid]), &mut peaks[j]);
+                        scan.refine(
+                            j,
+                            (&es[prev], taus[prev]),
+                            (&es[mid], taus[mid]),
+                            &mut peaks[j],
+                        );
                     }
                     scan.refine(j, (&es[mid], taus[mid]), (&es[new], taus[new]), &mut peaks[j]);
                 }
                 let ended = if k < last {
                     taus[new] >= length
+                } else if m % 4 != 0 {
+                    // The decay bound costs two quadratic forms: test every fourth sample.
+                    false
                 } else {
                     debug_assert!(p.constant, "the last piece of every road is constant");
                     let amp = self.energy2(es[new].as_slice(), n).max(0.0).sqrt();
@@ -487,11 +499,21 @@ impl Simulator {
                         if ys[new][j].abs() >= ys[prev][j].abs()
                             && ys[new][j].abs() >= REFINE_FRACTION * peaks[j].value
                         {
-                            scan.refine(j, (&es[prev], taus[prev]), (&es[new], taus[new]), &mut peaks[j]);
+                            scan.refine(
+                                j,
+                                (&es[prev], taus[prev]),
+                                (&es[new], taus[new]),
+                                &mut peaks[j],
+                            );
                         }
                     }
                     if k == last {
-                        return Ok(PeakResult { peaks, decay_time: t0 + taus[new], steps, step: dt });
+                        return Ok(PeakResult {
+                            peaks,
+                            decay_time: t0 + taus[new],
+                            steps,
+                            step: dt,
+                        });
                     }
                     self.xp(&p, length, omega, &mut xp);
                     x.copy_from(&es[new]);
@@ -505,7 +527,12 @@ impl Simulator {
     }
 
     /// Samples every state, road input and output at `t = 0, Δ, 2Δ, …, ≤ t_end`.
-    pub fn history(&self, input: &RoadInput, sample: f64, t_end: f64) -> Result<History, RideError> {
+    pub fn history(
+        &self,
+        input: &RoadInput,
+        sample: f64,
+        t_end: f64,
+    ) -> Result<History, RideError> {
         crate::error::positive("sample step", sample)?;
         crate::error::positive("duration", t_end)?;
         let n2 = self.states();
@@ -570,12 +597,13 @@ impl Simulator {
     /// frequency bound), whose norm is close to its spectral radius: fewer squarings, and
     /// the same result `D⁻¹ e^{D A D⁻¹ dt} D`.
     #[inline(always)]
-    fn transition(&self, dt: f64) -> DMatrix<f64> {
+    pub fn transition(&self, dt: f64) -> DMatrix<f64> {
         let n2 = self.states();
         let n = n2 / 2;
         let s = self.omega_bound.max(1e-300);
         let scale = |i: usize| if i < n { s } else { 1.0 };
-        let balanced = DMatrix::from_fn(n2, n2, |i, j| self.ss.a[(i, j)] * scale(i) / scale(j) * dt);
+        let balanced =
+            DMatrix::from_fn(n2, n2, |i, j| self.ss.a[(i, j)] * scale(i) / scale(j) * dt);
         let e = expm(&balanced);
         DMatrix::from_fn(n2, n2, |i, j| e[(i, j)] * scale(j) / scale(i))
     }
@@ -623,11 +651,11 @@ fn frequency_scale(k: &DMatrix<f64>, m: &DVector<f64>) -> f64 {
     let mut lambda = 0.0;
     let mut w = DVector::zeros(n);
     for _ in 0..40 {
-        w.gemv(1.0, &kt, &v, 0.0);
+        matvec(kt.as_slice(), v.as_slice(), w.as_mut_slice());
         let next = v.dot(&w) / v.dot(&v);
         v.copy_from(&w);
         v /= w.norm();
-        if (next - lambda).abs() <= 1e-4 * next {
+        if (next - lambda).abs() <= 1e-3 * next {
             lambda = next;
             break;
         }
@@ -663,42 +691,62 @@ impl Scan<'_> {
         }
     }
 
-    /// y, ẏ, ÿ of output j at τ, exactly.
-    fn derivatives(&self, j: usize, e: &DVector<f64>, tau: f64) -> [f64; 3] {
+    /// ẏ of output j at τ.
+    #[inline]
+    fn rate(&self, j: usize, e: &DVector<f64>, tau: f64) -> f64 {
         let p = self.p;
-        let sim = self.sim;
-        let mut d = [
-            sim.c_t.column(j).dot(e) + p.g0[j] + p.g1[j] * tau,
-            sim.ca_t.column(j).dot(e) + p.g1[j],
-            sim.ca2_t.column(j).dot(e),
-        ];
+        let mut d = self.sim.ca_t.column(j).dot(e) + p.g1[j];
         if !p.constant {
-            let w = self.omega;
-            let (s, c) = (w * tau).sin_cos();
-            d[0] += p.gc[j] * c + p.gs[j] * s;
-            d[1] += w * (p.gs[j] * c - p.gc[j] * s);
-            d[2] -= w * w * (p.gc[j] * c + p.gs[j] * s);
+            let (s, c) = (self.omega * tau).sin_cos();
+            d += self.omega * (p.gs[j] * c - p.gc[j] * s);
         }
         d
     }
 
+    /// y and its first three time derivatives for output j at τ, exactly, the k-th
+    /// derivative scaled by h^k.
+    fn derivatives(&self, j: usize, e: &DVector<f64>, tau: f64, h: f64) -> [f64; 4] {
+        let p = self.p;
+        let sim = self.sim;
+        let col = |m: &DMatrix<f64>| m.column(j).dot(e);
+        let mut d = [
+            col(&sim.c_t) + p.g0[j] + p.g1[j] * tau,
+            col(&sim.ca_t) + p.g1[j],
+            col(&sim.ca2_t),
+            col(&sim.ca3_t),
+        ];
+        if !p.constant {
+            let w = self.omega;
+            let (s, c) = (w * tau).sin_cos();
+            let (cos_part, sin_part) = (p.gc[j] * c + p.gs[j] * s, p.gs[j] * c - p.gc[j] * s);
+            d[0] += cos_part;
+            d[1] += w * sin_part;
+            d[2] -= w * w * cos_part;
+            d[3] -= w * w * w * sin_part;
+        }
+        [d[0], h * d[1], h * h * d[2], h * h * h * d[3]]
+    }
+
     /// Searches the step between two samples for an interior peak of |y_j|.
     fn refine(&self, j: usize, a: (&DVector<f64>, f64), b: (&DVector<f64>, f64), peak: &mut Peak) {
+        // Only a sign change of ẏ can hide an interior extremum: test it first, cheaply.
+        if self.rate(j, a.0, a.1) * self.rate(j, b.0, b.1) >= 0.0 {
+            return;
+        }
         let h = b.1 - a.1;
-        let da = self.derivatives(j, a.0, a.1);
-        let db = self.derivatives(j, b.0, b.1);
-        if da[1] * db[1] < 0.0 {
-            let (v, s) =
-                quintic_peak([da[0], h * da[1], h * h * da[2]], [db[0], h * db[1], h * h * db[2]]);
+        let da = self.derivatives(j, a.0, a.1, h);
+        let db = self.derivatives(j, b.0, b.1, h);
+        {
+            let (v, s) = hermite_peak(da, db);
             update(peak, v, self.t0 + a.1 + s * h);
         }
     }
 }
 
 /// A sample below this fraction of the running maximum cannot hide a new maximum in the
-/// steps beside it: with at most 1.2 rad of the fastest component per step a sample is at
-/// least cos(0.6) = 0.83 of the peak it is next to.
-const REFINE_FRACTION: f64 = 0.7;
+/// steps beside it: with at most 1.8 rad of the fastest component per step a sample is at
+/// least cos(0.9) = 0.62 of the peak it is next to.
+const REFINE_FRACTION: f64 = 0.5;
 
 #[inline]
 fn update(p: &mut Peak, y: f64, t: f64) {
@@ -708,30 +756,45 @@ fn update(p: &mut Peak, y: f64, t: f64) {
     }
 }
 
-/// Largest |p(s)| on s ∈ [0, 1] of the quintic Hermite interpolant of
-/// `(p, p', p'')` at 0 and 1 (derivatives already scaled by the step), and where.
-fn quintic_peak(a: [f64; 3], b: [f64; 3]) -> (f64, f64) {
-    let (c0, c1, c2) = (a[0], a[1], a[2] / 2.0);
-    let r0 = b[0] - c0 - c1 - c2;
-    let r1 = b[1] - c1 - 2.0 * c2;
-    let r2 = b[2] - 2.0 * c2;
-    let c3 = 10.0 * r0 - 4.0 * r1 + 0.5 * r2;
-    let c4 = -15.0 * r0 + 7.0 * r1 - r2;
-    let c5 = 6.0 * r0 - 3.0 * r1 + 0.5 * r2;
-    let p = |s: f64| c0 + s * (c1 + s * (c2 + s * (c3 + s * (c4 + s * c5))));
-    let dp = |s: f64| c1 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * 5.0 * c5)));
-    // dp changes sign on [0, 1]: bisection to full precision.
+/// Largest |p(s)| on s ∈ [0, 1] of the degree-7 Hermite interpolant of p and its first three
+/// derivatives at 0 and 1 (the k-th derivative already scaled by h^k), and where; p' changes
+/// sign on the interval.
+fn hermite_peak(a: [f64; 4], b: [f64; 4]) -> (f64, f64) {
+    let (c0, c1, c2, c3) = (a[0], a[1], a[2] / 2.0, a[3] / 6.0);
+    let r0 = b[0] - (c0 + c1 + c2 + c3);
+    let r1 = b[1] - (c1 + 2.0 * c2 + 3.0 * c3);
+    let r2 = b[2] - (2.0 * c2 + 6.0 * c3);
+    let r3 = b[3] - 6.0 * c3;
+    // The inverse of the end conditions on c4..c7: rows p, p', p'', p''' at s = 1.
+    let c4 = 35.0 * r0 - 15.0 * r1 + 2.5 * r2 - r3 / 6.0;
+    let c5 = -84.0 * r0 + 39.0 * r1 - 7.0 * r2 + r3 / 2.0;
+    let c6 = 70.0 * r0 - 34.0 * r1 + 6.5 * r2 - r3 / 2.0;
+    let c7 = -20.0 * r0 + 10.0 * r1 - 2.0 * r2 + r3 / 6.0;
+    let c = [c0, c1, c2, c3, c4, c5, c6, c7];
+    let p = |s: f64| c.iter().rev().fold(0.0, |acc, ck| acc * s + ck);
+    let dp = |s: f64| (1..8).rev().fold(0.0, |acc, k| acc * s + k as f64 * c[k]);
+    let ddp = |s: f64| (2..8).rev().fold(0.0, |acc, k| acc * s + (k * (k - 1)) as f64 * c[k]);
+    // Safeguarded Newton on p' = 0 inside the bracket [0, 1] where p' changes sign.
     let (mut lo, mut hi) = (0.0, 1.0);
-    let dlo = dp(lo);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if (dp(mid) > 0.0) == (dlo > 0.0) {
-            lo = mid;
+    let up = dp(lo) > 0.0;
+    let (d0, d1) = (a[1], b[1]);
+    let mut s = d0 / (d0 - d1);
+    for _ in 0..50 {
+        let d = dp(s);
+        if (d > 0.0) == up {
+            lo = s;
         } else {
-            hi = mid;
+            hi = s;
         }
+        let dd = ddp(s);
+        let newton = s - d / dd;
+        let next = if dd != 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+        if (next - s).abs() <= 1e-12 {
+            s = next;
+            break;
+        }
+        s = next;
     }
-    let s = 0.5 * (lo + hi);
     (p(s).abs(), s)
 }
 
@@ -754,12 +817,31 @@ pub struct History {
 mod tests {
     use super::*;
 
+    /// p(s) = 1 − (s − 0.3)² + 0.5 (s − 0.3)⁴ s³ in powers of s, peak 1 at s = 0.3.
+    fn test_poly() -> [f64; 8] {
+        let mut c = [0.91, 0.6, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        // (s − 0.3)⁴ = s⁴ − 1.2 s³ + 0.54 s² − 0.108 s + 0.0081, times 0.5 s³.
+        for (i, b) in [0.0081, -0.108, 0.54, -1.2, 1.0].iter().enumerate() {
+            c[i + 3] += 0.5 * b;
+        }
+        c
+    }
+
+    fn derivative(c: &[f64; 8], s: f64, k: usize) -> f64 {
+        (k..8)
+            .map(|i| {
+                c[i] * ((i - k + 1)..=i).map(|x| x as f64).product::<f64>() * s.powi((i - k) as i32)
+            })
+            .sum()
+    }
+
     #[test]
-    fn quintic_peak_is_exact_for_quintics() {
-        // p(s) = 1 - (s - 0.3)^2 has its peak 1 at 0.3.
-        let f = |s: f64| 1.0 - (s - 0.3) * (s - 0.3);
-        let df = |s: f64| -2.0 * (s - 0.3);
-        let (v, s) = quintic_peak([f(0.0), df(0.0), -2.0], [f(1.0), df(1.0), -2.0]);
-        assert!((v - 1.0).abs() < 1e-14 && (s - 0.3).abs() < 1e-12);
+    fn hermite_peak_is_exact_for_polynomials_up_to_degree_7() {
+        let c = test_poly();
+        let f = |s: f64| 1.0 - (s - 0.3f64).powi(2) + 0.5 * (s - 0.3f64).powi(4) * s.powi(3);
+        assert!((derivative(&c, 0.7, 0) - f(0.7)).abs() < 1e-14);
+        let at = |s: f64| std::array::from_fn(|k| derivative(&c, s, k));
+        let (v, s) = hermite_peak(at(0.0), at(1.0));
+        assert!((v - 1.0).abs() < 1e-13 && (s - 0.3).abs() < 1e-9, "{v} at {s}");
     }
 }

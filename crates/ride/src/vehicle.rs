@@ -7,7 +7,7 @@ use crate::error::{finite, non_negative, positive, RideError};
 
 /// Fixed parameters of the full car (the paper's Table 1). Every field is SI.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct Vehicle {
     /// Track width d, m (wheels at ±d/2).
     pub track_width: f64,
@@ -102,7 +102,8 @@ pub struct Design {
 }
 
 /// The names of the design variables, in the order of [`Design::to_array`].
-pub const DESIGN_VARIABLES: [&str; 6] = ["k_front", "k_rear", "c_front", "c_rear", "k_seat", "c_seat"];
+pub const DESIGN_VARIABLES: [&str; 6] =
+    ["k_front", "k_rear", "c_front", "c_rear", "k_seat", "c_seat"];
 
 /// The unit of each design variable, in the order of [`DESIGN_VARIABLES`].
 pub const DESIGN_UNITS: [&str; 6] = ["N/m", "N/m", "N·s/m", "N·s/m", "N/m", "N·s/m"];
@@ -133,7 +134,14 @@ impl Design {
 
     /// The design from variables in the order of [`DESIGN_VARIABLES`].
     pub fn from_array(x: [f64; 6]) -> Self {
-        Self { k_front: x[0], k_rear: x[1], c_front: x[2], c_rear: x[3], k_seat: x[4], c_seat: x[5] }
+        Self {
+            k_front: x[0],
+            k_rear: x[1],
+            c_front: x[2],
+            c_rear: x[3],
+            k_seat: x[4],
+            c_seat: x[5],
+        }
     }
 
     /// Checks that every stiffness and damping is finite and non-negative.
@@ -157,7 +165,7 @@ pub struct Range {
 
 /// Bounds of the six design variables (the paper's Table 2).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct DesignBounds {
     /// Bounds of k_front, N/m.
     pub k_front: Range,

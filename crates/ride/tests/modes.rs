@@ -10,7 +10,7 @@ fn design_w_has_one_mode_per_label_in_a_plausible_order() {
     let m = modes(&car.mechanism, &FULL_CAR_MODE_LABELS).unwrap();
     let mut labels: Vec<&str> = m.iter().map(|x| x.label.as_str()).collect();
     // Body modes first, then the seat, then the four wheel hops.
-    assert_eq!(&labels[..3].iter().any(|l| *l == "heave"), &true);
+    assert!(labels[..3].contains(&"heave"));
     assert_eq!(labels[3], "seat");
     assert!(labels[4..].iter().all(|l| l.starts_with("wheel hop")));
     labels.sort();

@@ -19,7 +19,9 @@ fn design_w_reproduces_table_4_within_half_a_percent() {
     let e = evaluate(&Vehicle::default(), &Design::W, &Road::paper_step(), SimOptions::default())
         .unwrap();
     let table4 = [5.2355, 2.9660, 5.4177, 39246.0, 6.4802, 0.1758];
-    for ((got, want), code) in e.metrics.to_array().iter().zip(table4).zip(["SA", "PA", "RA", "TF", "TV", "SD"]) {
+    for ((got, want), code) in
+        e.metrics.to_array().iter().zip(table4).zip(["SA", "PA", "RA", "TF", "TV", "SD"])
+    {
         let rel = (got / want - 1.0).abs();
         assert!(rel < 0.005, "{code}: {got} vs the paper's {want} ({:.3} %)", 100.0 * rel);
     }
@@ -38,7 +40,8 @@ fn rk4_metrics(car: &FullCar, input: &RoadInput, dt: f64, t_end: f64) -> [f64; 6
             + &ss.b_r * nalgebra::DVector::from_vec(r)
             + &ss.b_v * nalgebra::DVector::from_vec(rd)
     };
-    let mut events: Vec<f64> = input.wheels.iter().flatten().map(|p| p.start).filter(|&t| t < t_end).collect();
+    let mut events: Vec<f64> =
+        input.wheels.iter().flatten().map(|p| p.start).filter(|&t| t < t_end).collect();
     events.push(t_end);
     events.sort_by(f64::total_cmp);
     // Start at rest on the initial level: x = −A⁻¹B_r r0.
@@ -83,12 +86,19 @@ fn assert_close(got: [f64; 6], want: [f64; 6], rel: f64, what: &str) {
 fn exact_simulation_agrees_with_rk4_on_random_designs() {
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let v = Vehicle::default();
-    for (k, road) in [Road::paper_step(), Road::paper_bumps_low(), Road::paper_step()].iter().enumerate() {
+    for (k, road) in
+        [Road::paper_step(), Road::paper_bumps_low(), Road::paper_step()].iter().enumerate()
+    {
         let d = if k == 0 { Design::W } else { random_design(&mut rng) };
         let exact = evaluate(&v, &d, road, SimOptions::default()).unwrap();
         let car = FullCar::new(&v, &d).unwrap();
         let reference = rk4_metrics(&car, &road.input(&v), 2e-5, exact.decay_time + 0.5);
-        assert_close(exact.metrics.to_array(), reference, 1e-4, &format!("design {d:?} on {road:?}"));
+        assert_close(
+            exact.metrics.to_array(),
+            reference,
+            1e-4,
+            &format!("design {d:?} on {road:?}"),
+        );
     }
 }
 
@@ -101,10 +111,21 @@ fn halving_the_step_moves_no_metric_by_more_than_0_05_percent() {
         for _ in 0..4 {
             let d = random_design(&mut rng);
             let coarse = evaluate(&v, &d, road, SimOptions::default()).unwrap();
-            let fine = evaluate(&v, &d, road, SimOptions { step: Some(coarse.step / 2.0), ..Default::default() }).unwrap();
+            let fine = evaluate(
+                &v,
+                &d,
+                road,
+                SimOptions { step: Some(coarse.step / 2.0), ..Default::default() },
+            )
+            .unwrap();
             // Five times tighter than the 0.05 % of the contract (measured: ≤ 3.3e-5, on the
             // 50 Hz road's tyre force; ≤ 2e-6 on the step road).
-            assert_close(coarse.metrics.to_array(), fine.metrics.to_array(), 1e-4, &format!("{road:?}"));
+            assert_close(
+                coarse.metrics.to_array(),
+                fine.metrics.to_array(),
+                1e-4,
+                &format!("{road:?}"),
+            );
         }
     }
 }
@@ -142,8 +163,16 @@ fn history_agrees_with_the_exact_peaks() {
         let sampled = h.outputs.iter().map(|o| o[j].abs()).fold(0.0, f64::max);
         // Sampled at 0.1 ms the maximum is just below the continuous one (which is itself
         // within the quintic interpolation error, ~1e-6, of the true peak).
-        assert!(sampled <= p.value * (1.0 + 1e-5), "output {j}: sampled {sampled} > exact {}", p.value);
-        assert!(sampled >= p.value * (1.0 - 1e-4), "output {j}: sampled {sampled} vs exact {}", p.value);
+        assert!(
+            sampled <= p.value * (1.0 + 1e-5),
+            "output {j}: sampled {sampled} > exact {}",
+            p.value
+        );
+        assert!(
+            sampled >= p.value * (1.0 - 1e-4),
+            "output {j}: sampled {sampled} vs exact {}",
+            p.value
+        );
     }
     // Everything settles on the raised road: the car ends up 5 cm higher.
     let long = sim.history(&input, 0.01, 30.0).unwrap();

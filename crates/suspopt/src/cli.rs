@@ -1,0 +1,145 @@
+//! Command-line arguments (clap derive). Parsing only: validation happens in the commands.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+/// Designs passive car suspensions: simulate the 8-DOF full car, score ride comfort and
+/// safety, find Pareto fronts with NSGA-II.
+#[derive(Debug, Parser)]
+#[command(name = "suspopt", version, about, propagate_version = true)]
+pub struct Cli {
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Evaluate the six ride metrics of one design or of many (in parallel, in input order).
+    Evaluate(EvaluateArgs),
+    /// Write the time history of one design on one road as CSV.
+    Simulate(SimulateArgs),
+    /// Print the natural frequencies, damping ratios and mode labels of a design.
+    Modes(ModesArgs),
+    /// Print a configuration file.
+    Config(ConfigArgs),
+}
+
+/// Where the vehicle, bounds and road come from.
+#[derive(Debug, Args)]
+pub struct ConfigFile {
+    /// TOML configuration (vehicle, bounds, road); `suspopt config --default` prints one.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+}
+
+/// One design, by name or by its six variables.
+#[derive(Debug, Args, Default)]
+pub struct DesignArgs {
+    /// A named design: `w` (Shirahatti et al. 2008, the paper's reference).
+    #[arg(long, value_name = "NAME")]
+    pub design: Option<String>,
+    /// Front suspension stiffness k1 = k2, N/m.
+    #[arg(long, value_name = "N/m", allow_negative_numbers = true)]
+    pub k_front: Option<f64>,
+    /// Rear suspension stiffness k3 = k4, N/m.
+    #[arg(long, value_name = "N/m", allow_negative_numbers = true)]
+    pub k_rear: Option<f64>,
+    /// Front suspension damping c1 = c2, N·s/m.
+    #[arg(long, value_name = "N*s/m", allow_negative_numbers = true)]
+    pub c_front: Option<f64>,
+    /// Rear suspension damping c3 = c4, N·s/m.
+    #[arg(long, value_name = "N*s/m", allow_negative_numbers = true)]
+    pub c_rear: Option<f64>,
+    /// Seat stiffness k_p, N/m.
+    #[arg(long, value_name = "N/m", allow_negative_numbers = true)]
+    pub k_seat: Option<f64>,
+    /// Seat damping c_p, N·s/m.
+    #[arg(long, value_name = "N*s/m", allow_negative_numbers = true)]
+    pub c_seat: Option<f64>,
+}
+
+/// The road to drive.
+#[derive(Debug, Args)]
+pub struct RoadArgs {
+    /// `step`, `bumps-low`, `bumps-high` (the paper's roads) or a CSV profile FILE
+    /// (distance m, height m); default: the config's road.
+    #[arg(long, value_name = "ROAD")]
+    pub road: Option<String>,
+    /// Speed, m/s (default: the config's, 20 m/s).
+    #[arg(long, value_name = "m/s", allow_negative_numbers = true)]
+    pub speed: Option<f64>,
+}
+
+/// Output formats of tables.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Aligned text.
+    Table,
+    /// JSON.
+    Json,
+    /// CSV with the SPEC §6 header.
+    Csv,
+}
+
+/// `suspopt evaluate`.
+#[derive(Debug, Args)]
+pub struct EvaluateArgs {
+    #[command(flatten)]
+    pub design: DesignArgs,
+    /// Evaluate every design of a CSV file (header: the six design-variable names).
+    #[arg(long, value_name = "FILE", conflicts_with = "design")]
+    pub designs: Option<PathBuf>,
+    #[command(flatten)]
+    pub road: RoadArgs,
+    #[command(flatten)]
+    pub config: ConfigFile,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Worker threads (default: all cores); results do not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+/// `suspopt simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub design: DesignArgs,
+    #[command(flatten)]
+    pub road: RoadArgs,
+    #[command(flatten)]
+    pub config: ConfigFile,
+    /// Output CSV file.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+    /// Sample step, s.
+    #[arg(long, default_value_t = 0.001, allow_negative_numbers = true)]
+    pub sample: f64,
+    /// Simulated duration, s (default: until every metric is final, plus 1 s).
+    #[arg(long, allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+}
+
+/// `suspopt modes`.
+#[derive(Debug, Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    pub design: DesignArgs,
+    #[command(flatten)]
+    pub config: ConfigFile,
+    /// Output format (`csv` prints label,natural_hz,damped_hz,damping_ratio).
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+/// `suspopt config`.
+#[derive(Debug, Args)]
+pub struct ConfigArgs {
+    /// Print the built-in configuration (the paper's car), commented.
+    #[arg(long, required = true)]
+    pub default: bool,
+}
