@@ -23,8 +23,75 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Print the natural frequencies, damping ratios and mode labels of a design.
     Modes(ModesArgs),
+    /// Run the paper's whole study: five Pareto fronts, the weighted-sum front, tables,
+    /// responses and a summary.
+    Reproduce(ReproduceArgs),
+    /// Run a custom Pareto study: any two or more objectives, optional constraints.
+    Optimize(OptimizeArgs),
     /// Print a configuration file.
     Config(ConfigArgs),
+}
+
+/// Settings shared by `reproduce` and `optimize` (override the config's `[study]`).
+#[derive(Debug, Args)]
+pub struct StudyArgs {
+    #[command(flatten)]
+    pub config: ConfigFile,
+    /// Base seed (study k uses seed + k).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Population size.
+    #[arg(long)]
+    pub pop: Option<usize>,
+    /// Generations per study.
+    #[arg(long)]
+    pub generations: Option<usize>,
+    /// Variation scheme.
+    #[arg(long, value_enum)]
+    pub scheme: Option<crate::config::Scheme>,
+    /// How the trade-off point Z is picked.
+    #[arg(long, value_enum)]
+    pub knee: Option<crate::config::Knee>,
+    /// Worker threads (default: all cores); outputs do not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Continue an interrupted run from its checkpoints.
+    #[arg(long)]
+    pub resume: bool,
+    /// Write into a non-empty directory that suspopt did not create.
+    #[arg(long)]
+    pub force: bool,
+    /// No progress output.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// `suspopt reproduce`.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Output directory.
+    #[arg(long, default_value = "out/paper")]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub study: StudyArgs,
+}
+
+/// `suspopt optimize`.
+#[derive(Debug, Args)]
+pub struct OptimizeArgs {
+    /// Comma-separated objectives: two or more of SA PA RA TF TV SD SNC SNS.
+    #[arg(long)]
+    pub objectives: Option<String>,
+    /// A constraint such as 'SD<=0.2' (repeatable).
+    #[arg(long)]
+    pub constraint: Vec<String>,
+    #[command(flatten)]
+    pub road: RoadArgs,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub study: StudyArgs,
 }
 
 /// Where the vehicle, bounds and road come from.
@@ -138,8 +205,12 @@ pub struct ModesArgs {
 
 /// `suspopt config`.
 #[derive(Debug, Args)]
+#[group(required = true, multiple = false)]
 pub struct ConfigArgs {
-    /// Print the built-in configuration (the paper's car), commented.
-    #[arg(long, required = true)]
+    /// Print the built-in configuration (the paper's car, bounds and road), commented.
+    #[arg(long)]
     pub default: bool,
+    /// Print a study configuration: the above plus the [study] and [optimize] sections.
+    #[arg(long)]
+    pub default_study: bool,
 }

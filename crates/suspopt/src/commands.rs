@@ -10,7 +10,7 @@ use ride::models::{FullCar, COORDINATE_NAMES};
 use ride::{evaluate, Design, Evaluation, Metric, Road, SimOptions, DESIGN_VARIABLES};
 
 use crate::cli::{ConfigFile, DesignArgs, EvaluateArgs, Format, ModesArgs, RoadArgs, SimulateArgs};
-use crate::config::{Config, DEFAULT_CONFIG};
+use crate::config::{Config, DEFAULT_CONFIG, DEFAULT_STUDY};
 use crate::designs;
 use crate::output::{sig, table, write_atomic};
 use crate::InputError;
@@ -285,8 +285,12 @@ pub fn modes_cmd(a: &ModesArgs) -> Result<()> {
 }
 
 /// `suspopt config --default`.
-pub fn config_cmd() -> Result<()> {
-    emit(DEFAULT_CONFIG)
+pub fn config_cmd(study: bool) -> Result<()> {
+    if study {
+        emit(&format!("{DEFAULT_CONFIG}{DEFAULT_STUDY}"))
+    } else {
+        emit(DEFAULT_CONFIG)
+    }
 }
 
 /// Writes to stdout; a closed pipe comes back as an error that `main` treats as success.

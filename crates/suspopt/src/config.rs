@@ -10,7 +10,7 @@ use anyhow::{Context, Result};
 use ride::{DesignBounds, Road, Vehicle};
 use serde::{Deserialize, Serialize};
 
-/// Vehicle, bounds and road of a run.
+/// Vehicle, bounds and road of a run, and the settings of studies.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Config {
@@ -20,6 +20,10 @@ pub struct Config {
     pub bounds: DesignBounds,
     /// The road of the study (the step road by default).
     pub road: Road,
+    /// Settings of `reproduce` and `optimize`.
+    pub study: StudySettings,
+    /// Objectives and constraints of `optimize`.
+    pub optimize: OptimizeSettings,
 }
 
 impl Default for Config {
@@ -28,7 +32,121 @@ impl Default for Config {
             vehicle: Vehicle::default(),
             bounds: DesignBounds::default(),
             road: Road::paper_step(),
+            study: StudySettings::default(),
+            optimize: OptimizeSettings::default(),
         }
+    }
+}
+
+/// A value per ride metric, as `{ SA = …, PA = …, … }`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case, missing_docs)]
+pub struct PerMetric {
+    pub SA: f64,
+    pub PA: f64,
+    pub RA: f64,
+    pub TF: f64,
+    pub TV: f64,
+    pub SD: f64,
+}
+
+impl PerMetric {
+    /// The same value for all six.
+    pub fn all(v: f64) -> Self {
+        Self { SA: v, PA: v, RA: v, TF: v, TV: v, SD: v }
+    }
+
+    /// Values in the order SA PA RA TF TV SD.
+    pub fn to_array(&self) -> [f64; 6] {
+        [self.SA, self.PA, self.RA, self.TF, self.TV, self.SD]
+    }
+
+    /// From values in the order SA PA RA TF TV SD.
+    pub fn from_array(v: [f64; 6]) -> Self {
+        Self { SA: v[0], PA: v[1], RA: v[2], TF: v[3], TV: v[4], SD: v[5] }
+    }
+}
+
+/// The variation scheme, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Scheme {
+    /// Tournament, SBX, polynomial mutation.
+    SbxPm,
+    /// The seed paper's: random parents, arithmetic crossover, Gaussian mutation.
+    Paper,
+}
+
+/// The knee method, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Knee {
+    /// Farthest from the line through X and Y (normalised).
+    Distance,
+    /// Closest to the normalised utopia point.
+    Utopia,
+}
+
+/// Settings shared by `reproduce` and `optimize`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct StudySettings {
+    /// Base seed; study k of a run uses seed + k.
+    pub seed: u64,
+    /// Population size N.
+    pub population: usize,
+    /// Generations per study.
+    pub generations: usize,
+    /// Variation scheme.
+    pub scheme: Scheme,
+    /// How Z is picked.
+    pub knee: Knee,
+    /// The double-objective studies of `reproduce` (comfort metric, safety metric).
+    pub pairs: Vec<[String; 2]>,
+    /// Weights w_q of SNC and SNS.
+    pub weights: PerMetric,
+}
+
+/// The default number of generations per study (converged: see docs/STUDY.md).
+pub const DEFAULT_GENERATIONS: usize = 150;
+
+impl Default for StudySettings {
+    fn default() -> Self {
+        let pair = |a: &str, b: &str| [a.to_string(), b.to_string()];
+        Self {
+            seed: 1,
+            population: 200,
+            generations: DEFAULT_GENERATIONS,
+            scheme: Scheme::SbxPm,
+            knee: Knee::Distance,
+            pairs: vec![
+                pair("SA", "TF"),
+                pair("SA", "TV"),
+                pair("SA", "SD"),
+                pair("PA", "TF"),
+                pair("RA", "TF"),
+            ],
+            weights: PerMetric::all(1.0),
+        }
+    }
+}
+
+/// Objectives and constraints of `optimize`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OptimizeSettings {
+    /// Two or more of SA PA RA TF TV SD SNC SNS.
+    pub objectives: Vec<String>,
+    /// Constraints such as `SD<=0.2`.
+    pub constraints: Vec<String>,
+    /// Scales s_q, needed when SNC or SNS is an objective or constrained.
+    pub scales: Option<PerMetric>,
+}
+
+impl Default for OptimizeSettings {
+    fn default() -> Self {
+        Self { objectives: vec!["SA".into(), "TF".into()], constraints: Vec::new(), scales: None }
     }
 }
 
@@ -85,14 +203,68 @@ impl Config {
         Ok(c)
     }
 
-    /// Checks the vehicle, the bounds and the road.
+    /// Checks the vehicle, the bounds, the road and the study settings.
     pub fn validate(&self) -> Result<()> {
         self.vehicle.validate()?;
         self.bounds.validate()?;
         self.road.validate(self.vehicle.tyre_damping)?;
+        let s = &self.study;
+        if s.population < 4 {
+            anyhow::bail!("invalid study.population = {}: expected at least 4", s.population);
+        }
+        if s.generations < 1 {
+            anyhow::bail!("invalid study.generations = 0: expected at least 1");
+        }
+        for (name, w) in ride::Metric::ALL.iter().zip(s.weights.to_array()) {
+            if !(w.is_finite() && w >= 0.0) {
+                anyhow::bail!(
+                    "invalid study.weights.{} = {w}: expected a finite number >= 0",
+                    name.code()
+                );
+            }
+        }
+        for p in &s.pairs {
+            for code in p {
+                if ride::Metric::from_code(code).is_none() {
+                    anyhow::bail!(
+                        "invalid study.pairs entry {code:?}: expected one of SA PA RA TF TV SD"
+                    );
+                }
+            }
+        }
+        if let Some(sc) = &self.optimize.scales {
+            for (name, v) in ride::Metric::ALL.iter().zip(sc.to_array()) {
+                if !(v.is_finite() && v > 0.0) {
+                    anyhow::bail!(
+                        "invalid optimize.scales.{} = {v}: expected a finite number > 0",
+                        name.code()
+                    );
+                }
+            }
+        }
         Ok(())
     }
 }
+
+/// The study sections, appended to [`DEFAULT_CONFIG`] by `config --default-study`.
+pub const DEFAULT_STUDY: &str = r#"
+# Settings of `suspopt reproduce` and `suspopt optimize` (flags override them).
+[study]
+seed = 1                        # study k of a run uses seed + k
+population = 200                # N
+generations = 150               # per study
+scheme = "sbx-pm"               # "sbx-pm" (tournament, SBX, polynomial mutation) or "paper"
+knee = "distance"               # Z: "distance" (farthest from the line X–Y) or "utopia"
+# The double-objective studies of `reproduce`: (comfort, safety).
+pairs = [["SA", "TF"], ["SA", "TV"], ["SA", "SD"], ["PA", "TF"], ["RA", "TF"]]
+# Weights w_q of SNC = Σ w f/s over SA PA RA and SNS = Σ w f/s over TF TV SD.
+weights = { SA = 1.0, PA = 1.0, RA = 1.0, TF = 1.0, TV = 1.0, SD = 1.0 }
+
+[optimize]
+objectives = ["SA", "TF"]       # two or more of SA PA RA TF TV SD SNC SNS
+constraints = []                # e.g. ["SD<=0.2", "TF<=40000"]
+# scales = { SA = 3.9, PA = 1.8, RA = 4.5, TF = 37000.0, TV = 4.3, SD = 0.11 }  # for SNC/SNS
+"#;
 
 #[cfg(test)]
 mod tests {
@@ -101,6 +273,14 @@ mod tests {
     #[test]
     fn the_printed_default_is_the_built_in_default() {
         assert_eq!(Config::parse(DEFAULT_CONFIG).unwrap(), Config::default());
+    }
+
+    #[test]
+    fn the_printed_default_study_is_the_built_in_default() {
+        assert_eq!(
+            Config::parse(&format!("{DEFAULT_CONFIG}{DEFAULT_STUDY}")).unwrap(),
+            Config::default()
+        );
     }
 
     #[test]

@@ -10,7 +10,10 @@ mod cli;
 mod commands;
 mod config;
 mod designs;
+mod objectives;
 mod output;
+mod reproduce;
+mod study;
 
 /// An error in what the user gave us (exit code 2).
 #[derive(Debug)]
@@ -43,7 +46,9 @@ fn run(cli: cli::Cli) -> anyhow::Result<()> {
         Evaluate(a) => commands::evaluate_cmd(&a),
         Simulate(a) => commands::simulate_cmd(&a),
         Modes(a) => commands::modes_cmd(&a),
-        Config(_) => commands::config_cmd(),
+        Reproduce(a) => reproduce::reproduce_cmd(&a),
+        Optimize(a) => reproduce::optimize_cmd(&a),
+        Config(a) => commands::config_cmd(a.default_study),
     }
 }
 
