@@ -58,7 +58,7 @@ impl PerMetric {
     }
 
     /// Values in the order SA PA RA TF TV SD.
-    pub fn to_array(&self) -> [f64; 6] {
+    pub fn to_array(self) -> [f64; 6] {
         [self.SA, self.PA, self.RA, self.TF, self.TV, self.SD]
     }
 
