@@ -109,7 +109,7 @@ pub struct StudySettings {
 }
 
 /// The default number of generations per study (converged: see docs/STUDY.md).
-pub const DEFAULT_GENERATIONS: usize = 150;
+pub const DEFAULT_GENERATIONS: usize = 200;
 
 impl Default for StudySettings {
     fn default() -> Self {
@@ -252,7 +252,7 @@ pub const DEFAULT_STUDY: &str = r#"
 [study]
 seed = 1                        # study k of a run uses seed + k
 population = 200                # N
-generations = 150               # per study
+generations = 200               # per study
 scheme = "sbx-pm"               # "sbx-pm" (tournament, SBX, polynomial mutation) or "paper"
 knee = "distance"               # Z: "distance" (farthest from the line X–Y) or "utopia"
 # The double-objective studies of `reproduce`: (comfort, safety).

@@ -337,7 +337,7 @@ fn write_tables(
     t4.push('\n');
     write_atomic(&out.join("table4.md"), t4.as_bytes())?;
     // table5.md
-    let mut t5 = String::from("# Table 5: maximum seat acceleration of W and of Z1..Z6\n\n| point | max |z̈p| [m/s²] | improvement over W |\n|---|---|---|\n");
+    let mut t5 = String::from("# Table 5: maximum seat acceleration of W and of Z1..Z6\n\n| point | max \\|z̈p\\| [m/s²] | improvement over W |\n|---|---|---|\n");
     let _ = writeln!(t5, "| W | {} | |", sig(w.SA, 5));
     for (_, point, _, _, m) in rows.iter().filter(|r| r.1.starts_with('Z')) {
         let _ =
@@ -488,11 +488,10 @@ pub fn optimize_cmd(a: &OptimizeArgs) -> Result<()> {
         );
     }
     write_study_files(&a.out, &r, weighting.as_ref())?;
-    // points.csv: the best point of each objective and the trade-off point Z.
-    let mut csv = format!(
-        "study,point,{},",
-        r.objectives.iter().map(|o| o.code()).collect::<Vec<_>>().join(",")
-    );
+    // points.csv: the best point of each objective and the trade-off point Z; F1..Fm are
+    // the study's objectives in order (its name lists them).
+    let fs: Vec<String> = (1..=r.objectives.len()).map(|k| format!("F{k}")).collect();
+    let mut csv = format!("study,point,{},", fs.join(","));
     csv.push_str(&DESIGN_VARIABLES.join(","));
     for m in Metric::ALL {
         csv.push(',');

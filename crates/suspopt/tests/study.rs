@@ -298,7 +298,7 @@ fn optimize_honours_objectives_and_constraints() {
         assert!(r[11].parse::<f64>().unwrap() <= 0.2, "constraint violated: {r:?}");
     }
     let (ph, prow) = read_csv(&out.join("points.csv"));
-    assert_eq!(ph[..5].join(","), "study,point,SA,TF,SD");
+    assert_eq!(ph[..5].join(","), "study,point,F1,F2,F3");
     assert_eq!(
         prow.iter().map(|r| r[1].as_str()).collect::<Vec<_>>(),
         ["best SA", "best TF", "best SD", "Z"]
