@@ -28,8 +28,17 @@ pub enum Command {
     Reproduce(ReproduceArgs),
     /// Run a custom Pareto study: any two or more objectives, optional constraints.
     Optimize(OptimizeArgs),
+    /// Write report.html and figures/ for an existing study directory.
+    Report(ReportArgs),
     /// Print a configuration file.
     Config(ConfigArgs),
+}
+
+/// `suspopt report`.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// A directory written by `suspopt reproduce` or `suspopt optimize`.
+    pub dir: PathBuf,
 }
 
 /// Settings shared by `reproduce` and `optimize` (override the config's `[study]`).

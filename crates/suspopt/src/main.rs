@@ -12,6 +12,8 @@ mod config;
 mod designs;
 mod objectives;
 mod output;
+mod plots;
+mod report;
 mod reproduce;
 mod study;
 
@@ -48,6 +50,7 @@ fn run(cli: cli::Cli) -> anyhow::Result<()> {
         Modes(a) => commands::modes_cmd(&a),
         Reproduce(a) => reproduce::reproduce_cmd(&a),
         Optimize(a) => reproduce::optimize_cmd(&a),
+        Report(a) => report::write_report(&a.dir),
         Config(a) => commands::config_cmd(a.default_study),
     }
 }

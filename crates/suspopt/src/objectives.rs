@@ -51,15 +51,6 @@ impl Objective {
         }
     }
 
-    /// The unit, for axis labels.
-    #[allow(dead_code)] // used by the figures
-    pub fn unit(self) -> &'static str {
-        match self {
-            Objective::Metric(m) => m.unit(),
-            _ => "–",
-        }
-    }
-
     /// The value for a design's metrics.
     pub fn value(self, m: &RideMetrics, w: Option<&Weighting>) -> f64 {
         match self {

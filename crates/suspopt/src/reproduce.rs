@@ -191,6 +191,7 @@ pub fn reproduce(config: &Config, out: &Path, resume: bool, progress: Progress) 
         &out.join("summary.json"),
         (serde_json::to_string_pretty(&summary)? + "\n").as_bytes(),
     )?;
+    crate::report::write_report(out)?;
     if progress != Progress::Quiet {
         eprintln!("wrote {} in {total:.1} s", out.display());
     }
@@ -532,6 +533,7 @@ pub fn optimize_cmd(a: &OptimizeArgs) -> Result<()> {
         &a.out.join("summary.json"),
         (serde_json::to_string_pretty(&summary)? + "\n").as_bytes(),
     )?;
+    crate::report::write_report(&a.out)?;
     if !a.study.quiet {
         eprintln!("wrote {} ({} designs on the front)", a.out.display(), r.front.len());
     }

@@ -1,0 +1,309 @@
+//! SVG figures of a study (plotters): Pareto fronts with X, Y, Z and W (the paper's
+//! Figs. 3–8), time responses of Z1 against W (Figs. 9–14, 16, 18), and convergence.
+//!
+//! One colour per design everywhere: W red, Z (and Z1 in the responses) blue, X green,
+//! Y orange; front points grey.
+
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// Colour of design W.
+pub const W_COLOUR: RGBColor = RGBColor(214, 39, 40);
+/// Colour of the trade-off point Z and of Z1's responses.
+pub const Z_COLOUR: RGBColor = RGBColor(31, 119, 180);
+/// Colour of X.
+pub const X_COLOUR: RGBColor = RGBColor(44, 160, 44);
+/// Colour of Y.
+pub const Y_COLOUR: RGBColor = RGBColor(255, 127, 14);
+const FRONT_COLOUR: RGBColor = RGBColor(140, 140, 140);
+const OTHER_COLOUR: RGBColor = RGBColor(148, 103, 189);
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+];
+
+const SIZE: (u32, u32) = (720, 480);
+
+/// A labelled marker on a front figure.
+pub struct Marked {
+    /// Label drawn beside it, e.g. `Z1`.
+    pub label: String,
+    /// Coordinates.
+    pub at: (f64, f64),
+    /// Which design class it is (sets colour and shape).
+    pub kind: MarkKind,
+}
+
+/// Marker classes.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum MarkKind {
+    /// Best first objective.
+    X,
+    /// Best second objective.
+    Y,
+    /// Trade-off point.
+    Z,
+    /// The reference design W.
+    W,
+    /// A point of another study (on the SNC-SNS figure).
+    Other,
+}
+
+fn range(values: impl Iterator<Item = f64> + Clone) -> std::ops::Range<f64> {
+    let lo = values.clone().fold(f64::INFINITY, f64::min);
+    let hi = values.fold(f64::NEG_INFINITY, f64::max);
+    let pad = if hi > lo { 0.06 * (hi - lo) } else { 0.05 * lo.abs().max(1e-9) };
+    (lo - pad)..(hi + pad)
+}
+
+/// Tick labels with as many decimals as the span needs.
+fn ticks(span: f64) -> impl Fn(&f64) -> String {
+    let decimals = (2 - span.abs().max(1e-12).log10().floor() as i32).clamp(0, 8) as usize;
+    move |v: &f64| format!("{v:.decimals$}")
+}
+
+fn err(e: impl std::fmt::Display) -> anyhow::Error {
+    anyhow::anyhow!("drawing a figure: {e}")
+}
+
+/// A Pareto front with its marked points.
+pub fn front(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    points: &[(f64, f64)],
+    marks: &[Marked],
+) -> anyhow::Result<String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let all = points.iter().copied().chain(marks.iter().map(|m| m.at));
+        let xr = range(all.clone().map(|p| p.0));
+        let yr = range(all.map(|p| p.1));
+        let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(80)
+            .build_cartesian_2d(xr, yr)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc(y_label)
+            .x_label_formatter(&ticks(xs))
+            .y_label_formatter(&ticks(ys))
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 16))
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(points.iter().map(|&p| Circle::new(p, 3, FRONT_COLOUR.filled())))
+            .map_err(err)?
+            .label("front")
+            .legend(|(x, y)| Circle::new((x + 10, y), 3, FRONT_COLOUR.filled()));
+        let style = |k: MarkKind| match k {
+            MarkKind::X => X_COLOUR,
+            MarkKind::Y => Y_COLOUR,
+            MarkKind::Z => Z_COLOUR,
+            MarkKind::W => W_COLOUR,
+            MarkKind::Other => OTHER_COLOUR,
+        };
+        let mut legend_done = Vec::new();
+        for m in marks {
+            let c = style(m.kind);
+            let series = if m.kind == MarkKind::Other {
+                chart
+                    .draw_series(std::iter::once(TriangleMarker::new(m.at, 6, c.filled())))
+                    .map_err(err)?
+            } else {
+                chart.draw_series(std::iter::once(Circle::new(m.at, 6, c.filled()))).map_err(err)?
+            };
+            if !legend_done.contains(&(m.kind as u8)) {
+                legend_done.push(m.kind as u8);
+                let name = match m.kind {
+                    MarkKind::X => "X: best first objective",
+                    MarkKind::Y => "Y: best second objective",
+                    MarkKind::Z => "Z: trade-off (knee)",
+                    MarkKind::W => "W: Shirahatti et al. 2008",
+                    MarkKind::Other => "points of the two-objective studies",
+                };
+                if m.kind == MarkKind::Other {
+                    series
+                        .label(name)
+                        .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 5, c.filled()));
+                } else {
+                    series
+                        .label(name)
+                        .legend(move |(x, y)| Circle::new((x + 10, y), 5, c.filled()));
+                }
+            }
+        }
+        // Labels: marks that coincide on screen share one label ("X1, X2, X3"); each label
+        // takes the first of eight positions around its marker that overlaps no label
+        // already placed, no other marker and, if it can, no front point.
+        let px = |p: (f64, f64)| chart.backend_coord(&p);
+        let mut groups: Vec<(String, (i32, i32), (f64, f64))> = Vec::new();
+        for m in marks {
+            let at = px(m.at);
+            match groups
+                .iter_mut()
+                .find(|g| (g.1 .0 - at.0).abs() <= 6 && (g.1 .1 - at.1).abs() <= 6)
+            {
+                Some(g) => {
+                    g.0.push_str(", ");
+                    g.0.push_str(&m.label);
+                }
+                None => groups.push((m.label.clone(), at, m.at)),
+            }
+        }
+        let font = ("sans-serif", 15).into_font();
+        let markers: Vec<(i32, i32)> = groups.iter().map(|g| g.1).collect();
+        let front_px: Vec<(i32, i32)> = points.iter().map(|&p| px(p)).collect();
+        let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
+        let overlaps = |a: (i32, i32, i32, i32), b: (i32, i32, i32, i32)| {
+            a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+        };
+        for (label, at, data) in &groups {
+            let (w, h) = (8 * label.chars().count() as i32, 16);
+            let candidates = [
+                (9, 3),
+                (9, -h - 3),
+                (-w - 9, -h - 3),
+                (-w - 9, 3),
+                (-w / 2, -h - 9),
+                (-w / 2, 9),
+                (14, -h / 2),
+                (-w - 14, -h / 2),
+            ];
+            let boxes =
+                candidates.map(|(dx, dy)| (at.0 + dx, at.1 + dy, at.0 + dx + w, at.1 + dy + h));
+            let free = |b: &(i32, i32, i32, i32)| {
+                !placed.iter().any(|p| overlaps(*p, *b))
+                    && !markers
+                        .iter()
+                        .any(|m| m != at && overlaps((m.0 - 6, m.1 - 6, m.0 + 6, m.1 + 6), *b))
+            };
+            let clear = |b: &(i32, i32, i32, i32)| {
+                !front_px.iter().any(|q| overlaps((q.0 - 3, q.1 - 3, q.0 + 3, q.1 + 3), *b))
+            };
+            let k = (0..boxes.len())
+                .find(|&k| free(&boxes[k]) && clear(&boxes[k]))
+                .or_else(|| (0..boxes.len()).find(|&k| free(&boxes[k])))
+                .unwrap_or(0);
+            placed.push(boxes[k]);
+            let (dx, dy) = (candidates[k].0, candidates[k].1);
+            let style = font.color(&BLACK).pos(Pos::new(HPos::Left, VPos::Top));
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at(*data) + Text::new(label.clone(), (dx, dy), style),
+                ))
+                .map_err(err)?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
+/// Lines against a shared x axis (time, generation).
+pub struct Line<'a> {
+    /// Legend entry.
+    pub name: String,
+    /// Points.
+    pub points: &'a [(f64, f64)],
+    /// Colour.
+    pub colour: RGBColor,
+}
+
+/// A line chart.
+pub fn lines(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Line<'_>],
+) -> anyhow::Result<String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let all = series.iter().flat_map(|s| s.points.iter().copied());
+        let xr = {
+            let r = range(all.clone().map(|p| p.0));
+            let lo = series
+                .iter()
+                .flat_map(|s| s.points.first())
+                .map(|p| p.0)
+                .fold(f64::INFINITY, f64::min);
+            let hi = series
+                .iter()
+                .flat_map(|s| s.points.last())
+                .map(|p| p.0)
+                .fold(f64::NEG_INFINITY, f64::max);
+            if hi > lo {
+                lo..hi
+            } else {
+                r
+            }
+        };
+        let yr = range(all.map(|p| p.1));
+        let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(80)
+            .build_cartesian_2d(xr, yr)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc(y_label)
+            .x_label_formatter(&ticks(xs))
+            .y_label_formatter(&ticks(ys))
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 16))
+            .draw()
+            .map_err(err)?;
+        for s in series {
+            let c = s.colour;
+            chart
+                .draw_series(LineSeries::new(s.points.iter().copied(), c.stroke_width(2)))
+                .map_err(err)?
+                .label(s.name.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
+/// The palette colour of series `k`.
+pub fn palette(k: usize) -> RGBColor {
+    PALETTE[k % PALETTE.len()]
+}

@@ -1,0 +1,157 @@
+//! The HTML report in a real browser: headless Chromium renders `report.html`, the test reads
+//! the rendered DOM for every table and figure with real numbers, and checks a screenshot
+//! is not blank. `.ci/run` installs Debian's `chromium` when it is missing.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn suspopt(args: &[&str]) {
+    let o = Command::new(env!("CARGO_BIN_EXE_suspopt")).args(args).output().unwrap();
+    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+}
+
+fn chromium() -> PathBuf {
+    for c in ["chromium", "chromium-browser", "google-chrome"] {
+        if let Ok(o) = Command::new("which").arg(c).output() {
+            if o.status.success() {
+                return PathBuf::from(String::from_utf8_lossy(&o.stdout).trim());
+            }
+        }
+    }
+    panic!("no chromium on this machine: `apt-get install chromium` (.ci/run does it)");
+}
+
+fn headless(profile: &Path, extra: &[&str], page: &Path) -> Vec<u8> {
+    let mut args = vec![
+        "--headless".to_string(),
+        "--no-sandbox".into(),
+        "--disable-gpu".into(),
+        "--no-first-run".into(),
+        "--disable-background-networking".into(),
+        "--disable-component-update".into(),
+        "--disable-sync".into(),
+        format!("--user-data-dir={}", profile.display()),
+    ];
+    args.extend(extra.iter().map(|s| s.to_string()));
+    args.push(format!("file://{}", page.display()));
+    let o = Command::new(chromium()).args(&args).output().expect("chromium runs");
+    assert!(o.status.success(), "chromium failed: {}", String::from_utf8_lossy(&o.stderr));
+    o.stdout
+}
+
+fn count(hay: &str, needle: &str) -> usize {
+    hay.matches(needle).count()
+}
+
+#[test]
+fn the_report_renders_with_every_table_and_figure() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("paper");
+    suspopt(&[
+        "reproduce",
+        "--out",
+        out.to_str().unwrap(),
+        "--pop",
+        "24",
+        "--generations",
+        "6",
+        "--quiet",
+    ]);
+    let page = out.join("report.html");
+    let html = std::fs::read_to_string(&page).unwrap();
+    // Self-contained: no script, no stylesheet link, nothing fetched (the only URL is the SVG
+    // namespace, which is a name, not a request).
+    for bad in ["<script", "<link", "@import", "src=", "href=", "url("] {
+        assert!(!html.contains(bad), "report.html contains {bad:?}");
+    }
+
+    let dom =
+        String::from_utf8(headless(&t.path().join("profile1"), &["--dump-dom"], &page)).unwrap();
+    for id in ["run", "table3", "table4", "table5", "figures", "modes"] {
+        assert!(
+            dom.contains(&format!("<section id=\"{id}\">")),
+            "section {id} missing from the rendered page"
+        );
+    }
+    // Fifteen figures: six fronts, six step responses, two bump roads, convergence.
+    assert_eq!(count(&dom, "<figure"), 15);
+    assert_eq!(count(&dom, "<figcaption>"), 15);
+    assert!(count(&dom, "<svg") >= 15);
+    for f in [
+        "front-SA-TF.svg",
+        "front-SNC-SNS.svg",
+        "step-SA.svg",
+        "bumps-high-SA.svg",
+        "convergence.svg",
+    ] {
+        assert!(dom.contains(&format!("id=\"{f}\"")), "{f} missing");
+        assert!(out.join("figures").join(f).exists());
+    }
+    // Real numbers: W's Table 4 row, the points of Table 3 from points.csv, the modes.
+    assert!(
+        dom.contains("<td>5.2357</td>") && dom.contains("<td>39250</td>"),
+        "Table 4 values missing"
+    );
+    let points = std::fs::read_to_string(out.join("points.csv")).unwrap();
+    let z1: Vec<&str> = points.lines().find(|l| l.contains(",Z1,")).unwrap().split(',').collect();
+    let sa: f64 = z1[10].parse().unwrap();
+    let shown = format!("{sa:.4}");
+    assert!(dom.contains(&format!("<td>{shown}</td>")), "Z1's SA {shown} not in the page");
+    assert_eq!(count(&dom, "Hz<br>"), 8 * (18 + 1), "modal table: 8 modes of 18 points and W");
+    assert!(dom.contains("<td>5.18 Hz<br><span class=\"z\">ζ 0.10</span></td>"), "W's seat mode");
+
+    // A screenshot that is not blank.
+    let shot = t.path().join("shot.png");
+    headless(
+        &t.path().join("profile2"),
+        &[&format!("--screenshot={}", shot.display()), "--window-size=1200,2400"],
+        &page,
+    );
+    let decoder = png::Decoder::new(std::fs::File::open(&shot).unwrap());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let bytes = &buf[..info.buffer_size()];
+    let channels = info.color_type.samples();
+    let pixels = bytes.len() / channels;
+    let inked = bytes.chunks(channels).filter(|p| p[..3].iter().any(|&c| c < 200)).count();
+    assert!(info.width == 1200 && info.height == 2400);
+    assert!(
+        inked as f64 > 0.02 * pixels as f64,
+        "screenshot looks blank: {inked} of {pixels} pixels inked"
+    );
+}
+
+#[test]
+fn report_regenerates_the_same_page_and_works_for_optimize_directories() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("opt");
+    suspopt(&[
+        "optimize",
+        "--objectives",
+        "SA,TF",
+        "--out",
+        out.to_str().unwrap(),
+        "--pop",
+        "16",
+        "--generations",
+        "4",
+        "--quiet",
+    ]);
+    let first = std::fs::read(out.join("report.html")).unwrap();
+    std::fs::remove_file(out.join("report.html")).unwrap();
+    suspopt(&["report", out.to_str().unwrap()]);
+    assert_eq!(std::fs::read(out.join("report.html")).unwrap(), first);
+    let html = String::from_utf8(first).unwrap();
+    assert!(html.contains("id=\"front-SA-TF.svg\"") && html.contains("convergence.svg"));
+    // Not a study directory: a clear error, exit code 1 or 2, no report written.
+    let empty = t.path().join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_suspopt"))
+        .args(["report", empty.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("summary.json"));
+    assert!(!empty.join("report.html").exists());
+}
