@@ -28,6 +28,9 @@ const PALETTE: [RGBColor; 6] = [
 
 const SIZE: (u32, u32) = (720, 480);
 
+/// Marks sharing one label: (label, pixel position, data position).
+type LabelGroup = (String, (i32, i32), (f64, f64));
+
 /// A labelled marker on a front figure.
 pub struct Marked {
     /// Label drawn beside it, e.g. `Z1`.
@@ -150,7 +153,8 @@ pub fn front(
         // takes the first of eight positions around its marker that overlaps no label
         // already placed, no other marker and, if it can, no front point.
         let px = |p: (f64, f64)| chart.backend_coord(&p);
-        let mut groups: Vec<(String, (i32, i32), (f64, f64))> = Vec::new();
+        // (label, pixel position, data position)
+        let mut groups: Vec<LabelGroup> = Vec::new();
         for m in marks {
             let at = px(m.at);
             match groups

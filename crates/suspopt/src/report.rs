@@ -365,9 +365,9 @@ fn html(
             );
         }
     }
-    let _ = write!(
+    let _ = writeln!(
         h,
-        "</table><details><summary>Full configuration</summary><pre>{}</pre></details></section>\n",
+        "</table><details><summary>Full configuration</summary><pre>{}</pre></details></section>",
         esc(&toml::to_string(config).unwrap_or_default())
     );
     // Table 4.
@@ -434,9 +434,9 @@ fn html(
     // Figures.
     h.push_str("<section id=\"figures\"><h2>Figures</h2>\n");
     for f in figures {
-        let _ = write!(
+        let _ = writeln!(
             h,
-            "<figure id=\"{}\">{}<figcaption>{}</figcaption></figure>\n",
+            "<figure id=\"{}\">{}<figcaption>{}</figcaption></figure>",
             esc(&f.file),
             f.svg,
             esc(&f.caption)
