@@ -342,7 +342,8 @@ fn html(
     kv(&mut h, "variation scheme", summary["variation_scheme"].as_str().unwrap_or("?").into());
     kv(&mut h, "knee method", summary["knee_method"].as_str().unwrap_or("?").into());
     kv(&mut h, "road", crate::commands::road_label(&config.road));
-    kv(&mut h, "wall time", format!("{wall:.1} s"));
+    // The one machine-dependent value of the report, marked so that comparisons can skip it.
+    let _ = write!(h, "<tr><th>wall time</th><td id=\"wall-time\">{wall:.1} s</td></tr>");
     if let Some(s) = summary["scales"].as_object() {
         kv(
             &mut h,

@@ -25,8 +25,9 @@ fn reproduce_small(out: &Path, threads: &str) {
     run(&args);
 }
 
-/// Every file below `dir` (relative path → bytes), checkpoints excluded, summary.json's
-/// wall times removed (the only content that depends on the machine's speed).
+/// Every file below `dir` (relative path → bytes), checkpoints excluded, the wall times of
+/// summary.json and report.html removed (the only content that depends on the machine's
+/// speed).
 fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
     let mut out = BTreeMap::new();
     let mut stack = vec![dir.to_path_buf()];
@@ -45,6 +46,12 @@ fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
                 let mut v: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
                 v.as_object_mut().unwrap().remove("wall_time_s");
                 bytes = serde_json::to_vec_pretty(&v).unwrap();
+            }
+            if rel == Path::new("report.html") {
+                let text = String::from_utf8(bytes).unwrap();
+                let start = text.find("<td id=\"wall-time\">").expect("wall time cell");
+                let end = start + text[start..].find("</td>").unwrap();
+                bytes = format!("{}{}", &text[..start], &text[end..]).into_bytes();
             }
             out.insert(rel, bytes);
         }
