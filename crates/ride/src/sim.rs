@@ -695,7 +695,7 @@ impl Scan<'_> {
     #[inline]
     fn rate(&self, j: usize, e: &DVector<f64>, tau: f64) -> f64 {
         let p = self.p;
-        let mut d = self.sim.ca_t.column(j).dot(e) + p.g1[j];
+        let mut d = column_dot(&self.sim.ca_t, j, e) + p.g1[j];
         if !p.constant {
             let (s, c) = (self.omega * tau).sin_cos();
             d += self.omega * (p.gs[j] * c - p.gc[j] * s);
@@ -708,7 +708,7 @@ impl Scan<'_> {
     fn derivatives(&self, j: usize, e: &DVector<f64>, tau: f64, h: f64) -> [f64; 4] {
         let p = self.p;
         let sim = self.sim;
-        let col = |m: &DMatrix<f64>| m.column(j).dot(e);
+        let col = |m: &DMatrix<f64>| column_dot(m, j, e);
         let mut d = [
             col(&sim.c_t) + p.g0[j] + p.g1[j] * tau,
             col(&sim.ca_t) + p.g1[j],
@@ -741,6 +741,13 @@ impl Scan<'_> {
             update(peak, v, self.t0 + a.1 + s * h);
         }
     }
+}
+
+/// `m[:, j] · e` on the contiguous column (no bounds checks per element).
+#[inline(always)]
+fn column_dot(m: &DMatrix<f64>, j: usize, e: &DVector<f64>) -> f64 {
+    let n = m.nrows();
+    m.as_slice()[j * n..(j + 1) * n].iter().zip(e.as_slice()).map(|(a, b)| a * b).sum()
 }
 
 /// A sample below this fraction of the running maximum cannot hide a new maximum in the
