@@ -73,8 +73,10 @@ impl Metric {
     }
 }
 
-/// The six metric values of one design on one road.
+/// The six metric values of one design on one road (also used for any value per metric,
+/// such as the scales and weights of the weighted sums).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 #[allow(non_snake_case)]
 pub struct RideMetrics {
     /// Seat acceleration, m/s².
@@ -91,14 +93,23 @@ pub struct RideMetrics {
     pub SD: f64,
 }
 
+/// The paper's Table 4: the metrics of design W on the step road (SPEC §5).
+pub const PAPER_TABLE_4: RideMetrics =
+    RideMetrics { SA: 5.2355, PA: 2.9660, RA: 5.4177, TF: 39246.0, TV: 6.4802, SD: 0.1758 };
+
 impl RideMetrics {
+    /// The same value for all six metrics.
+    pub fn splat(v: f64) -> Self {
+        Self::from_array([v; 6])
+    }
+
     /// The value of one metric.
     pub fn get(&self, m: Metric) -> f64 {
         self.to_array()[m as usize]
     }
 
     /// Values in the order SA PA RA TF TV SD.
-    pub fn to_array(&self) -> [f64; 6] {
+    pub fn to_array(self) -> [f64; 6] {
         [self.SA, self.PA, self.RA, self.TF, self.TV, self.SD]
     }
 

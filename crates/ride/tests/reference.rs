@@ -18,7 +18,7 @@ fn random_design(rng: &mut ChaCha8Rng) -> Design {
 fn design_w_reproduces_table_4_within_half_a_percent() {
     let e = evaluate(&Vehicle::default(), &Design::W, &Road::paper_step(), SimOptions::default())
         .unwrap();
-    let table4 = [5.2355, 2.9660, 5.4177, 39246.0, 6.4802, 0.1758];
+    let table4 = ride::PAPER_TABLE_4.to_array();
     for ((got, want), code) in
         e.metrics.to_array().iter().zip(table4).zip(["SA", "PA", "RA", "TF", "TV", "SD"])
     {

@@ -38,35 +38,8 @@ impl Default for Config {
     }
 }
 
-/// A value per ride metric, as `{ SA = …, PA = …, … }`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-#[allow(non_snake_case, missing_docs)]
-pub struct PerMetric {
-    pub SA: f64,
-    pub PA: f64,
-    pub RA: f64,
-    pub TF: f64,
-    pub TV: f64,
-    pub SD: f64,
-}
-
-impl PerMetric {
-    /// The same value for all six.
-    pub fn all(v: f64) -> Self {
-        Self { SA: v, PA: v, RA: v, TF: v, TV: v, SD: v }
-    }
-
-    /// Values in the order SA PA RA TF TV SD.
-    pub fn to_array(self) -> [f64; 6] {
-        [self.SA, self.PA, self.RA, self.TF, self.TV, self.SD]
-    }
-
-    /// From values in the order SA PA RA TF TV SD.
-    pub fn from_array(v: [f64; 6]) -> Self {
-        Self { SA: v[0], PA: v[1], RA: v[2], TF: v[3], TV: v[4], SD: v[5] }
-    }
-}
+/// A value per ride metric, as `{ SA = …, PA = …, … }` (weights, scales).
+pub type PerMetric = ride::RideMetrics;
 
 /// The variation scheme, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
@@ -127,7 +100,7 @@ impl Default for StudySettings {
                 pair("PA", "TF"),
                 pair("RA", "TF"),
             ],
-            weights: PerMetric::all(1.0),
+            weights: PerMetric::splat(1.0),
         }
     }
 }

@@ -73,6 +73,61 @@ fn err(e: impl std::fmt::Display) -> anyhow::Error {
     anyhow::anyhow!("drawing a figure: {e}")
 }
 
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The common frame of every figure: title, axes with names, ticks fitted to the span.
+fn axes<'a, 'b>(
+    root: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    xr: std::ops::Range<f64>,
+    yr: std::ops::Range<f64>,
+) -> anyhow::Result<Chart<'a, 'b>> {
+    let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(80)
+        .build_cartesian_2d(xr, yr)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .x_label_formatter(&ticks(xs))
+        .y_label_formatter(&ticks(ys))
+        .light_line_style(WHITE.mix(0.0))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .draw()
+        .map_err(err)?;
+    Ok(chart)
+}
+
+/// The legend box, upper right.
+fn legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<
+        'a,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+) -> anyhow::Result<()> {
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.3))
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(err)
+}
+
 /// A Pareto front with its marked points.
 pub fn front(
     title: &str,
@@ -88,25 +143,7 @@ pub fn front(
         let all = points.iter().copied().chain(marks.iter().map(|m| m.at));
         let xr = range(all.clone().map(|p| p.0));
         let yr = range(all.map(|p| p.1));
-        let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(16)
-            .x_label_area_size(48)
-            .y_label_area_size(80)
-            .build_cartesian_2d(xr, yr)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .x_label_formatter(&ticks(xs))
-            .y_label_formatter(&ticks(ys))
-            .light_line_style(WHITE.mix(0.0))
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
-            .draw()
-            .map_err(err)?;
+        let mut chart = axes(&root, title, x_label, y_label, xr, yr)?;
         chart
             .draw_series(points.iter().map(|&p| Circle::new(p, 3, FRONT_COLOUR.filled())))
             .map_err(err)?
@@ -211,14 +248,7 @@ pub fn front(
                 ))
                 .map_err(err)?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .label_font(("sans-serif", 14))
-            .draw()
-            .map_err(err)?;
+        legend(&mut chart)?;
         root.present().map_err(err)?;
     }
     Ok(svg)
@@ -265,25 +295,7 @@ pub fn lines(
             }
         };
         let yr = range(all.map(|p| p.1));
-        let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(16)
-            .x_label_area_size(48)
-            .y_label_area_size(80)
-            .build_cartesian_2d(xr, yr)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .x_label_formatter(&ticks(xs))
-            .y_label_formatter(&ticks(ys))
-            .light_line_style(WHITE.mix(0.0))
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
-            .draw()
-            .map_err(err)?;
+        let mut chart = axes(&root, title, x_label, y_label, xr, yr)?;
         for s in series {
             let c = s.colour;
             chart
@@ -294,14 +306,7 @@ pub fn lines(
                     PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
                 });
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .label_font(("sans-serif", 14))
-            .draw()
-            .map_err(err)?;
+        legend(&mut chart)?;
         root.present().map_err(err)?;
     }
     Ok(svg)

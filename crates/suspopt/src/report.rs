@@ -373,7 +373,7 @@ fn html(
     );
     // Table 4.
     if command == "reproduce" {
-        let paper = [5.2355, 2.9660, 5.4177, 39246.0, 6.4802, 0.1758];
+        let paper = ride::PAPER_TABLE_4.to_array();
         let _ = write!(h, "<section id=\"table4\"><h2>Table 4: the reference design W on the step road</h2><table><tr><th></th>");
         for q in Metric::ALL {
             let _ = write!(h, "<th>{} [{}]</th>", q.code(), esc(q.unit()));

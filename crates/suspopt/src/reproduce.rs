@@ -322,7 +322,7 @@ fn write_tables(
     }
     write_atomic(&out.join("table3.md"), t3.as_bytes())?;
     // table4.md
-    let paper = [5.2355, 2.9660, 5.4177, 39246.0, 6.4802, 0.1758];
+    let paper = ride::PAPER_TABLE_4.to_array();
     let mut t4 = String::from("# Table 4: metrics of the reference design W on the step road\n\n| | SA [m/s²] | PA [rad/s²] | RA [rad/s²] | TF [N] | TV [m/s] | SD [m] |\n|---|---|---|---|---|---|---|\n| W (suspopt) |");
     for v in w.to_array() {
         let _ = write!(t4, " {} |", sig(v, 5));
