@@ -217,9 +217,14 @@ pub fn history_csv(
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "# suspopt {} simulate: design {:?}; road {}; sample {} s",
+        "# suspopt {} simulate: design {}; road {}; sample {} s",
         env!("CARGO_PKG_VERSION"),
-        design,
+        ride::DESIGN_VARIABLES
+            .iter()
+            .zip(design.to_array())
+            .map(|(n, v)| format!("{n} = {v}"))
+            .collect::<Vec<_>>()
+            .join(", "),
         road_label(road),
         sample
     );

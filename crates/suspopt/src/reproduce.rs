@@ -232,7 +232,10 @@ pub fn write_study_files(out: &Path, r: &StudyResult, weighting: Option<&Weighti
     write_atomic(&out.join("fronts").join(format!("{}.csv", r.name)), text.as_bytes())?;
     let codes: Vec<&str> = r.objectives.iter().map(|o| o.code()).collect();
     let mut h = format!(
-        "# hypervolume reference point: {} (1.1 × the worst of the initial population)\n",
+        "# suspopt {}, study {}, seed {}; hypervolume reference point: {} (1.1 × the worst of the initial population)\n",
+        env!("CARGO_PKG_VERSION"),
+        r.name,
+        r.seed,
         codes
             .iter()
             .zip(&r.reference)
@@ -320,7 +323,6 @@ fn write_tables(
         }
         t3.push('\n');
     }
-    write_atomic(&out.join("table3.md"), t3.as_bytes())?;
     // table4.md
     let paper = ride::PAPER_TABLE_4.to_array();
     let mut t4 = String::from("# Table 4: metrics of the reference design W on the step road\n\n| | SA [m/s²] | PA [rad/s²] | RA [rad/s²] | TF [N] | TV [m/s] | SD [m] |\n|---|---|---|---|---|---|---|\n| W (suspopt) |");
@@ -336,7 +338,6 @@ fn write_tables(
         let _ = write!(t4, " {:+.2} % |", 100.0 * (v / p - 1.0));
     }
     t4.push('\n');
-    write_atomic(&out.join("table4.md"), t4.as_bytes())?;
     // table5.md
     let mut t5 = String::from("# Table 5: maximum seat acceleration of W and of Z1..Z6\n\n| point | max \\|z̈p\\| [m/s²] | improvement over W |\n|---|---|---|\n");
     let _ = writeln!(t5, "| W | {} | |", sig(w.SA, 5));
@@ -344,7 +345,14 @@ fn write_tables(
         let _ =
             writeln!(t5, "| {point} | {} | {:.1} % |", sig(m.SA, 5), 100.0 * (w.SA - m.SA) / w.SA);
     }
-    write_atomic(&out.join("table5.md"), t5.as_bytes())?;
+    let footer = format!(
+        "\n_Written by suspopt {}; seeds, budgets and the whole configuration are in summary.json._\n",
+        env!("CARGO_PKG_VERSION")
+    );
+    for (name, mut text) in [("table3.md", t3), ("table4.md", t4), ("table5.md", t5)] {
+        text.push_str(&footer);
+        write_atomic(&out.join(name), text.as_bytes())?;
+    }
     Ok(())
 }
 

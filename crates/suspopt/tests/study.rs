@@ -103,7 +103,11 @@ fn reproduce_writes_every_file_with_consistent_content() {
         fronts.insert(s, (h, rows));
         // History: one row per generation 0..=8, reference point stated.
         let hist = std::fs::read_to_string(out.join("history").join(format!("{s}.csv"))).unwrap();
-        assert!(hist.starts_with("# hypervolume reference point: "), "{hist}");
+        assert!(
+            hist.starts_with("# suspopt ")
+                && hist.lines().next().unwrap().contains("hypervolume reference point: "),
+            "{hist}"
+        );
         let (hh, hrows) = read_csv(&out.join("history").join(format!("{s}.csv")));
         assert_eq!(hh[..3].join(","), "generation,evaluations,hypervolume");
         assert_eq!(hrows.len(), 9);
