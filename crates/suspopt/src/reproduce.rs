@@ -36,7 +36,27 @@ pub fn prepare_out_dir(dir: &Path, force: bool) -> Result<()> {
         }
     }
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    remove_stale_temporaries(dir)?;
     write_atomic(&dir.join(MARKER), b"written by suspopt\n")
+}
+
+/// Removes the temporary files an interrupted run may have left (`.NAME.tmpPID`, see
+/// [`write_atomic`]) from a directory of ours and its subdirectories.
+fn remove_stale_temporaries(dir: &Path) -> Result<()> {
+    for e in std::fs::read_dir(dir).with_context(|| format!("cannot read {}", dir.display()))? {
+        let p = e?.path();
+        let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        if p.is_dir() {
+            remove_stale_temporaries(&p)?;
+        } else if name.starts_with('.')
+            && name
+                .rsplit_once(".tmp")
+                .is_some_and(|(_, pid)| pid.chars().all(|c| c.is_ascii_digit()) && !pid.is_empty())
+        {
+            std::fs::remove_file(&p).with_context(|| format!("cannot remove {}", p.display()))?;
+        }
+    }
+    Ok(())
 }
 
 /// Applies the command-line overrides to the config's study settings.

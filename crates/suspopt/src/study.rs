@@ -5,7 +5,7 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use moea::decision::{extremes, knee, KneeMethod};
 use moea::indicators::hypervolume;
@@ -73,6 +73,9 @@ pub struct StudyResult {
 /// A checkpoint of a study in progress.
 #[derive(Serialize, Deserialize)]
 struct Checkpoint {
+    /// What the study is (problem, seed, population, scheme): a checkpoint only resumes the
+    /// study that wrote it.
+    settings: serde_json::Value,
     state: Nsga2,
     history: Vec<HistoryRow>,
     reference: Vec<f64>,
@@ -139,6 +142,21 @@ impl StudyRun<'_> {
             ),
             _ => None,
         };
+        let settings = self.fingerprint();
+        if let Some(c) = &saved {
+            if c.settings != settings {
+                return Err(crate::InputError::error(format!(
+                    "--resume: the checkpoint of study {} was made with other settings (vehicle, bounds, road, objectives, seed, population or scheme); run without --resume",
+                    self.name
+                )));
+            }
+            if c.state.generation > self.generations {
+                return Err(crate::InputError::error(format!(
+                    "--resume: the checkpoint of study {} is at generation {}, beyond --generations {}; run without --resume",
+                    self.name, c.state.generation, self.generations
+                )));
+            }
+        }
         let (mut state, mut history, reference, wall_before) = match saved {
             Some(c) => (c.state, c.history, c.reference, c.wall_time),
             None => {
@@ -176,6 +194,7 @@ impl StudyRun<'_> {
         let save = |state: &Nsga2, history: &Vec<HistoryRow>, elapsed: f64| -> Result<()> {
             if let Some(p) = self.checkpoint_path() {
                 let c = Checkpoint {
+                    settings: settings.clone(),
                     state: state.clone(),
                     history: history.clone(),
                     reference: reference.clone(),
@@ -201,7 +220,12 @@ impl StudyRun<'_> {
             Knee::Distance => KneeMethod::Distance,
             Knee::Utopia => KneeMethod::Utopia,
         };
-        let z = knee(&objs, method).context("empty front")?;
+        let Some(z) = knee(&objs, method) else {
+            bail!(
+                "study {}: no feasible design in the final population; the constraints may be too tight",
+                self.name
+            );
+        };
         Ok(StudyResult {
             name: self.name.clone(),
             objectives: problem.objectives.clone(),
@@ -213,6 +237,24 @@ impl StudyRun<'_> {
             knee: z,
             evaluations: state.evaluations,
             wall_time: wall_before + start.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// The settings that make the study what it is (not its generation budget, which a
+    /// resumed run may extend).
+    fn fingerprint(&self) -> serde_json::Value {
+        let p = &self.problem;
+        serde_json::json!({
+            "suspopt": env!("CARGO_PKG_VERSION"),
+            "vehicle": p.vehicle,
+            "bounds": p.bounds,
+            "road": p.road,
+            "objectives": p.objectives.iter().map(|o| o.code()).collect::<Vec<_>>(),
+            "constraints": p.constraints.iter().map(|c| c.to_string()).collect::<Vec<_>>(),
+            "weighting": p.weighting,
+            "seed": self.seed,
+            "population": self.population,
+            "scheme": self.scheme,
         })
     }
 

@@ -248,15 +248,36 @@ fn a_killed_run_resumes_to_exactly_the_uninterrupted_files() {
     child.kill().unwrap();
     child.wait().unwrap();
     assert!(!killed.join("summary.json").exists(), "the run finished before it was killed");
-    // Nothing half-written: every file present is complete (atomic writes leave no temp files).
+    // Nothing half-written: every checkpoint present is complete JSON (a write interrupted
+    // by the kill can only leave a `.NAME.tmpPID` file, which the next run removes).
     for e in std::fs::read_dir(killed.join("checkpoints")).unwrap() {
         let p = e.unwrap().path();
-        assert!(p.extension().is_some_and(|x| x == "json"), "leftover {}", p.display());
+        if p.file_name().unwrap().to_string_lossy().starts_with('.') {
+            continue;
+        }
         let _: serde_json::Value = serde_json::from_slice(&std::fs::read(&p).unwrap()).unwrap();
     }
+    // Resuming with other settings is refused, and changes nothing.
+    let mut other = args(&killed);
+    other[4] = "41".into();
+    other.push("--resume".into());
+    let o = bin().args(&other).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("other settings"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let mut resume = args(&killed);
     resume.push("--resume".into());
     run(&resume.iter().map(|s| s.as_str()).collect::<Vec<_>>());
+    for dir in [&whole, &killed] {
+        assert!(!std::fs::read_dir(dir.join("fronts")).unwrap().any(|e| e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .starts_with('.')));
+    }
     let (a, b) = (snapshot(&whole), snapshot(&killed));
     assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
     for (k, v) in &a {
