@@ -86,13 +86,28 @@ fn assert_close(got: [f64; 6], want: [f64; 6], rel: f64, what: &str) {
 fn exact_simulation_agrees_with_rk4_on_random_designs() {
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let v = Vehicle::default();
-    for (k, road) in
-        [Road::paper_step(), Road::paper_bumps_low(), Road::paper_step()].iter().enumerate()
-    {
+    let roads = [
+        Road::paper_step(),
+        Road::paper_step(),
+        Road::paper_step(),
+        Road::paper_step(),
+        Road::paper_bumps_low(),
+        Road::paper_bumps_high(),
+        Road { speed: 15.0, profile: RoadProfile::Step { height: -0.03, ramp_length: 0.2 } },
+    ];
+    for (k, road) in roads.iter().enumerate() {
         let d = if k == 0 { Design::W } else { random_design(&mut rng) };
         let exact = evaluate(&v, &d, road, SimOptions::default()).unwrap();
         let car = FullCar::new(&v, &d).unwrap();
         let reference = rk4_metrics(&car, &road.input(&v), 2e-5, exact.decay_time + 0.5);
+        let worst = exact
+            .metrics
+            .to_array()
+            .iter()
+            .zip(reference)
+            .map(|(g, w)| (g / w - 1.0).abs())
+            .fold(0.0, f64::max);
+        eprintln!("RK4 vs exact on road {k}: largest relative difference {worst:.1e}");
         assert_close(
             exact.metrics.to_array(),
             reference,
