@@ -242,16 +242,16 @@ impl Simulator {
         if pieces.iter().all(Piece::is_constant) {
             // Equilibrium on constant roads: x = −A⁻¹B_r α, precomputed per design.
             let alpha = DVector::from_iterator(w, pieces.iter().map(|p| p.alpha));
-            let zeros = vec![0.0; self.outputs.len()];
+            // The time-dependent parts stay empty (no allocation): `constant` guards them.
             return Particular {
                 p0: &self.equilibrium * &alpha,
-                p1: DVector::zeros(n2),
-                pc: DVector::zeros(n2),
-                ps: DVector::zeros(n2),
+                p1: DVector::zeros(0),
+                pc: DVector::zeros(0),
+                ps: DVector::zeros(0),
                 g0: (&self.equilibrium_out * &alpha).iter().copied().collect(),
-                g1: zeros.clone(),
-                gc: zeros.clone(),
-                gs: zeros,
+                g1: Vec::new(),
+                gc: Vec::new(),
+                gs: Vec::new(),
                 constant: true,
             };
         }
@@ -349,8 +349,8 @@ impl Simulator {
     fn xp(&self, p: &Particular, tau: f64, omega: f64, out: &mut DVector<f64>) {
         let (s, c) = (omega * tau).sin_cos();
         out.copy_from(&p.p0);
-        out.axpy(tau, &p.p1, 1.0);
         if !p.constant {
+            out.axpy(tau, &p.p1, 1.0);
             out.axpy(c, &p.pc, 1.0);
             out.axpy(s, &p.ps, 1.0);
         }
@@ -695,8 +695,9 @@ impl Scan<'_> {
     #[inline]
     fn rate(&self, j: usize, e: &DVector<f64>, tau: f64) -> f64 {
         let p = self.p;
-        let mut d = column_dot(&self.sim.ca_t, j, e) + p.g1[j];
+        let mut d = column_dot(&self.sim.ca_t, j, e);
         if !p.constant {
+            d += p.g1[j];
             let (s, c) = (self.omega * tau).sin_cos();
             d += self.omega * (p.gs[j] * c - p.gc[j] * s);
         }
@@ -709,13 +710,10 @@ impl Scan<'_> {
         let p = self.p;
         let sim = self.sim;
         let col = |m: &DMatrix<f64>| column_dot(m, j, e);
-        let mut d = [
-            col(&sim.c_t) + p.g0[j] + p.g1[j] * tau,
-            col(&sim.ca_t) + p.g1[j],
-            col(&sim.ca2_t),
-            col(&sim.ca3_t),
-        ];
+        let mut d = [col(&sim.c_t) + p.g0[j], col(&sim.ca_t), col(&sim.ca2_t), col(&sim.ca3_t)];
         if !p.constant {
+            d[0] += p.g1[j] * tau;
+            d[1] += p.g1[j];
             let w = self.omega;
             let (s, c) = (w * tau).sin_cos();
             let (cos_part, sin_part) = (p.gc[j] * c + p.gs[j] * s, p.gs[j] * c - p.gc[j] * s);
