@@ -54,7 +54,7 @@ pub fn single_design(a: &DesignArgs) -> Result<(String, Design)> {
     }
     let d = Design::from_array(x);
     d.validate().map_err(InputError::wrap)?;
-    Ok(("design".into(), d))
+    Ok(("custom".into(), d))
 }
 
 /// The road from `--road`/`--speed` or the config.
@@ -98,8 +98,12 @@ pub fn evaluate_cmd(a: &EvaluateArgs) -> Result<()> {
         named
             .par_iter()
             .map(|(name, d)| {
-                evaluate(&config.vehicle, d, &road, SimOptions::default())
-                    .with_context(|| format!("design {name}"))
+                evaluate(&config.vehicle, d, &road, SimOptions::default()).with_context(|| match &a
+                    .designs
+                {
+                    Some(path) => format!("{}, design {name}", path.display()),
+                    None => format!("design {name}"),
+                })
             })
             .collect()
     });
