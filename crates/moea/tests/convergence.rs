@@ -42,3 +42,28 @@ fn dtlz2_with_three_objectives_reaches_the_reference_level() {
     eprintln!("DTLZ2: median hypervolume ratio {got:.4}");
     assert!(got >= 0.86, "DTLZ2: {got:.4} < 0.86");
 }
+
+#[test]
+fn the_zdt1_front_is_close_to_the_analytic_one_by_igd_igd_plus_and_gd() {
+    use moea::indicators::{gd, igd, igd_plus};
+    let p = Zdt::Zdt1;
+    let rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let mut alg = Nsga2::new(&p, 100, Variation::SbxPm(SbxPm::default()), rng).unwrap();
+    run(&mut alg, &p, &[Termination::Generations(250)], |_| {}).unwrap();
+    let front = alg.front_objectives();
+    let reference = p.pareto_front(1001);
+    let (g, i, ip) =
+        (gd(&front, &reference), igd(&front, &reference), igd_plus(&front, &reference));
+    eprintln!("ZDT1: GD {g:.2e}, IGD {i:.2e}, IGD+ {ip:.2e}");
+    // 100 points spread over a front of length ≈ 1.48: spacing ≈ 0.015, so IGD ≈ 0.004.
+    assert!(g < 3e-3 && i < 6e-3 && ip <= i, "GD {g}, IGD {i}, IGD+ {ip}");
+    // The initial population is far away.
+    let start = Nsga2::new(
+        &p,
+        100,
+        Variation::SbxPm(SbxPm::default()),
+        rand_chacha::ChaCha8Rng::seed_from_u64(1),
+    )
+    .unwrap();
+    assert!(igd(&start.front_objectives(), &reference) > 100.0 * i);
+}
