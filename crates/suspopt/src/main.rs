@@ -16,6 +16,7 @@ mod plots;
 mod report;
 mod reproduce;
 mod study;
+mod tables;
 
 /// An error in what the user gave us (exit code 2).
 #[derive(Debug)]

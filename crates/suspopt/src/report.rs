@@ -15,6 +15,7 @@ use serde_json::Value;
 use crate::config::Config;
 use crate::output::{sig, write_atomic};
 use crate::plots::{self, Line, MarkKind, Marked, W_COLOUR, Z_COLOUR};
+use crate::tables::{self, PointRow};
 
 /// A CSV file: header and rows of cells (comment lines starting with `#` skipped).
 struct Table {
@@ -74,6 +75,14 @@ fn axis(code: &str) -> String {
         None if code == "SNS" => "SNS: normalised safety sum [–]".into(),
         None => code.into(),
     }
+}
+
+/// A row of points.csv as a point: study, point, F1..Fm, design, metrics.
+fn point_row(p: &Table, r: &[String]) -> Result<PointRow> {
+    let m =
+        p.header.iter().filter(|h| h.starts_with('F') && h[1..].parse::<usize>().is_ok()).count();
+    let f = (1..=m).map(|k| p.num(r, &format!("F{k}"))).collect::<Result<_>>()?;
+    Ok((r[0].clone(), r[1].clone(), f, p.design(r)?, p.metrics(r)?))
 }
 
 /// A value of an objective code for a design's metrics (SNC/SNS need scales and weights).
@@ -371,66 +380,45 @@ fn html(
         "</table><details><summary>Full configuration</summary><pre>{}</pre></details></section>",
         esc(&toml::to_string(config).unwrap_or_default())
     );
-    // Table 4.
-    if command == "reproduce" {
-        let paper = ride::PAPER_TABLE_4.to_array();
-        let _ = write!(h, "<section id=\"table4\"><h2>Table 4: the reference design W on the step road</h2><table><tr><th></th>");
-        for q in Metric::ALL {
-            let _ = write!(h, "<th>{} [{}]</th>", q.code(), esc(q.unit()));
-        }
-        h.push_str("</tr><tr><th>W, suspopt</th>");
-        for v in w.to_array() {
-            let _ = write!(h, "<td>{}</td>", sig(v, 5));
-        }
-        h.push_str("</tr><tr><th>W, paper</th>");
-        for v in paper {
-            let _ = write!(h, "<td>{}</td>", sig(v, 5));
-        }
-        h.push_str("</tr><tr><th>difference</th>");
-        for (v, p) in w.to_array().iter().zip(paper) {
-            let _ = write!(h, "<td>{:+.2} %</td>", 100.0 * (v / p - 1.0));
-        }
-        h.push_str("</tr></table></section>\n");
-    }
-    // Table 3: points.
-    if let Some(p) = points {
-        let _ = write!(
+    // Tables 4, 3 and 5, from the same cells as table3.md … table5.md.
+    let rows: Vec<PointRow> = match points {
+        Some(p) => p.rows.iter().map(|r| point_row(p, r)).collect::<Result<_>>()?,
+        None => Vec::new(),
+    };
+    let section = |h: &mut String, id: &str, title: &str, note: &str, cells: tables::Cells| {
+        let _ = writeln!(
             h,
-            "<section id=\"table3\"><h2>Table 3: the optimum points of every study</h2><table><tr>"
+            "<section id=\"{id}\"><h2>{}</h2>{note}{}</section>",
+            esc(title),
+            cells.html()
         );
-        for c in &p.header {
-            let unit = Metric::from_code(c).map(|m| format!(" [{}]", m.unit())).unwrap_or_default();
-            let _ = write!(h, "<th>{}{}</th>", esc(c), esc(&unit));
-        }
-        h.push_str("</tr>");
-        for r in &p.rows {
-            h.push_str("<tr>");
-            for (k, c) in r.iter().enumerate() {
-                let cell = if k < 2 {
-                    esc(c)
-                } else {
-                    c.parse::<f64>().map(|v| sig(v, 5)).unwrap_or_else(|_| esc(c))
-                };
-                let _ = write!(h, "<td>{cell}</td>");
-            }
-            h.push_str("</tr>");
-        }
-        h.push_str("</table></section>\n");
-        // Table 5.
-        if command == "reproduce" {
-            let _ = write!(h, "<section id=\"table5\"><h2>Table 5: maximum seat acceleration of W and Z1..Z6</h2><table><tr><th>point</th><th>max |z̈p| [m/s²]</th><th>improvement over W</th></tr><tr><td>W</td><td>{}</td><td></td></tr>", sig(w.SA, 5));
-            for r in p.rows.iter().filter(|r| r[1].starts_with('Z')) {
-                let sa = p.num(r, "SA")?;
-                let _ = write!(
-                    h,
-                    "<tr><td>{}</td><td>{}</td><td>{:.1} %</td></tr>",
-                    esc(&r[1]),
-                    sig(sa, 5),
-                    100.0 * (w.SA - sa) / w.SA
-                );
-            }
-            h.push_str("</table></section>\n");
-        }
+    };
+    if command == "reproduce" {
+        section(
+            &mut h,
+            "table4",
+            "Table 4: the reference design W on the step road",
+            "",
+            tables::table4(w),
+        );
+    }
+    if !rows.is_empty() {
+        section(
+            &mut h,
+            "table3",
+            "Table 3: the optimum points of every study",
+            "<p>F1, F2, …: the study's objectives in the order of its name (SNC and SNS for SNC-SNS). X: best F1, Y: best F2, Z: trade-off. Design variables in whole N/m and N·s/m (full precision in points.csv).</p>",
+            tables::table3(&rows),
+        );
+    }
+    if command == "reproduce" {
+        section(
+            &mut h,
+            "table5",
+            "Table 5: maximum seat acceleration of W and Z1..Z6",
+            "",
+            tables::table5(w, &rows),
+        );
     }
     // Figures.
     h.push_str("<section id=\"figures\"><h2>Figures</h2>\n");

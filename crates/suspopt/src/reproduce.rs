@@ -13,8 +13,9 @@ use crate::cli::{OptimizeArgs, ReproduceArgs, StudyArgs};
 use crate::commands::{front_header, load_config, road as road_from_args};
 use crate::config::{Config, PerMetric};
 use crate::objectives::{Constraint, Objective, SuspensionProblem, Weighting};
-use crate::output::{sig, write_atomic};
+use crate::output::write_atomic;
 use crate::study::{Progress, StudyResult, StudyRun};
+use crate::tables::{self, PointRow};
 use crate::InputError;
 
 /// Marks an output directory as written by suspopt (so it may be overwritten or resumed).
@@ -187,7 +188,7 @@ pub fn reproduce(config: &Config, out: &Path, resume: bool, progress: Progress) 
 
     let w =
         ride::evaluate(&config.vehicle, &Design::W, &config.road, SimOptions::default())?.metrics;
-    write_tables(out, &results, &w, &weighting)?;
+    write_tables(out, &results, &w)?;
     let bumps = write_responses(config, out, &results[0])?;
     let total = start.elapsed().as_secs_f64();
     let summary = json!({
@@ -281,11 +282,13 @@ pub fn write_study_files(out: &Path, r: &StudyResult, weighting: Option<&Weighti
     write_atomic(&out.join("history").join(format!("{}.csv", r.name)), h.as_bytes())
 }
 
-/// The X, Y, Z points of every study: (study, point, F1, F2, design, metrics).
-pub fn points(results: &[StudyResult]) -> Vec<(String, String, Vec<f64>, Design, RideMetrics)> {
+/// The X, Y, Z points of every study (for more than two objectives: the best point of
+/// each objective, then Z).
+pub fn points(results: &[StudyResult]) -> Vec<PointRow> {
     let mut rows = Vec::new();
     for (k, r) in results.iter().enumerate() {
-        let n = k + 1;
+        // The paper numbers its studies' points (X1 … Z6); a single study's are X, Y, Z.
+        let n = if results.len() > 1 { (k + 1).to_string() } else { String::new() };
         let mut named: Vec<(String, usize)> = if r.objectives.len() == 2 {
             vec![(format!("X{n}"), r.extremes[0]), (format!("Y{n}"), r.extremes[1])]
         } else {
@@ -300,74 +303,46 @@ pub fn points(results: &[StudyResult]) -> Vec<(String, String, Vec<f64>, Design,
     rows
 }
 
-fn write_tables(
-    out: &Path,
-    results: &[StudyResult],
-    w: &RideMetrics,
-    weighting: &Weighting,
-) -> Result<()> {
-    let _ = weighting;
-    let rows = points(results);
-    // points.csv
-    let mut csv = String::from("study,point,F1,F2,");
-    csv.push_str(&DESIGN_VARIABLES.join(","));
-    for m in Metric::ALL {
+/// `points.csv`: study, point, F1..Fm, the design and the six metrics, full precision.
+fn write_points(out: &Path, rows: &[PointRow]) -> Result<()> {
+    let m = rows.first().map_or(2, |r| r.2.len());
+    let fs: Vec<String> = (1..=m).map(|k| format!("F{k}")).collect();
+    let mut csv = format!("study,point,{},{}", fs.join(","), DESIGN_VARIABLES.join(","));
+    for q in Metric::ALL {
         csv.push(',');
-        csv.push_str(m.code());
+        csv.push_str(q.code());
     }
     csv.push('\n');
-    for (study, point, f, d, m) in &rows {
+    for (study, point, f, d, metrics) in rows {
+        let f: Vec<String> = f.iter().map(|v| format!("{v:?}")).collect();
         let _ = writeln!(
             csv,
-            "{study},{point},{:?},{:?},{}",
-            f[0],
-            f[1],
-            crate::commands::front_row(d, m)
+            "{study},{point},{},{}",
+            f.join(","),
+            crate::commands::front_row(d, metrics)
         );
     }
-    write_atomic(&out.join("points.csv"), csv.as_bytes())?;
-    // table3.md
-    let mut t3 = String::from("# Table 3: optimum points of every study\n\n");
-    t3.push_str(
-        "F1 and F2 are the study's two objectives (SNC and SNS for the weighted study).\n\n",
-    );
-    t3.push_str("| study | point | F1 | F2 | k_front [N/m] | k_rear [N/m] | c_front [N·s/m] | c_rear [N·s/m] | k_seat [N/m] | c_seat [N·s/m] | SA [m/s²] | PA [rad/s²] | RA [rad/s²] | TF [N] | TV [m/s] | SD [m] |\n");
-    t3.push_str(&format!("|{}\n", "---|".repeat(16)));
-    for (study, point, f, d, m) in &rows {
-        let _ = write!(t3, "| {study} | {point} | {} | {} |", sig(f[0], 5), sig(f[1], 5));
-        for v in d.to_array() {
-            let _ = write!(t3, " {v:.0} |");
-        }
-        for v in m.to_array() {
-            let _ = write!(t3, " {} |", sig(v, 5));
-        }
-        t3.push('\n');
-    }
-    // table4.md
-    let paper = ride::PAPER_TABLE_4.to_array();
-    let mut t4 = String::from("# Table 4: metrics of the reference design W on the step road\n\n| | SA [m/s²] | PA [rad/s²] | RA [rad/s²] | TF [N] | TV [m/s] | SD [m] |\n|---|---|---|---|---|---|---|\n| W (suspopt) |");
-    for v in w.to_array() {
-        let _ = write!(t4, " {} |", sig(v, 5));
-    }
-    t4.push_str("\n| W (paper) |");
-    for v in paper {
-        let _ = write!(t4, " {} |", sig(v, 5));
-    }
-    t4.push_str("\n| difference |");
-    for (v, p) in w.to_array().iter().zip(paper) {
-        let _ = write!(t4, " {:+.2} % |", 100.0 * (v / p - 1.0));
-    }
-    t4.push('\n');
-    // table5.md
-    let mut t5 = String::from("# Table 5: maximum seat acceleration of W and of Z1..Z6\n\n| point | max \\|z̈p\\| [m/s²] | improvement over W |\n|---|---|---|\n");
-    let _ = writeln!(t5, "| W | {} | |", sig(w.SA, 5));
-    for (_, point, _, _, m) in rows.iter().filter(|r| r.1.starts_with('Z')) {
-        let _ =
-            writeln!(t5, "| {point} | {} | {:.1} % |", sig(m.SA, 5), 100.0 * (w.SA - m.SA) / w.SA);
-    }
+    write_atomic(&out.join("points.csv"), csv.as_bytes())
+}
+
+fn write_tables(out: &Path, results: &[StudyResult], w: &RideMetrics) -> Result<()> {
+    let rows = points(results);
+    write_points(out, &rows)?;
     let footer = format!(
         "\n_Written by suspopt {}; seeds, budgets and the whole configuration are in summary.json._\n",
         env!("CARGO_PKG_VERSION")
+    );
+    let t3 = format!(
+        "# Table 3: optimum points of every study\n\nF1 and F2 are the study's two objectives (SNC and SNS for the weighted study).\n\n{}",
+        tables::table3(&rows).markdown()
+    );
+    let t4 = format!(
+        "# Table 4: metrics of the reference design W on the step road\n\n{}",
+        tables::table4(w).markdown()
+    );
+    let t5 = format!(
+        "# Table 5: maximum seat acceleration of W and of Z1..Z6\n\n{}",
+        tables::table5(w, &rows).markdown()
     );
     for (name, mut text) in [("table3.md", t3), ("table4.md", t4), ("table5.md", t5)] {
         text.push_str(&footer);
@@ -517,30 +492,7 @@ pub fn optimize_cmd(a: &OptimizeArgs) -> Result<()> {
         );
     }
     write_study_files(&a.out, &r, weighting.as_ref())?;
-    // points.csv: the best point of each objective and the trade-off point Z; F1..Fm are
-    // the study's objectives in order (its name lists them).
-    let fs: Vec<String> = (1..=r.objectives.len()).map(|k| format!("F{k}")).collect();
-    let mut csv = format!("study,point,{},", fs.join(","));
-    csv.push_str(&DESIGN_VARIABLES.join(","));
-    for m in Metric::ALL {
-        csv.push(',');
-        csv.push_str(m.code());
-    }
-    csv.push('\n');
-    let mut named: Vec<(String, usize)> =
-        r.extremes.iter().zip(&r.objectives).map(|(&i, o)| (format!("best {o}"), i)).collect();
-    named.push(("Z".into(), r.knee));
-    for (point, i) in named {
-        let p = &r.front[i];
-        let _ = writeln!(
-            csv,
-            "{},{point},{},{}",
-            r.name,
-            p.f.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(","),
-            crate::commands::front_row(&p.design, &p.metrics)
-        );
-    }
-    write_atomic(&a.out.join("points.csv"), csv.as_bytes())?;
+    write_points(&a.out, &points(std::slice::from_ref(&r)))?;
     let summary = json!({
         "suspopt": env!("CARGO_PKG_VERSION"),
         "command": "optimize",

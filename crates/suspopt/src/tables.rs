@@ -1,0 +1,140 @@
+//! The paper's Tables 3–5 as cells, rendered as Markdown (`table3.md` …) or as HTML (the
+//! report) from the same content.
+
+use ride::{Design, Metric, RideMetrics, DESIGN_UNITS, DESIGN_VARIABLES, PAPER_TABLE_4};
+
+use crate::output::sig;
+
+/// One point of a study: (study, point, objective values F1..Fm, design, metrics).
+pub type PointRow = (String, String, Vec<f64>, Design, RideMetrics);
+
+/// A table of text cells; the first column is a row label.
+pub struct Cells {
+    /// Column headers.
+    pub header: Vec<String>,
+    /// Rows of cells.
+    pub rows: Vec<Vec<String>>,
+}
+
+impl Cells {
+    /// A Markdown table (`|` in cells escaped).
+    pub fn markdown(&self) -> String {
+        let line = |cells: &[String]| {
+            format!(
+                "| {} |\n",
+                cells.iter().map(|c| c.replace('|', "\\|")).collect::<Vec<_>>().join(" | ")
+            )
+        };
+        let mut s = line(&self.header);
+        s.push_str(&format!("|{}\n", "---|".repeat(self.header.len())));
+        for r in &self.rows {
+            s.push_str(&line(r));
+        }
+        s
+    }
+
+    /// An HTML table, cells escaped.
+    pub fn html(&self) -> String {
+        let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+        let mut s = String::from("<table><tr>");
+        for h in &self.header {
+            s.push_str(&format!("<th>{}</th>", esc(h)));
+        }
+        s.push_str("</tr>");
+        for r in &self.rows {
+            s.push_str("<tr>");
+            for c in r {
+                s.push_str(&format!("<td>{}</td>", esc(c)));
+            }
+            s.push_str("</tr>");
+        }
+        s.push_str("</table>");
+        s
+    }
+}
+
+fn metric_headers() -> impl Iterator<Item = String> {
+    Metric::ALL.into_iter().map(|m| format!("{} [{}]", m.code(), m.unit()))
+}
+
+/// Table 3: F1..Fm, the design (whole N/m and N·s/m) and the six metrics of every point.
+pub fn table3(points: &[PointRow]) -> Cells {
+    let m = points.first().map_or(2, |p| p.2.len());
+    let mut header: Vec<String> = vec!["study".into(), "point".into()];
+    header.extend((1..=m).map(|k| format!("F{k}")));
+    header.extend(DESIGN_VARIABLES.iter().zip(DESIGN_UNITS).map(|(n, u)| format!("{n} [{u}]")));
+    header.extend(metric_headers());
+    let rows = points
+        .iter()
+        .map(|(study, point, f, d, m)| {
+            let mut r = vec![study.clone(), point.clone()];
+            r.extend(f.iter().map(|&v| sig(v, 5)));
+            r.extend(d.to_array().iter().map(|v| format!("{v:.0}")));
+            r.extend(m.to_array().iter().map(|&v| sig(v, 5)));
+            r
+        })
+        .collect();
+    Cells { header, rows }
+}
+
+/// Table 4: W's metrics beside the paper's, and the difference.
+pub fn table4(w: &RideMetrics) -> Cells {
+    let mut header = vec![String::new()];
+    header.extend(metric_headers());
+    let paper = PAPER_TABLE_4.to_array();
+    let row = |label: &str, cells: Vec<String>| {
+        let mut r = vec![label.to_string()];
+        r.extend(cells);
+        r
+    };
+    Cells {
+        header,
+        rows: vec![
+            row("W (suspopt)", w.to_array().iter().map(|&v| sig(v, 5)).collect()),
+            row("W (paper)", paper.iter().map(|&v| sig(v, 5)).collect()),
+            row(
+                "difference",
+                w.to_array()
+                    .iter()
+                    .zip(paper)
+                    .map(|(v, p)| format!("{:+.2} %", 100.0 * (v / p - 1.0)))
+                    .collect(),
+            ),
+        ],
+    }
+}
+
+/// Table 5: the maximum seat acceleration of W and of every Z point, and the improvement.
+pub fn table5(w: &RideMetrics, points: &[PointRow]) -> Cells {
+    let mut rows = vec![vec!["W".to_string(), sig(w.SA, 5), String::new()]];
+    for (_, point, _, _, m) in points.iter().filter(|r| r.1.starts_with('Z')) {
+        rows.push(vec![
+            point.clone(),
+            sig(m.SA, 5),
+            format!("{:.1} %", 100.0 * (w.SA - m.SA) / w.SA),
+        ]);
+    }
+    let header =
+        ["point", "max |z̈p| [m/s²]", "improvement over W"].iter().map(|s| s.to_string()).collect();
+    Cells { header, rows }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table4_of_the_paper_values_shows_no_difference() {
+        let t = table4(&PAPER_TABLE_4);
+        assert_eq!(t.rows[2][1..], ["+0.00 %"; 6].map(String::from));
+        assert!(t.markdown().starts_with("|  | SA [m/s²] |"));
+        assert!(t.html().contains("<td>39246</td>"));
+    }
+
+    #[test]
+    fn pipes_are_escaped_in_markdown() {
+        let t = table5(&PAPER_TABLE_4, &[]);
+        assert!(t.markdown().contains("max \\|z̈p\\| [m/s²]"));
+        assert!(t.html().contains("max |z̈p| [m/s²]"));
+    }
+}
