@@ -108,16 +108,16 @@ pub fn reproduce_cmd(a: &ReproduceArgs) -> Result<()> {
     pool.install(|| reproduce(&config, &a.out, a.study.resume, progress(a.study.quiet)))
 }
 
+/// Study `index` of a run: its seed is the base seed + index; checkpoints go to `checkpoints`.
 fn study_run<'a>(
     config: &Config,
     name: String,
     problem: SuspensionProblem,
     index: u64,
-    out: &'a Path,
+    checkpoints: &'a Path,
     resume: bool,
     progress: Progress,
 ) -> StudyRun<'a> {
-    let _ = out;
     StudyRun {
         name,
         problem,
@@ -126,7 +126,7 @@ fn study_run<'a>(
         generations: config.study.generations,
         scheme: config.study.scheme,
         knee: config.study.knee,
-        checkpoint_dir: None,
+        checkpoint_dir: Some(checkpoints),
         resume,
         progress,
     }
@@ -148,9 +148,15 @@ pub fn reproduce(config: &Config, out: &Path, resume: bool, progress: Progress) 
     for (k, pair) in config.study.pairs.iter().enumerate() {
         let objectives: Vec<Objective> = pair.iter().map(|c| c.parse()).collect::<Result<_>>()?;
         let name = format!("{}-{}", pair[0], pair[1]);
-        let mut run =
-            study_run(config, name, problem(objectives, None), k as u64, out, resume, progress);
-        run.checkpoint_dir = Some(&checkpoints);
+        let run = study_run(
+            config,
+            name,
+            problem(objectives, None),
+            k as u64,
+            &checkpoints,
+            resume,
+            progress,
+        );
         let r = run.run()?;
         write_study_files(out, &r, None)?;
         results.push(r);
@@ -172,16 +178,15 @@ pub fn reproduce(config: &Config, out: &Path, resume: bool, progress: Progress) 
         scales[m as usize] = best;
     }
     let weighting = Weighting { scales, weights: config.study.weights.to_array() };
-    let mut run = study_run(
+    let run = study_run(
         config,
         "SNC-SNS".into(),
         problem(vec![Objective::Snc, Objective::Sns], Some(weighting)),
         config.study.pairs.len() as u64,
-        out,
+        &checkpoints,
         resume,
         progress,
     );
-    run.checkpoint_dir = Some(&checkpoints);
     let weighted = run.run()?;
     write_study_files(out, &weighted, Some(&weighting))?;
     results.push(weighted);
@@ -480,17 +485,17 @@ pub fn optimize_cmd(a: &OptimizeArgs) -> Result<()> {
     let pool = thread_pool(a.study.threads)?;
     let start = Instant::now();
     let r = pool.install(|| {
-        let mut run =
-            study_run(&config, name, problem, 0, &a.out, a.study.resume, progress(a.study.quiet));
-        run.checkpoint_dir = Some(&checkpoints);
+        let run = study_run(
+            &config,
+            name,
+            problem,
+            0,
+            &checkpoints,
+            a.study.resume,
+            progress(a.study.quiet),
+        );
         run.run()
     })?;
-    if r.front.is_empty() {
-        bail!(
-            "no feasible design found: the constraints {} may be too tight",
-            constraints.iter().map(|c| c.to_string()).collect::<Vec<_>>().join(", ")
-        );
-    }
     write_study_files(&a.out, &r, weighting.as_ref())?;
     write_points(&a.out, &points(std::slice::from_ref(&r)))?;
     let summary = json!({
