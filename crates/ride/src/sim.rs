@@ -96,10 +96,9 @@ struct Particular {
 pub struct Simulator {
     ss: StateSpace,
     outputs: Vec<LinearOutput>,
-    c_dense: DMatrix<f64>,
     /// C: the outputs of the homogeneous part, column-major (outputs × states).
-    c: DMatrix<f64>,
-    /// Cᵀ, (CA)ᵀ, (CA²)ᵀ: one contiguous column per output, for exact derivatives.
+    c_dense: DMatrix<f64>,
+    /// Cᵀ, (CA)ᵀ, (CA²)ᵀ, (CA³)ᵀ: one contiguous column per output, for exact derivatives.
     c_t: DMatrix<f64>,
     ca_t: DMatrix<f64>,
     ca2_t: DMatrix<f64>,
@@ -188,7 +187,6 @@ impl Simulator {
         crate::error::positive("radians_per_step", opts.radians_per_step)?;
         crate::error::positive("max_time", opts.max_time)?;
         Ok(Self {
-            c: c_dense.clone(),
             c_t: c_dense.transpose(),
             ca_t: ca_dense.transpose(),
             ca3_t: matmul(&ca2, &ss.a).transpose(),
@@ -678,7 +676,7 @@ impl Scan<'_> {
     #[inline(always)]
     fn outputs(&self, e: &DVector<f64>, tau: f64, y: &mut [f64]) {
         let p = self.p;
-        matvec(self.sim.c.as_slice(), e.as_slice(), y);
+        matvec(self.sim.c_dense.as_slice(), e.as_slice(), y);
         if p.constant {
             for (yj, g) in y.iter_mut().zip(&p.g0) {
                 *yj += g;
