@@ -1,11 +1,11 @@
 //! Behaviour of the `suspopt` binary: real runs in temporary directories.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_suspopt"))
-}
+mod common;
+
+use common::bin;
 
 fn run(args: &[&str], dir: &Path) -> Output {
     bin().args(args).current_dir(dir).output().expect("suspopt runs")

@@ -3,7 +3,7 @@
 //! bounds. The single-objective search is a genetic algorithm (NSGA-II with one objective,
 //! 40 × 80) from two seeds, each polished by a compass search down to 1e-5 of every range.
 
-use std::process::Command;
+mod common;
 
 use moea::{run, Evaluation, Nsga2, Problem, SbxPm, Termination, Variation};
 use rand::SeedableRng;
@@ -75,11 +75,7 @@ fn single_objective_minimum(m: Metric) -> f64 {
 fn x_and_y_of_every_default_front_reach_the_single_objective_minima() {
     let t = tempfile::tempdir().unwrap();
     let out = t.path().join("paper");
-    let o = Command::new(env!("CARGO_BIN_EXE_suspopt"))
-        .args(["reproduce", "--out", out.to_str().unwrap(), "--quiet"])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::run_ok(&["reproduce", "--out", out.to_str().unwrap(), "--quiet"]);
     let minima: Vec<f64> = Metric::ALL.iter().map(|&m| single_objective_minimum(m)).collect();
     let mut worst: f64 = 0.0;
     for pair in ["SA-TF", "SA-TV", "SA-SD", "PA-TF", "RA-TF"] {

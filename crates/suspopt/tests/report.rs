@@ -5,9 +5,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod common;
+
 fn suspopt(args: &[&str]) {
-    let o = Command::new(env!("CARGO_BIN_EXE_suspopt")).args(args).output().unwrap();
-    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    common::run_ok(args);
 }
 
 fn chromium() -> PathBuf {
@@ -147,10 +148,7 @@ fn report_regenerates_the_same_page_and_works_for_optimize_directories() {
     // Not a study directory: a clear error, exit code 1 or 2, no report written.
     let empty = t.path().join("empty");
     std::fs::create_dir(&empty).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_suspopt"))
-        .args(["report", empty.to_str().unwrap()])
-        .output()
-        .unwrap();
+    let o = common::bin().args(["report", empty.to_str().unwrap()]).output().unwrap();
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("summary.json"));
     assert!(!empty.join("report.html").exists());

@@ -4,18 +4,12 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::Stdio;
 use std::time::{Duration, Instant};
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_suspopt"))
-}
+mod common;
 
-fn run(args: &[&str]) -> Output {
-    let o = bin().args(args).output().expect("suspopt runs");
-    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
-    o
-}
+use common::{bin, run_ok as run};
 
 const SMALL: [&str; 5] = ["--pop", "24", "--generations", "8", "--quiet"];
 
