@@ -401,7 +401,8 @@ fn write_responses(config: &Config, out: &Path, first: &StudyResult) -> Result<s
         for (_, d) in &designs {
             let sim = ride::simulator(&config.vehicle, d, SimOptions::default())?;
             hs.push(sim.history(&input, sample, duration)?);
-            sa.push(ride::evaluate(&config.vehicle, d, &road, SimOptions::default())?.metrics.SA);
+            // Output 0 of the ride simulator is the seat acceleration: its exact peak.
+            sa.push(sim.peaks(&input)?.peaks[0].value);
         }
         let mut text = format!(
             "# suspopt {}: seat acceleration of Z1 and W on {}\ntime,r1,Z1_SA,W_SA\n",
