@@ -3,7 +3,7 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use moea::dominance::non_dominated_sort;
 use moea::problems::Zdt;
-use moea::{run, Nsga2, SbxPm, Termination, Variation};
+use moea::{run, Algorithm, Nsga2, SbxPm, Termination, Variation};
 use rand::{Rng, SeedableRng};
 
 fn sorting(c: &mut Criterion) {
@@ -35,9 +35,9 @@ fn whole_run(c: &mut Criterion) {
         b.iter(|| {
             let rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
             let mut alg =
-                Nsga2::new(&Zdt::Zdt1, 100, Variation::SbxPm(SbxPm::default()), rng).unwrap();
-            run(&mut alg, &Zdt::Zdt1, &[Termination::Generations(250)], |_| {}).unwrap();
-            alg.evaluations
+                Nsga2::new(Zdt::Zdt1, 100, Variation::SbxPm(SbxPm::default()), rng).unwrap();
+            run(&mut alg, &[Termination::Generations(250)], |_| {}).unwrap();
+            alg.state().evaluations()
         })
     });
     g.finish();

@@ -9,7 +9,8 @@ use anyhow::{bail, Context, Result};
 use clap::Parser;
 use moea::problems::{Dtlz, Zdt};
 use moea::{
-    indicators::hypervolume, run, Nsga2, PaperScheme, Problem, SbxPm, Termination, Variation,
+    indicators::hypervolume, run, Algorithm, ArithmeticGaussian, Nsga2, Problem, SbxPm,
+    Termination, Variation,
 };
 use rand::SeedableRng;
 
@@ -24,7 +25,7 @@ struct Args {
     pop: usize,
     #[arg(long, default_value_t = 250)]
     generations: usize,
-    /// sbx-pm or paper.
+    /// sbx-pm or arithmetic-gaussian.
     #[arg(long, default_value = "sbx-pm")]
     scheme: String,
     /// Output CSV of the final front (header f1,f2,…).
@@ -32,20 +33,17 @@ struct Args {
     out: Option<std::path::PathBuf>,
 }
 
-fn solve<P: Problem>(p: &P, a: &Args, front_hv: f64) -> Result<()>
-where
-    P::Error: std::fmt::Display,
-{
+fn solve<P: Problem>(p: &P, a: &Args, front_hv: f64) -> Result<()> {
     let variation = match a.scheme.as_str() {
         "sbx-pm" => Variation::SbxPm(SbxPm::default()),
-        "paper" => Variation::Paper(PaperScheme::default()),
-        s => bail!("unknown --scheme {s:?}: expected sbx-pm or paper"),
+        "arithmetic-gaussian" => Variation::ArithmeticGaussian(ArithmeticGaussian::default()),
+        s => bail!("unknown --scheme {s:?}: expected sbx-pm or arithmetic-gaussian"),
     };
     let t = Instant::now();
     let mut alg = Nsga2::new(p, a.pop, variation, rand_chacha::ChaCha8Rng::seed_from_u64(a.seed))?;
-    run(&mut alg, p, &[Termination::Generations(a.generations)], |_| {})?;
+    run(&mut alg, &[Termination::Generations(a.generations)], |_| {})?;
     let wall = t.elapsed();
-    let mut front = alg.front_objectives();
+    let mut front = alg.state().front_objectives();
     front.sort_by(|x, y| x[0].total_cmp(&y[0]));
     let m = p.objectives();
     let hv = hypervolume(&front, &vec![1.1; m]);
@@ -65,7 +63,7 @@ where
         hv,
         front_hv,
         hv / front_hv,
-        alg.evaluations,
+        alg.state().evaluations(),
         wall.as_secs_f64() * 1e3
     );
     Ok(())

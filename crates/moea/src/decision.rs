@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::dominance::lexicographic;
+
 /// How to pick the trade-off point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -25,7 +27,7 @@ pub fn extremes(front: &[Vec<f64>]) -> Vec<usize> {
                         let key = |i: usize| {
                             (0..m).filter(|&j| j != k).map(|j| front[i][j]).collect::<Vec<_>>()
                         };
-                        key(a).partial_cmp(&key(b)).unwrap_or(std::cmp::Ordering::Equal)
+                        lexicographic(&key(a), &key(b))
                     })
                 })
                 .expect("non-empty front")

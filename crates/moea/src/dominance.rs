@@ -61,18 +61,20 @@ pub fn non_dominated_sort(f: &[Vec<f64>], cv: &[f64]) -> Vec<Vec<usize>> {
     fronts
 }
 
+/// The lexicographic order of two vectors by `f64::total_cmp` (a total order: NaN sorts
+/// last, −0 before +0); a shorter prefix sorts first.
+pub fn lexicographic(a: &[f64], b: &[f64]) -> Ordering {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| x.total_cmp(y))
+        .find(|o| o.is_ne())
+        .unwrap_or_else(|| a.len().cmp(&b.len()))
+}
+
 /// Lexicographic order of the objective vectors (ties by index, for determinism).
 fn lex_sorted(f: &[Vec<f64>], idx: &[usize]) -> Vec<usize> {
     let mut order = idx.to_vec();
-    order.sort_by(|&a, &b| {
-        for (x, y) in f[a].iter().zip(&f[b]) {
-            match x.total_cmp(y) {
-                Ordering::Equal => continue,
-                o => return o,
-            }
-        }
-        a.cmp(&b)
-    });
+    order.sort_by(|&a, &b| lexicographic(&f[a], &f[b]).then(a.cmp(&b)));
     order
 }
 

@@ -2,8 +2,11 @@
 
 use thiserror::Error;
 
+/// The problem's own error, kept whole as the [`MoeaError::Evaluation`] source.
+pub type ProblemError = Box<dyn std::error::Error + Send + Sync + 'static>;
+
 /// An error from configuring or running an optimizer.
-#[derive(Debug, Error, Clone, PartialEq)]
+#[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum MoeaError {
     /// A parameter is outside its valid range.
@@ -17,14 +20,15 @@ pub enum MoeaError {
         expected: String,
     },
     /// The problem failed to evaluate a design.
-    #[error("evaluation of design {index} {x:?} failed: {message}")]
+    #[error("evaluation of design {index} {x:?} failed: {source}")]
     Evaluation {
         /// Index of the design in its batch.
         index: usize,
         /// The design.
         x: Vec<f64>,
-        /// The problem's message.
-        message: String,
+        /// The problem's error.
+        #[source]
+        source: ProblemError,
     },
     /// An objective or constraint came back NaN or infinite.
     #[error("design {index} {x:?} has a non-finite {what}: {values:?}")]
@@ -50,6 +54,9 @@ pub enum MoeaError {
         /// Returned count.
         got: usize,
     },
+    /// A saved state does not fit the problem or is internally inconsistent.
+    #[error("invalid saved state: {0}")]
+    InvalidState(String),
 }
 
 pub(crate) fn invalid(name: &str, value: impl std::fmt::Display, expected: &str) -> MoeaError {

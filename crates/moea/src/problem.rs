@@ -29,8 +29,8 @@ impl Evaluation {
 
 /// A multi-objective minimisation problem.
 pub trait Problem: Sync {
-    /// The problem's own evaluation error.
-    type Error: std::fmt::Display;
+    /// The problem's own evaluation error (kept as the source of [`MoeaError::Evaluation`]).
+    type Error: std::error::Error + Send + Sync + 'static;
 
     /// Lower and upper bound of each variable.
     fn bounds(&self) -> Vec<(f64, f64)>;
@@ -53,6 +53,26 @@ pub trait Problem: Sync {
     }
 }
 
+/// A borrowed problem is a problem: an optimizer may own `&P` when the caller keeps `P`.
+impl<P: Problem + ?Sized> Problem for &P {
+    type Error = P::Error;
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        (**self).bounds()
+    }
+    fn objectives(&self) -> usize {
+        (**self).objectives()
+    }
+    fn constraints(&self) -> usize {
+        (**self).constraints()
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, Self::Error> {
+        (**self).evaluate(x)
+    }
+    fn parallel(&self) -> bool {
+        (**self).parallel()
+    }
+}
+
 /// Evaluates a batch, in parallel when the problem asks for it, results in input order.
 /// A failure, a wrong length, or a NaN/infinite value is an error naming the design.
 pub fn evaluate_batch<P: Problem>(p: &P, xs: &[Vec<f64>]) -> Result<Vec<Evaluation>, MoeaError> {
@@ -60,7 +80,7 @@ pub fn evaluate_batch<P: Problem>(p: &P, xs: &[Vec<f64>]) -> Result<Vec<Evaluati
         let e = p.evaluate(x).map_err(|err| MoeaError::Evaluation {
             index,
             x: x.clone(),
-            message: err.to_string(),
+            source: Box::new(err),
         })?;
         check(p, index, x, &e)?;
         Ok(e)
@@ -73,37 +93,22 @@ pub fn evaluate_batch<P: Problem>(p: &P, xs: &[Vec<f64>]) -> Result<Vec<Evaluati
 }
 
 fn check<P: Problem>(p: &P, index: usize, x: &[f64], e: &Evaluation) -> Result<(), MoeaError> {
-    if e.f.len() != p.objectives() {
-        return Err(MoeaError::WrongLength {
-            index,
-            what: "objectives",
-            expected: p.objectives(),
-            got: e.f.len(),
-        });
+    for (what, got, expected) in
+        [("objectives", e.f.len(), p.objectives()), ("constraints", e.g.len(), p.constraints())]
+    {
+        if got != expected {
+            return Err(MoeaError::WrongLength { index, what, expected, got });
+        }
     }
-    if e.g.len() != p.constraints() {
-        return Err(MoeaError::WrongLength {
-            index,
-            what: "constraints",
-            expected: p.constraints(),
-            got: e.g.len(),
-        });
-    }
-    if e.f.iter().any(|v| !v.is_finite()) {
-        return Err(MoeaError::NonFinite {
-            index,
-            x: x.to_vec(),
-            what: "objective",
-            values: e.f.clone(),
-        });
-    }
-    if e.g.iter().any(|v| !v.is_finite()) {
-        return Err(MoeaError::NonFinite {
-            index,
-            x: x.to_vec(),
-            what: "constraint",
-            values: e.g.clone(),
-        });
+    for (what, values) in [("objective", &e.f), ("constraint", &e.g)] {
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err(MoeaError::NonFinite {
+                index,
+                x: x.to_vec(),
+                what,
+                values: values.clone(),
+            });
+        }
     }
     Ok(())
 }

@@ -185,14 +185,14 @@ impl Dtlz {
 
     fn front_point(&self, u: &[f64]) -> Vec<f64> {
         let mut x = u.to_vec();
-        x.extend(std::iter::repeat(0.5).take(self.k));
+        x.extend(std::iter::repeat_n(0.5, self.k));
         self.evaluate(&x).expect("infallible").f
     }
 }
 
 /// Γ(n/2) for a positive integer n.
 fn gamma_half(n: usize) -> f64 {
-    if n % 2 == 0 {
+    if n.is_multiple_of(2) {
         (1..n / 2).map(|i| i as f64).product()
     } else {
         // Γ(1/2) = √π, Γ(x + 1) = x Γ(x).

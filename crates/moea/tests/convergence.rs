@@ -4,7 +4,7 @@
 
 use moea::indicators::hypervolume;
 use moea::problems::{Dtlz, Zdt};
-use moea::{run, Nsga2, Problem, SbxPm, Termination, Variation};
+use moea::{run, Algorithm, Nsga2, Problem, SbxPm, Termination, Variation};
 use rand::SeedableRng;
 
 fn median_ratio<P: Problem>(p: &P, front_hv: f64) -> f64 {
@@ -12,8 +12,8 @@ fn median_ratio<P: Problem>(p: &P, front_hv: f64) -> f64 {
         .map(|seed| {
             let rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
             let mut alg = Nsga2::new(p, 100, Variation::SbxPm(SbxPm::default()), rng).unwrap();
-            run(&mut alg, p, &[Termination::Generations(250)], |_| {}).unwrap();
-            hypervolume(&alg.front_objectives(), &vec![1.1; p.objectives()]) / front_hv
+            run(&mut alg, &[Termination::Generations(250)], |_| {}).unwrap();
+            hypervolume(&alg.state().front_objectives(), &vec![1.1; p.objectives()]) / front_hv
         })
         .collect();
     r.sort_by(f64::total_cmp);
@@ -48,9 +48,9 @@ fn the_zdt1_front_is_close_to_the_analytic_one_by_igd_igd_plus_and_gd() {
     use moea::indicators::{gd, igd, igd_plus};
     let p = Zdt::Zdt1;
     let rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-    let mut alg = Nsga2::new(&p, 100, Variation::SbxPm(SbxPm::default()), rng).unwrap();
-    run(&mut alg, &p, &[Termination::Generations(250)], |_| {}).unwrap();
-    let front = alg.front_objectives();
+    let mut alg = Nsga2::new(p, 100, Variation::SbxPm(SbxPm::default()), rng).unwrap();
+    run(&mut alg, &[Termination::Generations(250)], |_| {}).unwrap();
+    let front = alg.state().front_objectives();
     let reference = p.pareto_front(1001);
     let (g, i, ip) =
         (gd(&front, &reference), igd(&front, &reference), igd_plus(&front, &reference));
@@ -59,11 +59,11 @@ fn the_zdt1_front_is_close_to_the_analytic_one_by_igd_igd_plus_and_gd() {
     assert!(g < 3e-3 && i < 6e-3 && ip <= i, "GD {g}, IGD {i}, IGD+ {ip}");
     // The initial population is far away.
     let start = Nsga2::new(
-        &p,
+        p,
         100,
         Variation::SbxPm(SbxPm::default()),
         rand_chacha::ChaCha8Rng::seed_from_u64(1),
     )
     .unwrap();
-    assert!(igd(&start.front_objectives(), &reference) > 100.0 * i);
+    assert!(igd(&start.state().front_objectives(), &reference) > 100.0 * i);
 }

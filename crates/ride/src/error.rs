@@ -19,6 +19,14 @@ pub enum RideError {
     /// The model cannot be simulated as given (e.g. a coordinate not held by any spring).
     #[error("invalid model: {0}")]
     InvalidModel(String),
+    /// A design given as numbers has the wrong count.
+    #[error(
+        "a design has 6 variables (k_front, k_rear, c_front, c_rear, k_seat, c_seat), got {got}"
+    )]
+    DesignLength {
+        /// How many were given.
+        got: usize,
+    },
     /// The road description is unusable.
     #[error("invalid road: {0}")]
     InvalidRoad(String),

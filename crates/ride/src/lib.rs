@@ -30,7 +30,9 @@ pub mod sim;
 pub mod vehicle;
 
 pub use error::RideError;
-pub use metrics::{evaluate, simulator, Evaluation, Metric, RideMetrics, PAPER_TABLE_4};
+pub use metrics::{
+    evaluate, simulator, Metric, PeakEvaluation, RideMetrics, PAPER_TABLE_4, W_STEP_REGRESSION,
+};
 pub use road::{Road, RoadProfile};
 pub use sim::{History, SimOptions, Simulator};
 pub use vehicle::{Design, DesignBounds, Range, Vehicle, DESIGN_UNITS, DESIGN_VARIABLES};

@@ -12,20 +12,26 @@ use crate::road::Road;
 use crate::sim::{Peak, PeakResult, SimOptions, Simulator};
 use crate::vehicle::{Design, Vehicle};
 
-/// One of the six ride metrics.
+/// One of the six ride metrics; in files and flags by its code (`SA` … `SD`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Metric {
     /// Seat acceleration SA, m/s².
+    #[serde(rename = "SA")]
     SeatAcceleration,
     /// Body pitch acceleration PA, rad/s².
+    #[serde(rename = "PA")]
     PitchAcceleration,
     /// Body roll acceleration RA, rad/s².
+    #[serde(rename = "RA")]
     RollAcceleration,
     /// Dynamic tyre force TF (sum over wheels), N.
+    #[serde(rename = "TF")]
     TyreForce,
     /// Wheel velocity TV (sum over wheels), m/s.
+    #[serde(rename = "TV")]
     WheelVelocity,
     /// Suspension deflection SD (sum over wheels), m.
+    #[serde(rename = "SD")]
     SuspensionDeflection,
 }
 
@@ -93,9 +99,23 @@ pub struct RideMetrics {
     pub SD: f64,
 }
 
-/// The paper's Table 4: the metrics of design W on the step road (SPEC §5).
+/// The paper's Table 4: the metrics of design W on the step road (SPEC §5). An independent
+/// reference: the model reproduces each within 0.35 %.
 pub const PAPER_TABLE_4: RideMetrics =
     RideMetrics { SA: 5.2355, PA: 2.9660, RA: 5.4177, TF: 39246.0, TV: 6.4802, SD: 0.1758 };
+
+/// suspopt's own metrics of W on the paper's step road (full precision, as computed and
+/// checked against [`PAPER_TABLE_4`], RK4 and step halving when they were pinned). A
+/// **regression pin**, not an independent reference: tests compare with it to notice any
+/// change of the model or the simulation, within the tolerance they state.
+pub const W_STEP_REGRESSION: RideMetrics = RideMetrics {
+    SA: 5.235720779718631,
+    PA: 2.965125865389381,
+    RA: 5.434463807601021,
+    TF: 39250.47031004751,
+    TV: 6.491437583475204,
+    SD: 0.17597600322704027,
+};
 
 impl RideMetrics {
     /// The same value for all six metrics.
@@ -106,6 +126,13 @@ impl RideMetrics {
     /// The value of one metric.
     pub fn get(&self, m: Metric) -> f64 {
         self.to_array()[m as usize]
+    }
+
+    /// Sets the value of one metric.
+    pub fn set(&mut self, m: Metric, v: f64) {
+        let mut a = self.to_array();
+        a[m as usize] = v;
+        *self = Self::from_array(a);
     }
 
     /// Values in the order SA PA RA TF TV SD.
@@ -121,7 +148,7 @@ impl RideMetrics {
 
 /// The full result of evaluating one design: metrics, per-output peaks and the solver's work.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Evaluation {
+pub struct PeakEvaluation {
     /// The six metrics.
     pub metrics: RideMetrics,
     /// Peaks of the 15 ride outputs (SA, PA, RA, TF1..4, TV1..4, SD1..4).
@@ -134,7 +161,7 @@ pub struct Evaluation {
     pub steps: usize,
 }
 
-impl Evaluation {
+impl PeakEvaluation {
     fn from_peaks(r: PeakResult) -> Self {
         let p = &r.peaks;
         let sum = |from: usize| p[from..from + 4].iter().map(|q| q.value).sum::<f64>();
@@ -179,7 +206,7 @@ pub fn evaluate(
     design: &Design,
     road: &Road,
     opts: SimOptions,
-) -> Result<Evaluation, RideError> {
+) -> Result<PeakEvaluation, RideError> {
     road.validate(vehicle.tyre_damping)?;
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
@@ -197,7 +224,7 @@ unsafe fn evaluate_avx2(
     design: &Design,
     road: &Road,
     opts: SimOptions,
-) -> Result<Evaluation, RideError> {
+) -> Result<PeakEvaluation, RideError> {
     evaluate_impl(vehicle, design, road, opts)
 }
 
@@ -207,7 +234,7 @@ fn evaluate_impl(
     design: &Design,
     road: &Road,
     opts: SimOptions,
-) -> Result<Evaluation, RideError> {
+) -> Result<PeakEvaluation, RideError> {
     let sim = simulator(vehicle, design, opts)?;
-    Ok(Evaluation::from_peaks(sim.peaks(&road.input(vehicle))?))
+    Ok(PeakEvaluation::from_peaks(sim.peaks(&road.input(vehicle))?))
 }

@@ -56,7 +56,7 @@ pub fn modes(mech: &Mechanism, labels: &[&str]) -> Result<Vec<Mode>, RideError> 
     let mut complex: Vec<Complex64> = eig.iter().copied().filter(|l| l.im > 0.0).collect();
     let mut real: Vec<f64> = eig.iter().filter(|l| l.im == 0.0).map(|l| l.re).collect();
     real.sort_by(f64::total_cmp);
-    if real.len() % 2 != 0 || complex.len() + real.len() / 2 != n {
+    if !real.len().is_multiple_of(2) || complex.len() + real.len() / 2 != n {
         return Err(RideError::InvalidModel(format!(
             "unexpected spectrum: {} complex pairs and {} real eigenvalues for {n} coordinates",
             complex.len(),

@@ -472,7 +472,7 @@ impl Simulator {
                 }
                 let ended = if k < last {
                     taus[new] >= length
-                } else if m % 4 != 0 {
+                } else if !m.is_multiple_of(4) {
                     // The decay bound costs two quadratic forms: test every fourth sample.
                     false
                 } else {

@@ -153,6 +153,17 @@ impl Design {
     }
 }
 
+/// A design from its six variables in the order of [`DESIGN_VARIABLES`] (an optimizer's
+/// `x`); any other length is an error. The values are checked by [`Design::validate`].
+impl TryFrom<&[f64]> for Design {
+    type Error = RideError;
+
+    fn try_from(x: &[f64]) -> Result<Self, RideError> {
+        let x: [f64; 6] = x.try_into().map_err(|_| RideError::DesignLength { got: x.len() })?;
+        Ok(Self::from_array(x))
+    }
+}
+
 /// Lower and upper bound of one variable.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -210,6 +221,12 @@ impl DesignBounds {
     /// Upper bounds in the order of [`DESIGN_VARIABLES`].
     pub fn upper(&self) -> [f64; 6] {
         self.to_array().map(|r| r.upper)
+    }
+
+    /// `(lower, upper)` per variable in the order of [`DESIGN_VARIABLES`], as an optimizer's
+    /// problem states its bounds.
+    pub fn pairs(&self) -> Vec<(f64, f64)> {
+        self.to_array().iter().map(|r| (r.lower, r.upper)).collect()
     }
 
     /// Checks that every bound is finite, non-negative and lower ≤ upper.

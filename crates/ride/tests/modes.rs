@@ -28,7 +28,8 @@ fn design_w_has_one_mode_per_label_in_a_plausible_order() {
 /// The paper: "the natural frequencies of the present vehicle model with design variable
 /// ranges in Table 2 are about 1–10 Hz". Over all 64 corners of the bounds we find the
 /// natural frequencies between 1.04 and 10.70 Hz (see docs/MODEL.md): the claim holds,
-/// the top wheel-hop frequency slightly above 10 Hz with the stiffest front springs.
+/// the top wheel-hop frequency slightly above 10 Hz with the stiffest rear springs. The bounds
+/// 1.038 and 10.697 Hz are this model's own values: a regression pin.
 #[test]
 fn natural_frequencies_over_the_bounds_lie_in_about_1_to_10_hz() {
     let b = DesignBounds::default();

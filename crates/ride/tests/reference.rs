@@ -177,7 +177,7 @@ fn history_agrees_with_the_exact_peaks() {
     for (j, p) in peaks.peaks.iter().enumerate() {
         let sampled = h.outputs.iter().map(|o| o[j].abs()).fold(0.0, f64::max);
         // Sampled at 0.1 ms the maximum is just below the continuous one (which is itself
-        // within the quintic interpolation error, ~1e-6, of the true peak).
+        // within the degree-7 Hermite interpolation error, ~1e-6, of the true peak).
         assert!(
             sampled <= p.value * (1.0 + 1e-5),
             "output {j}: sampled {sampled} > exact {}",

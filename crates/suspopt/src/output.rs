@@ -1,32 +1,42 @@
-//! Writing results: atomic files, aligned tables and the front CSV header.
+//! Writing results: atomic files, aligned text tables, number formats, HTML escaping.
 
 use std::io::Write;
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use crate::error::{Error, Result};
 
 /// Writes `contents` to `path` atomically: a temporary file in the same directory, then a
 /// rename, so a reader (or a crash) never sees a partial file.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let name = path.file_name().context("output path has no file name")?.to_string_lossy();
+    std::fs::create_dir_all(dir).map_err(|e| Error::io("create", dir, e))?;
+    let name = path
+        .file_name()
+        .ok_or_else(|| Error::input(format!("{}: not a file name", path.display())))?
+        .to_string_lossy();
     let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    let result = (|| -> Result<()> {
+    let result = (|| -> std::io::Result<()> {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(contents)?;
         f.sync_all()?;
-        std::fs::rename(&tmp, path)?;
-        Ok(())
+        std::fs::rename(&tmp, path)
     })();
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
-    result.with_context(|| format!("cannot write {}", path.display()))
+    result.map_err(|e| Error::io("write", path, e))
 }
 
-/// A plain-text table with right-aligned numeric columns.
-pub fn table(header: &[String], rows: &[Vec<String>]) -> String {
+/// Whether a file name is a temporary file left by an interrupted [`write_atomic`].
+pub fn is_temporary(name: &str) -> bool {
+    name.starts_with('.')
+        && name
+            .rsplit_once(".tmp")
+            .is_some_and(|(_, pid)| !pid.is_empty() && pid.chars().all(|c| c.is_ascii_digit()))
+}
+
+/// A plain-text table: the first column left-aligned, the others right-aligned.
+pub fn text_table(header: &[String], rows: &[Vec<String>]) -> String {
     let cols = header.len();
     let width: Vec<usize> = (0..cols)
         .map(|c| {
@@ -40,13 +50,13 @@ pub fn table(header: &[String], rows: &[Vec<String>]) -> String {
     let line = |cells: &[String]| {
         let mut s = String::new();
         for (c, cell) in cells.iter().enumerate() {
-            let pad = width[c] - cell.chars().count();
+            let pad = " ".repeat(width[c] - cell.chars().count());
             if c == 0 {
                 s.push_str(cell);
-                s.push_str(&" ".repeat(pad));
+                s.push_str(&pad);
             } else {
                 s.push_str("  ");
-                s.push_str(&" ".repeat(pad));
+                s.push_str(&pad);
                 s.push_str(cell);
             }
         }
@@ -67,6 +77,51 @@ pub fn sig(v: f64, sig: usize) -> String {
         return format!("{v}");
     }
     let mag = v.abs().log10().floor() as i32;
+    if !(-6..=15).contains(&mag) {
+        return format!("{v:.*e}", sig.saturating_sub(1));
+    }
     let decimals = (sig as i32 - 1 - mag).max(0) as usize;
     format!("{v:.decimals$}")
+}
+
+/// A number in full precision that reads back to the same bits (`{:?}`).
+pub fn exact(v: f64) -> String {
+    format!("{v:?}")
+}
+
+/// A number for a message: plain where it reads well, `1e300`-style where it is extreme.
+pub fn shown(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e9).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Escapes text for HTML element content and attribute values.
+pub fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn significant_digits_and_extremes() {
+        assert_eq!(sig(5.235720779718631, 5), "5.2357");
+        assert_eq!(sig(39250.47, 5), "39250");
+        assert_eq!(sig(0.17597600322704027, 5), "0.17598");
+        assert_eq!(sig(1e300, 3), "1.00e300");
+        assert_eq!(shown(1e300), "1e300");
+        assert_eq!(shown(-615.0), "-615");
+        assert_eq!(shown(f64::NAN), "NaN");
+    }
+
+    #[test]
+    fn temporary_names() {
+        assert!(is_temporary(".SA-TF.csv.tmp1234"));
+        assert!(!is_temporary("SA-TF.csv"));
+        assert!(!is_temporary(".hidden.tmp"));
+    }
 }

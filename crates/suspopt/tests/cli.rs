@@ -115,7 +115,7 @@ fn simulate_writes_every_column_and_settles() {
         lines.map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();
     // Seat acceleration peak in the file is the evaluated SA to within sampling.
     let sa = rows.iter().map(|r| r[13].abs()).fold(0.0, f64::max);
-    assert!((sa / 5.2357 - 1.0).abs() < 2e-3, "{sa}");
+    assert!((sa / ride::W_STEP_REGRESSION.SA - 1.0).abs() < 2e-3, "{sa}");
     // The road column of wheel 1 is the 5 cm step.
     assert_eq!(rows.last().unwrap()[9], 0.05);
 }

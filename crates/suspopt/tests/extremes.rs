@@ -5,7 +5,7 @@
 
 mod common;
 
-use moea::{run, Evaluation, Nsga2, Problem, SbxPm, Termination, Variation};
+use moea::{run, Algorithm, Evaluation, Nsga2, Problem, SbxPm, Termination, Variation};
 use rand::SeedableRng;
 use ride::{evaluate, Design, DesignBounds, Metric, Road, SimOptions, Vehicle};
 
@@ -14,7 +14,7 @@ struct One(Metric);
 impl Problem for One {
     type Error = ride::RideError;
     fn bounds(&self) -> Vec<(f64, f64)> {
-        DesignBounds::default().to_array().iter().map(|r| (r.lower, r.upper)).collect()
+        DesignBounds::default().pairs()
     }
     fn objectives(&self) -> usize {
         1
@@ -25,7 +25,7 @@ impl Problem for One {
 }
 
 fn value(m: Metric, x: &[f64]) -> f64 {
-    let d = Design::from_array(x.try_into().unwrap());
+    let d = Design::try_from(x).unwrap();
     evaluate(&Vehicle::default(), &d, &Road::paper_step(), SimOptions::default())
         .unwrap()
         .metrics
@@ -64,8 +64,9 @@ fn single_objective_minimum(m: Metric) -> f64 {
         .map(|seed| {
             let rng = rand_chacha::ChaCha8Rng::seed_from_u64(100 + seed);
             let mut alg = Nsga2::new(&p, 40, Variation::SbxPm(SbxPm::default()), rng).unwrap();
-            run(&mut alg, &p, &[Termination::Generations(80)], |_| {}).unwrap();
-            let best = alg.population.iter().min_by(|a, b| a.f[0].total_cmp(&b.f[0])).unwrap();
+            run(&mut alg, &[Termination::Generations(80)], |_| {}).unwrap();
+            let pop = alg.state().population();
+            let best = pop.iter().min_by(|a, b| a.f[0].total_cmp(&b.f[0])).unwrap();
             polish(m, best.x.clone(), &p.bounds()).0
         })
         .fold(f64::INFINITY, f64::min)

@@ -1,6 +1,11 @@
 //! The HTML report in a real browser: headless Chromium renders `report.html`, the test reads
 //! the rendered DOM for every table and figure with real numbers, and checks a screenshot
-//! is not blank. `.ci/run` installs Debian's `chromium` when it is missing.
+//! is not blank.
+//!
+//! `scripts/test` (the README's test command, which `.ci/run` calls) installs Debian's
+//! `chromium` when it is missing and sets `SUSPOPT_REQUIRE_BROWSER=1`: there a missing
+//! browser fails the test. A bare `cargo test` on a machine without a browser skips the
+//! browser test and says so loudly on stderr.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -11,18 +16,23 @@ fn suspopt(args: &[&str]) {
     common::run_ok(args);
 }
 
-fn chromium() -> PathBuf {
+/// The browser, or `None` (and a loud notice) where there is none and none is required.
+fn chromium() -> Option<PathBuf> {
     for c in ["chromium", "chromium-browser", "google-chrome"] {
         if let Ok(o) = Command::new("which").arg(c).output() {
             if o.status.success() {
-                return PathBuf::from(String::from_utf8_lossy(&o.stdout).trim());
+                return Some(PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
             }
         }
     }
-    panic!("no chromium on this machine: `apt-get install chromium` (.ci/run does it)");
+    if std::env::var_os("SUSPOPT_REQUIRE_BROWSER").is_some_and(|v| v == "1") {
+        panic!("no chromium on this machine, and SUSPOPT_REQUIRE_BROWSER=1: `apt-get install chromium` (scripts/test does it)");
+    }
+    eprintln!("\n*** SKIPPED: the report's browser test: no chromium on this machine. scripts/test installs it; `cargo test` alone does not. ***\n");
+    None
 }
 
-fn headless(profile: &Path, extra: &[&str], page: &Path) -> Vec<u8> {
+fn headless(browser: &Path, profile: &Path, extra: &[&str], page: &Path) -> Vec<u8> {
     let mut args = vec![
         "--headless".to_string(),
         "--no-sandbox".into(),
@@ -35,7 +45,7 @@ fn headless(profile: &Path, extra: &[&str], page: &Path) -> Vec<u8> {
     ];
     args.extend(extra.iter().map(|s| s.to_string()));
     args.push(format!("file://{}", page.display()));
-    let o = Command::new(chromium()).args(&args).output().expect("chromium runs");
+    let o = Command::new(browser).args(&args).output().expect("chromium runs");
     assert!(o.status.success(), "chromium failed: {}", String::from_utf8_lossy(&o.stderr));
     o.stdout
 }
@@ -46,6 +56,7 @@ fn count(hay: &str, needle: &str) -> usize {
 
 #[test]
 fn the_report_renders_with_every_table_and_figure() {
+    let Some(browser) = chromium() else { return };
     let t = tempfile::tempdir().unwrap();
     let out = t.path().join("paper");
     suspopt(&[
@@ -67,21 +78,22 @@ fn the_report_renders_with_every_table_and_figure() {
     }
 
     let dom =
-        String::from_utf8(headless(&t.path().join("profile1"), &["--dump-dom"], &page)).unwrap();
+        String::from_utf8(headless(&browser, &t.path().join("profile1"), &["--dump-dom"], &page))
+            .unwrap();
     for id in ["run", "table3", "table4", "table5", "figures", "modes"] {
         assert!(
             dom.contains(&format!("<section id=\"{id}\">")),
             "section {id} missing from the rendered page"
         );
     }
-    // Fifteen figures: six fronts, six step responses, two bump roads, convergence.
+    // Fifteen figures: six fronts, six study-road responses, two bump roads, convergence.
     assert_eq!(count(&dom, "<figure"), 15);
     assert_eq!(count(&dom, "<figcaption>"), 15);
     assert!(count(&dom, "<svg") >= 15);
     for f in [
         "front-SA-TF.svg",
         "front-SNC-SNS.svg",
-        "step-SA.svg",
+        "study-road-SA.svg",
         "bumps-high-SA.svg",
         "convergence.svg",
     ] {
@@ -89,8 +101,10 @@ fn the_report_renders_with_every_table_and_figure() {
         assert!(out.join("figures").join(f).exists());
     }
     // Real numbers: W's Table 4 row, the points of Table 3 from points.csv, the modes.
+    let w = ride::W_STEP_REGRESSION;
     assert!(
-        dom.contains("<td>5.2357</td>") && dom.contains("<td>39250</td>"),
+        dom.contains(&format!("<td>{:.4}</td>", w.SA))
+            && dom.contains(&format!("<td>{:.0}</td>", w.TF)),
         "Table 4 values missing"
     );
     let points = std::fs::read_to_string(out.join("points.csv")).unwrap();
@@ -104,6 +118,7 @@ fn the_report_renders_with_every_table_and_figure() {
     // A screenshot that is not blank.
     let shot = t.path().join("shot.png");
     headless(
+        &browser,
         &t.path().join("profile2"),
         &[&format!("--screenshot={}", shot.display()), "--window-size=1200,2400"],
         &page,

@@ -147,10 +147,13 @@ fn reproduce_writes_every_file_with_consistent_content() {
     let t3 = std::fs::read_to_string(out.join("table3.md")).unwrap();
     assert_eq!(t3.lines().filter(|l| l.starts_with("| SA-TF |")).count(), 3);
     let t4 = std::fs::read_to_string(out.join("table4.md")).unwrap();
-    assert!(
-        t4.contains("| W (suspopt) | 5.2357 | 2.9651 | 5.4345 | 39250 | 6.4914 | 0.17598 |"),
-        "{t4}"
+    let w = ride::W_STEP_REGRESSION;
+    let pinned = format!(
+        "| W (suspopt) | {:.4} | {:.4} | {:.4} | {:.0} | {:.4} | {:.5} |",
+        w.SA, w.PA, w.RA, w.TF, w.TV, w.SD
     );
+    assert!(t4.contains(&pinned), "{t4} lacks {pinned}");
+    assert!(t4.contains("| W (paper) | 5.2355 | 2.9660 | 5.4177 | 39246 | 6.4802 | 0.17580 |"));
     let t5 = std::fs::read_to_string(out.join("table5.md")).unwrap();
     for z in ["Z1", "Z2", "Z3", "Z4", "Z5", "Z6"] {
         assert!(t5.contains(&format!("| {z} |")), "{t5}");
@@ -180,11 +183,11 @@ fn reproduce_writes_every_file_with_consistent_content() {
         assert!((got - snc).abs() <= 1e-12 * snc);
     }
     // Responses: Z1 and W, step road over 3 s at 1 ms; bump roads.
-    let (h, rows) = read_csv(&out.join("responses").join("step.csv"));
+    let (h, rows) = read_csv(&out.join("responses").join("study-road.csv"));
     assert_eq!(h.len(), 13);
     assert_eq!(rows.len(), 3001);
     let w_sa = rows.iter().map(|r| r[7].parse::<f64>().unwrap().abs()).fold(0.0, f64::max);
-    assert!((w_sa / 5.2357 - 1.0).abs() < 2e-3, "{w_sa}");
+    assert!((w_sa / ride::W_STEP_REGRESSION.SA - 1.0).abs() < 2e-3, "{w_sa}");
     for road in ["bumps-low", "bumps-high"] {
         let (h, rows) = read_csv(&out.join("responses").join(format!("{road}.csv")));
         assert_eq!(h.join(","), "time,r1,Z1_SA,W_SA");
@@ -356,4 +359,33 @@ fn optimize_honours_objectives_and_constraints() {
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
+}
+
+/// Regression: Table 4, its caption and the figure captions said "on the step road" and
+/// compared with the paper whatever road the config named (a bump road gave a "difference"
+/// of −65 %), and the figures were numbered as the paper's for any pairs.
+#[test]
+fn labels_name_the_study_road_and_compare_with_the_paper_only_under_its_conditions() {
+    let t = tempfile::tempdir().unwrap();
+    let cfg = t.path().join("bumps.toml");
+    std::fs::write(&cfg, "[road]\nkind = \"bumps\"\nwavelength = 0.4\ncount = 10\n").unwrap();
+    let out = t.path().join("bumps");
+    let mut args =
+        vec!["reproduce", "--out", out.to_str().unwrap(), "--config", cfg.to_str().unwrap()];
+    args.extend(SMALL);
+    run(&args);
+    let t4 = std::fs::read_to_string(out.join("table4.md")).unwrap();
+    assert!(t4.contains("on the study road (10 bumps h = 0.05 m, λ = 0.4 m, v = 20 m/s)"), "{t4}");
+    assert!(!t4.contains("W (paper)") && !t4.contains("difference"), "{t4}");
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(!html.contains("Fig. "), "paper figure numbers on another road");
+    assert!(!html.contains("step road"), "a caption names the step road");
+    assert!(html.contains("study road"));
+    // The paper's own study keeps the paper's labels.
+    let paper = t.path().join("paper");
+    reproduce_small(&paper, "2");
+    let t4 = std::fs::read_to_string(paper.join("table4.md")).unwrap();
+    assert!(t4.contains("paper's step road") && t4.contains("W (paper)"), "{t4}");
+    let html = std::fs::read_to_string(paper.join("report.html")).unwrap();
+    assert!(html.contains("Fig. 3: Pareto front SA vs TF") && html.contains("Fig. 18: "));
 }

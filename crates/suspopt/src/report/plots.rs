@@ -7,6 +7,8 @@
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use crate::error::{Error, Result};
+
 /// Colour of design W.
 pub const W_COLOUR: RGBColor = RGBColor(214, 39, 40);
 /// Colour of the trade-off point Z and of Z1's responses.
@@ -69,8 +71,8 @@ fn ticks(span: f64) -> impl Fn(&f64) -> String {
     move |v: &f64| format!("{v:.decimals$}")
 }
 
-fn err(e: impl std::fmt::Display) -> anyhow::Error {
-    anyhow::anyhow!("drawing a figure: {e}")
+fn err(e: impl std::fmt::Display) -> Error {
+    Error::Failed(format!("drawing a figure: {e}"))
 }
 
 type Chart<'a, 'b> = ChartContext<
@@ -87,7 +89,7 @@ fn axes<'a, 'b>(
     y_label: &str,
     xr: std::ops::Range<f64>,
     yr: std::ops::Range<f64>,
-) -> anyhow::Result<Chart<'a, 'b>> {
+) -> Result<Chart<'a, 'b>> {
     let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
     let mut chart = ChartBuilder::on(root)
         .caption(title, ("sans-serif", 20))
@@ -117,7 +119,7 @@ fn legend<'a, DB: DrawingBackend + 'a>(
         DB,
         Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
     >,
-) -> anyhow::Result<()> {
+) -> Result<()> {
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::UpperRight)
@@ -135,7 +137,7 @@ pub fn front(
     y_label: &str,
     points: &[(f64, f64)],
     marks: &[Marked],
-) -> anyhow::Result<String> {
+) -> Result<String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
@@ -265,12 +267,7 @@ pub struct Line<'a> {
 }
 
 /// A line chart.
-pub fn lines(
-    title: &str,
-    x_label: &str,
-    y_label: &str,
-    series: &[Line<'_>],
-) -> anyhow::Result<String> {
+pub fn lines(title: &str, x_label: &str, y_label: &str, series: &[Line<'_>]) -> Result<String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();

@@ -4,6 +4,8 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use crate::config::{Knee, Scheme};
+
 /// Designs passive car suspensions: simulate the 8-DOF full car, score ride comfort and
 /// safety, find Pareto fronts with NSGA-II.
 #[derive(Debug, Parser)]
@@ -45,6 +47,7 @@ pub struct ReportArgs {
 #[derive(Debug, Args)]
 pub struct StudyArgs {
     #[command(flatten)]
+    /// The configuration file.
     pub config: ConfigFile,
     /// Base seed (study k uses seed + k).
     #[arg(long)]
@@ -57,10 +60,10 @@ pub struct StudyArgs {
     pub generations: Option<usize>,
     /// Variation scheme.
     #[arg(long, value_enum)]
-    pub scheme: Option<crate::config::Scheme>,
+    pub scheme: Option<Scheme>,
     /// How the trade-off point Z is picked.
     #[arg(long, value_enum)]
-    pub knee: Option<crate::config::Knee>,
+    pub knee: Option<Knee>,
     /// Worker threads (default: all cores); outputs do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -82,6 +85,7 @@ pub struct ReproduceArgs {
     #[arg(long, default_value = "out/paper")]
     pub out: PathBuf,
     #[command(flatten)]
+    /// The study settings.
     pub study: StudyArgs,
 }
 
@@ -95,11 +99,13 @@ pub struct OptimizeArgs {
     #[arg(long)]
     pub constraint: Vec<String>,
     #[command(flatten)]
+    /// The road.
     pub road: RoadArgs,
     /// Output directory.
     #[arg(long)]
     pub out: PathBuf,
     #[command(flatten)]
+    /// The study settings.
     pub study: StudyArgs,
 }
 
@@ -164,13 +170,16 @@ pub enum Format {
 #[derive(Debug, Args)]
 pub struct EvaluateArgs {
     #[command(flatten)]
+    /// The design.
     pub design: DesignArgs,
     /// Evaluate every design of a CSV file (header: the six design-variable names).
     #[arg(long, value_name = "FILE", conflicts_with = "design")]
     pub designs: Option<PathBuf>,
     #[command(flatten)]
+    /// The road.
     pub road: RoadArgs,
     #[command(flatten)]
+    /// The configuration file.
     pub config: ConfigFile,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
@@ -184,10 +193,13 @@ pub struct EvaluateArgs {
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     #[command(flatten)]
+    /// The design.
     pub design: DesignArgs,
     #[command(flatten)]
+    /// The road.
     pub road: RoadArgs,
     #[command(flatten)]
+    /// The configuration file.
     pub config: ConfigFile,
     /// Output CSV file.
     #[arg(long, value_name = "FILE")]
@@ -204,8 +216,10 @@ pub struct SimulateArgs {
 #[derive(Debug, Args)]
 pub struct ModesArgs {
     #[command(flatten)]
+    /// The design.
     pub design: DesignArgs,
     #[command(flatten)]
+    /// The configuration file.
     pub config: ConfigFile,
     /// Output format (`csv` prints label,natural_hz,damped_hz,damping_ratio).
     #[arg(long, value_enum, default_value_t = Format::Table)]

@@ -1,12 +1,10 @@
 //! The paper's Tables 3–5 as cells, rendered as Markdown (`table3.md` …) or as HTML (the
 //! report) from the same content.
 
-use ride::{Design, Metric, RideMetrics, DESIGN_UNITS, DESIGN_VARIABLES, PAPER_TABLE_4};
+use ride::{Metric, RideMetrics, DESIGN_UNITS, DESIGN_VARIABLES, PAPER_TABLE_4};
 
-use crate::output::sig;
-
-/// One point of a study: (study, point, objective values F1..Fm, design, metrics).
-pub type PointRow = (String, String, Vec<f64>, Design, RideMetrics);
+use crate::output::{html_escape, sig};
+use crate::studydir::Point;
 
 /// A table of text cells; the first column is a row label.
 pub struct Cells {
@@ -35,16 +33,15 @@ impl Cells {
 
     /// An HTML table, cells escaped.
     pub fn html(&self) -> String {
-        let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
         let mut s = String::from("<table><tr>");
         for h in &self.header {
-            s.push_str(&format!("<th>{}</th>", esc(h)));
+            s.push_str(&format!("<th>{}</th>", html_escape(h)));
         }
         s.push_str("</tr>");
         for r in &self.rows {
             s.push_str("<tr>");
             for c in r {
-                s.push_str(&format!("<td>{}</td>", esc(c)));
+                s.push_str(&format!("<td>{}</td>", html_escape(c)));
             }
             s.push_str("</tr>");
         }
@@ -58,60 +55,60 @@ fn metric_headers() -> impl Iterator<Item = String> {
 }
 
 /// Table 3: F1..Fm, the design (whole N/m and N·s/m) and the six metrics of every point.
-pub fn table3(points: &[PointRow]) -> Cells {
-    let m = points.first().map_or(2, |p| p.2.len());
+pub fn table3(points: &[Point]) -> Cells {
+    let m = points.iter().map(|p| p.f.len()).max().unwrap_or(2);
     let mut header: Vec<String> = vec!["study".into(), "point".into()];
     header.extend((1..=m).map(|k| format!("F{k}")));
     header.extend(DESIGN_VARIABLES.iter().zip(DESIGN_UNITS).map(|(n, u)| format!("{n} [{u}]")));
     header.extend(metric_headers());
     let rows = points
         .iter()
-        .map(|(study, point, f, d, m)| {
-            let mut r = vec![study.clone(), point.clone()];
-            r.extend(f.iter().map(|&v| sig(v, 5)));
-            r.extend(d.to_array().iter().map(|v| format!("{v:.0}")));
-            r.extend(m.to_array().iter().map(|&v| sig(v, 5)));
+        .map(|p| {
+            let mut r = vec![p.study.clone(), p.label.to_string()];
+            r.extend((0..m).map(|k| p.f.get(k).map_or(String::new(), |&v| sig(v, 5))));
+            r.extend(p.design.to_array().iter().map(|v| format!("{v:.0}")));
+            r.extend(p.metrics.to_array().iter().map(|&v| sig(v, 5)));
             r
         })
         .collect();
     Cells { header, rows }
 }
 
-/// Table 4: W's metrics beside the paper's, and the difference.
-pub fn table4(w: &RideMetrics) -> Cells {
+/// Table 4: W's metrics; beside the paper's, and the difference, when the study is on the
+/// paper's car and step road (`compare`).
+pub fn table4(w: &RideMetrics, compare: bool) -> Cells {
     let mut header = vec![String::new()];
     header.extend(metric_headers());
-    let paper = PAPER_TABLE_4.to_array();
     let row = |label: &str, cells: Vec<String>| {
         let mut r = vec![label.to_string()];
         r.extend(cells);
         r
     };
-    Cells {
-        header,
-        rows: vec![
-            row("W (suspopt)", w.to_array().iter().map(|&v| sig(v, 5)).collect()),
-            row("W (paper)", paper.iter().map(|&v| sig(v, 5)).collect()),
-            row(
-                "difference",
-                w.to_array()
-                    .iter()
-                    .zip(paper)
-                    .map(|(v, p)| format!("{:+.2} %", 100.0 * (v / p - 1.0)))
-                    .collect(),
-            ),
-        ],
+    let mut rows = vec![row("W (suspopt)", w.to_array().iter().map(|&v| sig(v, 5)).collect())];
+    if compare {
+        let paper = PAPER_TABLE_4.to_array();
+        rows.push(row("W (paper)", paper.iter().map(|&v| sig(v, 5)).collect()));
+        rows.push(row(
+            "difference",
+            w.to_array()
+                .iter()
+                .zip(paper)
+                .map(|(v, p)| format!("{:+.2} %", 100.0 * (v / p - 1.0)))
+                .collect(),
+        ));
     }
+    Cells { header, rows }
 }
 
-/// Table 5: the maximum seat acceleration of W and of every Z point, and the improvement.
-pub fn table5(w: &RideMetrics, points: &[PointRow]) -> Cells {
+/// Table 5: the maximum seat acceleration of W and of every trade-off point, and the
+/// improvement.
+pub fn table5(w: &RideMetrics, points: &[Point]) -> Cells {
     let mut rows = vec![vec!["W".to_string(), sig(w.SA, 5), String::new()]];
-    for (_, point, _, _, m) in points.iter().filter(|r| r.1.starts_with('Z')) {
+    for p in points.iter().filter(|p| p.label.is_tradeoff()) {
         rows.push(vec![
-            point.clone(),
-            sig(m.SA, 5),
-            format!("{:.1} %", 100.0 * (w.SA - m.SA) / w.SA),
+            p.label.to_string(),
+            sig(p.metrics.SA, 5),
+            format!("{:.1} %", 100.0 * (w.SA - p.metrics.SA) / w.SA),
         ]);
     }
     let header =
@@ -125,10 +122,12 @@ mod tests {
 
     #[test]
     fn table4_of_the_paper_values_shows_no_difference() {
-        let t = table4(&PAPER_TABLE_4);
+        let t = table4(&PAPER_TABLE_4, true);
         assert_eq!(t.rows[2][1..], ["+0.00 %"; 6].map(String::from));
         assert!(t.markdown().starts_with("|  | SA [m/s²] |"));
         assert!(t.html().contains("<td>39246</td>"));
+        // Off the paper's conditions there is nothing to compare with.
+        assert_eq!(table4(&PAPER_TABLE_4, false).rows.len(), 1);
     }
 
     #[test]

@@ -1,0 +1,100 @@
+//! Turning arguments into checked inputs: the configuration, one design, the road, the
+//! study settings with their overrides, the thread pool.
+
+use ride::{Design, Road, DESIGN_VARIABLES};
+
+use crate::cli::args::{ConfigFile, DesignArgs, RoadArgs, StudyArgs};
+use crate::config::Config;
+use crate::error::{Error, Result};
+use crate::roads;
+
+/// The configuration file, or the built-in default.
+pub fn load_config(c: &ConfigFile) -> Result<Config> {
+    match &c.config {
+        Some(p) => Config::load(p),
+        None => Ok(Config::default()),
+    }
+}
+
+/// The one design given by `--design NAME` or by all six variable flags, with its name.
+pub fn single_design(a: &DesignArgs) -> Result<(String, Design)> {
+    let flags = [a.k_front, a.k_rear, a.c_front, a.c_rear, a.k_seat, a.c_seat];
+    let given = flags.iter().filter(|f| f.is_some()).count();
+    if let Some(name) = &a.design {
+        if given > 0 {
+            return Err(Error::input("give either --design or the six variable flags, not both"));
+        }
+        let d = Design::named(name).ok_or_else(|| {
+            Error::input(format!(
+                "unknown design {name:?}: expected `w` or the six flags --k-front … --c-seat"
+            ))
+        })?;
+        return Ok((name.to_uppercase(), d));
+    }
+    if given == 0 {
+        return Err(Error::input("no design: give --design w, or all six of --k-front --k-rear --c-front --c-rear --k-seat --c-seat"));
+    }
+    let mut x = [0.0; 6];
+    for (k, f) in flags.iter().enumerate() {
+        x[k] = f.ok_or_else(|| {
+            Error::input(format!(
+                "--{} is missing: a design needs all six variables",
+                DESIGN_VARIABLES[k].replace('_', "-")
+            ))
+        })?;
+    }
+    let d = Design::from_array(x);
+    d.validate()?;
+    Ok(("custom".into(), d))
+}
+
+/// The road from `--road`/`--speed` or the config, checked against the vehicle.
+pub fn road(a: &RoadArgs, config: &Config) -> Result<Road> {
+    let speed = a.speed.unwrap_or(config.road().speed);
+    let road = match a.road.as_deref() {
+        None => Road { speed, ..config.road().clone() },
+        Some(spec) => roads::from_flag(spec, speed)?,
+    };
+    road.validate(config.vehicle.tyre_damping)?;
+    Ok(road)
+}
+
+/// The config with `--road`/`--speed` applied to its study road.
+pub fn with_road(mut config: Config, a: &RoadArgs) -> Result<Config> {
+    if a.road.is_some() || a.speed.is_some() {
+        config.road.road = road(a, &config)?;
+        config.road.file = None;
+    }
+    Ok(config)
+}
+
+/// The config with the study flags applied, validated.
+pub fn study_config(a: &StudyArgs) -> Result<Config> {
+    let mut config = load_config(&a.config)?;
+    let s = &mut config.study;
+    if let Some(v) = a.seed {
+        s.seed = v;
+    }
+    if let Some(v) = a.pop {
+        s.population = v;
+    }
+    if let Some(v) = a.generations {
+        s.generations = v;
+    }
+    if let Some(v) = a.scheme {
+        s.scheme = v;
+    }
+    if let Some(v) = a.knee {
+        s.knee = v;
+    }
+    config.validate()?;
+    Ok(config)
+}
+
+/// A thread pool of `threads` workers (default: one per core).
+pub fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| Error::Failed(format!("cannot start the worker threads: {e}")))
+}

@@ -1,0 +1,79 @@
+//! `suspopt simulate`: the time history of one design on one road as CSV.
+
+use std::fmt::Write as _;
+
+use ride::models::COORDINATE_NAMES;
+use ride::{Design, Road, SimOptions, Vehicle, DESIGN_VARIABLES};
+
+use crate::cli::args::SimulateArgs;
+use crate::cli::inputs::{load_config, road, single_design};
+use crate::error::{Error, Result};
+use crate::output::write_atomic;
+use crate::roads::describe;
+use crate::studydir::series::time_decimals;
+
+/// Runs the command.
+pub fn run(a: &SimulateArgs) -> Result<()> {
+    let config = load_config(&a.config)?;
+    let road = road(&a.road, &config)?;
+    let (name, design) = single_design(&a.design)?;
+    if !(a.sample.is_finite() && a.sample > 0.0) {
+        return Err(Error::input(format!("--sample = {}: expected a step > 0 s", a.sample)));
+    }
+    if let Some(d) = a.duration {
+        if !(d.is_finite() && d > 0.0) {
+            return Err(Error::input(format!("--duration = {d}: expected a duration > 0 s")));
+        }
+    }
+    let text = history_csv(&config.vehicle, &design, &road, a.sample, a.duration)?;
+    write_atomic(&a.out, text.as_bytes())?;
+    eprintln!("wrote {} ({name} on {})", a.out.display(), describe(&road));
+    Ok(())
+}
+
+/// The CSV time history: time, coordinates, road per wheel, SA PA RA and per-wheel TF TV SD.
+fn history_csv(
+    vehicle: &Vehicle,
+    design: &Design,
+    road: &Road,
+    sample: f64,
+    duration: Option<f64>,
+) -> Result<String> {
+    let model = |e| Error::model(format!("simulating on {}", describe(road)), e);
+    let sim = ride::simulator(vehicle, design, SimOptions::default())?;
+    let input = road.input(vehicle);
+    let duration = match duration {
+        Some(d) => d,
+        None => (sim.peaks(&input).map_err(model)?.decay_time + 1.0).ceil(),
+    };
+    let h = sim.history(&input, sample, duration).map_err(model)?;
+    let mut out = String::new();
+    let variables: Vec<String> =
+        DESIGN_VARIABLES.iter().zip(design.to_array()).map(|(n, v)| format!("{n} = {v}")).collect();
+    let _ = writeln!(
+        out,
+        "# suspopt {} simulate: design {}; road {}; sample {sample} s",
+        env!("CARGO_PKG_VERSION"),
+        variables.join(", "),
+        describe(road),
+    );
+    let mut header = vec!["time".to_string()];
+    header.extend(COORDINATE_NAMES.iter().map(|s| s.to_string()));
+    header.extend((1..=4).map(|i| format!("r{i}")));
+    header.extend(["SA", "PA", "RA"].iter().map(|s| s.to_string()));
+    for q in ["TF", "TV", "SD"] {
+        header.extend((1..=4).map(|i| format!("{q}{i}")));
+    }
+    out.push_str(&header.join(","));
+    out.push('\n');
+    let decimals = time_decimals(sample);
+    for k in 0..h.time.len() {
+        let mut row = vec![format!("{:.decimals$}", h.time[k])];
+        row.extend(h.states[k][..8].iter().map(|v| format!("{v:e}")));
+        row.extend(h.road[k].iter().map(|v| format!("{v:e}")));
+        row.extend(h.outputs[k].iter().map(|v| format!("{v:e}")));
+        out.push_str(&row.join(","));
+        out.push('\n');
+    }
+    Ok(out)
+}

@@ -1,0 +1,62 @@
+//! The commented configuration files that `suspopt config --default` and
+//! `--default-study` print: the paper's car, bounds, road and study.
+
+/// The built-in configuration, commented: the paper's car, bounds and step road.
+pub const DEFAULT_CONFIG: &str = r#"# suspopt configuration: the paper's car (Table 1), bounds (Table 2) and step road.
+# Every key is optional; a missing key keeps the value shown here. SI units throughout.
+
+[vehicle]
+track_width = 1.45              # d, m (wheels at ±d/2)
+cg_to_front_axle = 1.524        # a, m
+cg_to_rear_axle = 1.156         # b, m
+sprung_mass = 2160.0            # m_s, kg
+pitch_inertia = 4140.0          # I_x, kg·m² (about the lateral axis)
+roll_inertia = 946.0            # I_y, kg·m² (about the longitudinal axis)
+seat_mass = 100.0               # m_p, kg
+front_wheel_mass = 85.0         # m1 = m2, kg
+rear_wheel_mass = 60.0          # m3 = m4, kg
+tyre_stiffness = 200000.0       # k_t, N/m
+tyre_damping = 0.0              # c_t, N·s/m (> 0 needs a ramped step)
+seat_lateral_offset = 0.375     # e, m (positive to the right)
+seat_longitudinal_offset = 0.234  # f, m (positive forward)
+
+# Design-variable bounds; a missing lower or upper keeps the value shown.
+[bounds]
+k_front = { lower = 75000.0, upper = 100000.0 }   # k1 = k2, N/m
+k_rear = { lower = 32000.0, upper = 70000.0 }     # k3 = k4, N/m
+c_front = { lower = 875.0, upper = 3000.0 }       # c1 = c2, N·s/m
+c_rear = { lower = 875.0, upper = 3000.0 }        # c3 = c4, N·s/m
+k_seat = { lower = 90000.0, upper = 120000.0 }    # k_p, N/m
+c_seat = { lower = 400.0, upper = 900.0 }         # c_p, N·s/m
+
+[road]
+speed = 20.0                    # v, m/s
+kind = "step"                   # "step", "bumps" or "profile"
+height = 0.05                   # h, m
+ramp_length = 0.0               # m; 0 is an ideal step
+# kind = "bumps": height = 0.05, wavelength = 20.0 (λ, m), count = 2
+# kind = "profile": file = "road.csv" (distance,height; relative to this file)
+#                   or points = [[0.0, 0.0], [1.0, 0.02], ...] (distance m, height m)
+"#;
+
+/// The study sections, appended to [`DEFAULT_CONFIG`] by `config --default-study`.
+pub const DEFAULT_STUDY: &str = r#"
+# Settings of `suspopt reproduce` and `suspopt optimize` (flags override them).
+[study]
+seed = 1                        # study k of a run uses seed + k
+population = 200                # N
+generations = 200               # per study
+scheme = "sbx-pm"               # "sbx-pm" (tournament, SBX, polynomial mutation) or "paper"
+knee = "distance"               # Z: "distance" (farthest from the line X–Y) or "utopia"
+# The double-objective studies of `reproduce`: (comfort, safety); together they must
+# minimise each of SA PA RA TF TV SD once, for the scales of the weighted study.
+pairs = [["SA", "TF"], ["SA", "TV"], ["SA", "SD"], ["PA", "TF"], ["RA", "TF"]]
+# Weights w_q of SNC = Σ w f/s over SA PA RA and SNS = Σ w f/s over TF TV SD; a metric
+# not given weighs 1.
+weights = { SA = 1.0, PA = 1.0, RA = 1.0, TF = 1.0, TV = 1.0, SD = 1.0 }
+
+[optimize]
+objectives = ["SA", "TF"]       # two or more of SA PA RA TF TV SD SNC SNS
+constraints = []                # e.g. ["SD<=0.2", "TF<=40000"]
+# scales = { SA = 3.9, PA = 1.8, RA = 4.5, TF = 37000.0, TV = 4.3, SD = 0.11 }  # for SNC/SNS
+"#;

@@ -1,0 +1,345 @@
+//! The TOML configuration: vehicle, design bounds, road, and the settings of studies
+//! (`--config FILE`).
+//!
+//! Every key is optional and takes the value `suspopt config --default-study` prints (the
+//! paper's car, SPEC §1–2, and its study, SPEC §5); unknown keys are errors. An error names
+//! the file, the line and the key. [`DEFAULT_CONFIG`] and [`DEFAULT_STUDY`] parse to
+//! [`Config::default`] (tested).
+
+mod defaults;
+mod settings;
+
+use std::path::Path;
+
+use ride::{DesignBounds, Metric, Road, Vehicle, DESIGN_VARIABLES};
+use serde::{Deserialize, Deserializer, Serialize};
+
+pub use defaults::{DEFAULT_CONFIG, DEFAULT_STUDY};
+pub use settings::{
+    Knee, OptimizeSettings, Scheme, StudySettings, DEFAULT_GENERATIONS, PAPER_PAIRS,
+};
+
+use crate::error::{Error, Result};
+use crate::output::shown;
+use crate::roads::RoadConfig;
+
+/// Vehicle, bounds and road of a run, and the settings of studies.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Config {
+    /// Fixed vehicle parameters.
+    pub vehicle: Vehicle,
+    /// Design-variable bounds.
+    pub bounds: DesignBounds,
+    /// The road of the study (the paper's step road by default).
+    pub road: RoadConfig,
+    /// Settings of `reproduce` and `optimize`.
+    pub study: StudySettings,
+    /// Objectives and constraints of `optimize`.
+    pub optimize: OptimizeSettings,
+}
+
+/// Bounds by variable; a bound not given keeps the paper's (Table 2).
+fn bounds_or_paper<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<DesignBounds, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Partial {
+        lower: Option<f64>,
+        upper: Option<f64>,
+    }
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Bounds {
+        k_front: Option<Partial>,
+        k_rear: Option<Partial>,
+        c_front: Option<Partial>,
+        c_rear: Option<Partial>,
+        k_seat: Option<Partial>,
+        c_seat: Option<Partial>,
+    }
+    let b = Bounds::deserialize(d)?;
+    let mut out = DesignBounds::default();
+    let slots = [
+        (b.k_front, &mut out.k_front),
+        (b.k_rear, &mut out.k_rear),
+        (b.c_front, &mut out.c_front),
+        (b.c_rear, &mut out.c_rear),
+        (b.k_seat, &mut out.k_seat),
+        (b.c_seat, &mut out.c_seat),
+    ];
+    for (given, range) in slots {
+        if let Some(p) = given {
+            range.lower = p.lower.unwrap_or(range.lower);
+            range.upper = p.upper.unwrap_or(range.upper);
+        }
+    }
+    Ok(out)
+}
+
+/// The file's sections as read: the road stays a table until its files can be found.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct Sections {
+    vehicle: Vehicle,
+    #[serde(deserialize_with = "bounds_or_paper")]
+    bounds: DesignBounds,
+    road: toml::Table,
+    study: StudySettings,
+    optimize: OptimizeSettings,
+}
+
+impl Default for Sections {
+    fn default() -> Self {
+        let c = Config::default();
+        Self {
+            vehicle: c.vehicle,
+            bounds: c.bounds,
+            road: toml::Table::new(),
+            study: c.study,
+            optimize: c.optimize,
+        }
+    }
+}
+
+/// The sections as written (and in `summary.json`).
+#[derive(Serialize)]
+struct Written<'a> {
+    vehicle: &'a Vehicle,
+    bounds: &'a DesignBounds,
+    road: toml::Table,
+    study: &'a StudySettings,
+    optimize: &'a OptimizeSettings,
+}
+
+impl Serialize for Config {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        Written {
+            vehicle: &self.vehicle,
+            bounds: &self.bounds,
+            road: self.road.to_table(),
+            study: &self.study,
+            optimize: &self.optimize,
+        }
+        .serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Config {
+    /// From an already parsed document (a `summary.json`): profile points are inline.
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let s = Sections::deserialize(d)?;
+        let road =
+            RoadConfig::from_table(s.road, Path::new(".")).map_err(serde::de::Error::custom)?;
+        Ok(Config {
+            vehicle: s.vehicle,
+            bounds: s.bounds,
+            road,
+            study: s.study,
+            optimize: s.optimize,
+        })
+    }
+}
+
+/// Line (1-based) of a byte offset.
+fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
+impl Config {
+    /// Reads and validates a TOML file; a profile file it names is relative to it.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound | std::io::ErrorKind::InvalidData => {
+                Error::input(format!("--config {}: {e}", path.display()))
+            }
+            _ => Error::io("read", path, e),
+        })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        Self::parse_in(&text, base).map_err(|e| Error::input(format!("{}: {e}", path.display())))
+    }
+
+    /// Parses and validates TOML text (profile files relative to the current directory).
+    pub fn parse(text: &str) -> Result<Self> {
+        Self::parse_in(text, Path::new("."))
+    }
+
+    fn parse_in(text: &str, base: &Path) -> Result<Self> {
+        let de = toml::Deserializer::new(text);
+        let s: Sections = serde_path_to_error::deserialize(de).map_err(|e| {
+            let inner = e.inner();
+            let at = inner.span().map(|s| format!("line {}: ", line_of(text, s.start)));
+            let path = e.path().to_string();
+            let key = if path == "." { String::new() } else { format!("{path}: ") };
+            let msg = inner.message().replace('\n', "; ");
+            Error::input(format!("{}{key}{msg}", at.unwrap_or_default()))
+        })?;
+        let road = RoadConfig::from_table(s.road, base)?;
+        let c = Config {
+            vehicle: s.vehicle,
+            bounds: s.bounds,
+            road,
+            study: s.study,
+            optimize: s.optimize,
+        };
+        c.validate()?;
+        Ok(c)
+    }
+
+    /// The study road.
+    pub fn road(&self) -> &Road {
+        &self.road.road
+    }
+
+    /// Checks the vehicle, the bounds, the road and the study settings.
+    pub fn validate(&self) -> Result<()> {
+        self.vehicle.validate()?;
+        self.bounds.validate()?;
+        self.road().validate(self.vehicle.tyre_damping)?;
+        let s = &self.study;
+        if s.population < 4 {
+            return Err(Error::input(format!(
+                "study.population = {}: expected at least 4",
+                s.population
+            )));
+        }
+        if s.generations < 1 {
+            return Err(Error::input("study.generations = 0: expected at least 1"));
+        }
+        for m in Metric::ALL {
+            let w = s.weights.get(m);
+            if !(w.is_finite() && w >= 0.0) {
+                return Err(Error::input(format!(
+                    "study.weights.{} = {}: expected a finite number >= 0",
+                    m.code(),
+                    shown(w)
+                )));
+            }
+        }
+        if let Some(sc) = &self.optimize.scales {
+            for m in Metric::ALL {
+                let v = sc.get(m);
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(Error::input(format!(
+                        "optimize.scales.{} = {}: expected a finite number > 0",
+                        m.code(),
+                        shown(v)
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks the `reproduce` study's pairs and weights: two different metrics per pair,
+    /// every metric minimised by some pair (its scale), not every weight of a group zero.
+    pub fn validate_paper_study(&self) -> Result<()> {
+        let s = &self.study;
+        if s.pairs.is_empty() {
+            return Err(Error::input("study.pairs is empty: expected the double-objective studies, e.g. [[\"SA\", \"TF\"]]"));
+        }
+        for (k, [a, b]) in s.pairs.iter().enumerate() {
+            if a == b {
+                return Err(Error::input(format!(
+                    "study.pairs[{k}] = [{0:?}, {0:?}]: expected two different metrics",
+                    a.code()
+                )));
+            }
+        }
+        for m in Metric::ALL {
+            if !s.pairs.iter().any(|p| p.contains(&m)) {
+                return Err(Error::input(format!(
+                    "study.pairs: no pair minimises {}, whose minimum is the scale of the weighted study; every one of SA PA RA TF TV SD must appear",
+                    m.code()
+                )));
+            }
+        }
+        for (group, comfort) in [("SA, PA, RA", true), ("TF, TV, SD", false)] {
+            let all_zero = Metric::ALL
+                .iter()
+                .filter(|m| m.is_comfort() == comfort)
+                .all(|&m| s.weights.get(m) == 0.0);
+            if all_zero {
+                return Err(Error::input(format!(
+                    "study.weights: {group} are all 0, so {} would be 0 for every design: give one a weight > 0",
+                    if comfort { "SNC" } else { "SNS" }
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// The configuration as TOML text (reads back to the same configuration).
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+}
+
+/// The names of the design variables, for messages.
+pub fn design_variables() -> String {
+    DESIGN_VARIABLES.join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::objectives::Objective;
+
+    #[test]
+    fn the_printed_default_is_the_built_in_default() {
+        assert_eq!(Config::parse(DEFAULT_CONFIG).unwrap(), Config::default());
+    }
+
+    #[test]
+    fn the_printed_default_study_is_the_built_in_default() {
+        assert_eq!(
+            Config::parse(&format!("{DEFAULT_CONFIG}{DEFAULT_STUDY}")).unwrap(),
+            Config::default()
+        );
+    }
+
+    #[test]
+    fn an_empty_file_is_the_default() {
+        assert_eq!(Config::parse("").unwrap(), Config::default());
+    }
+
+    #[test]
+    fn a_config_reads_back_from_its_toml_and_json() {
+        let mut c = Config::default();
+        c.study.seed = 7;
+        c.road.road = Road::paper_bumps_high();
+        assert_eq!(Config::parse(&c.to_toml()).unwrap(), c);
+        let json = serde_json::to_string(&c).unwrap();
+        assert_eq!(serde_json::from_str::<Config>(&json).unwrap(), c);
+    }
+
+    #[test]
+    fn unknown_keys_are_named_with_their_line() {
+        let e = Config::parse("[vehicle]\nsprung_mas = 1.0\n").unwrap_err().to_string();
+        assert!(e.contains("line 2: vehicle.sprung_mas"), "{e}");
+        let e = Config::parse("[vehicle]\nsprung_mass = \"abc\"\n").unwrap_err().to_string();
+        assert!(e.contains("vehicle.sprung_mass") && !e.contains('\n'), "{e}");
+    }
+
+    #[test]
+    fn partial_tables_keep_the_defaults_of_the_missing_keys() {
+        let c = Config::parse(
+            "[bounds]\nk_front = { lower = 80000.0 }\n[study]\nweights = { SA = 2.0 }\n",
+        )
+        .unwrap();
+        assert_eq!(c.bounds.k_front.lower, 80000.0);
+        assert_eq!(c.bounds.k_front.upper, 100000.0);
+        assert_eq!(c.study.weights.SA, 2.0);
+        assert_eq!(c.study.weights.PA, 1.0);
+    }
+
+    #[test]
+    fn objectives_and_constraints_are_typed_when_read() {
+        let c = Config::parse(
+            "[optimize]\nobjectives = [\"SA\", \"SD\"]\nconstraints = [\"TF<=40000\"]\n",
+        )
+        .unwrap();
+        assert_eq!(c.optimize.objectives[1], Objective::Metric(Metric::SuspensionDeflection));
+        assert_eq!(c.optimize.constraints[0].bound, 40000.0);
+        let e = Config::parse("[optimize]\nobjectives = [\"XX\"]\n").unwrap_err().to_string();
+        assert!(e.contains("optimize.objectives") && e.contains("unknown objective \"XX\""), "{e}");
+    }
+}

@@ -1,0 +1,154 @@
+//! The settings of studies: `[study]` (seed, budgets, scheme, knee, the paper's pairs and
+//! weights) and `[optimize]` (objectives, constraints, scales).
+
+use std::collections::BTreeMap;
+
+use moea::decision::KneeMethod;
+use ride::{Metric, RideMetrics};
+use serde::{Deserialize, Deserializer, Serialize};
+
+use crate::objectives::{Constraint, Objective};
+
+/// The variation scheme, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Scheme {
+    /// Tournament, SBX, polynomial mutation.
+    SbxPm,
+    /// The seed paper's: random parents, arithmetic crossover, Gaussian mutation.
+    Paper,
+}
+
+impl Scheme {
+    /// The name used in flags and files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::SbxPm => "sbx-pm",
+            Scheme::Paper => "paper",
+        }
+    }
+
+    /// The optimizer's variation with the reference defaults.
+    pub fn variation(self) -> moea::Variation {
+        match self {
+            Scheme::SbxPm => moea::Variation::SbxPm(moea::SbxPm::default()),
+            Scheme::Paper => {
+                moea::Variation::ArithmeticGaussian(moea::ArithmeticGaussian::default())
+            }
+        }
+    }
+}
+
+/// The knee method, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Knee {
+    /// Farthest from the line through X and Y (normalised).
+    Distance,
+    /// Closest to the normalised utopia point.
+    Utopia,
+}
+
+impl Knee {
+    /// The name used in flags and files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Knee::Distance => "distance",
+            Knee::Utopia => "utopia",
+        }
+    }
+
+    /// The decision-making method.
+    pub fn method(self) -> KneeMethod {
+        match self {
+            Knee::Distance => KneeMethod::Distance,
+            Knee::Utopia => KneeMethod::Utopia,
+        }
+    }
+}
+
+/// Settings shared by `reproduce` and `optimize`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct StudySettings {
+    /// Base seed; study k of a run uses seed + k.
+    pub seed: u64,
+    /// Population size N.
+    pub population: usize,
+    /// Generations per study.
+    pub generations: usize,
+    /// Variation scheme.
+    pub scheme: Scheme,
+    /// How Z is picked.
+    pub knee: Knee,
+    /// The double-objective studies of `reproduce`: (comfort metric, safety metric).
+    pub pairs: Vec<[Metric; 2]>,
+    /// Weights w_q of SNC and SNS; a metric not given weighs 1.
+    #[serde(deserialize_with = "weights_or_one")]
+    pub weights: RideMetrics,
+}
+
+/// The default number of generations per study (converged: see docs/STUDY.md).
+pub const DEFAULT_GENERATIONS: usize = 200;
+
+/// The paper's five double-objective studies (SPEC §5 step 1).
+pub const PAPER_PAIRS: [[Metric; 2]; 5] = {
+    use Metric::*;
+    [
+        [SeatAcceleration, TyreForce],
+        [SeatAcceleration, WheelVelocity],
+        [SeatAcceleration, SuspensionDeflection],
+        [PitchAcceleration, TyreForce],
+        [RollAcceleration, TyreForce],
+    ]
+};
+
+impl Default for StudySettings {
+    fn default() -> Self {
+        Self {
+            seed: 1,
+            population: 200,
+            generations: DEFAULT_GENERATIONS,
+            scheme: Scheme::SbxPm,
+            knee: Knee::Distance,
+            pairs: PAPER_PAIRS.to_vec(),
+            weights: RideMetrics::splat(1.0),
+        }
+    }
+}
+
+/// Objectives and constraints of `optimize`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OptimizeSettings {
+    /// Two or more of SA PA RA TF TV SD SNC SNS.
+    pub objectives: Vec<Objective>,
+    /// Constraints such as `SD<=0.2`.
+    pub constraints: Vec<Constraint>,
+    /// Scales s_q, needed when SNC or SNS is an objective or constrained.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scales: Option<RideMetrics>,
+}
+
+impl Default for OptimizeSettings {
+    fn default() -> Self {
+        Self {
+            objectives: vec![
+                Objective::Metric(Metric::SeatAcceleration),
+                Objective::Metric(Metric::TyreForce),
+            ],
+            constraints: Vec::new(),
+            scales: None,
+        }
+    }
+}
+
+/// Weights by metric code; a metric not given weighs 1.
+fn weights_or_one<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<RideMetrics, D::Error> {
+    let given: BTreeMap<Metric, f64> = BTreeMap::deserialize(d)?;
+    let mut w = RideMetrics::splat(1.0);
+    for (m, v) in given {
+        w.set(m, v);
+    }
+    Ok(w)
+}

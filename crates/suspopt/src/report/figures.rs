@@ -1,0 +1,209 @@
+//! The report's figures from the typed files: the fronts with their chosen points and W
+//! (the paper's Figs. 3–8), the responses of the chosen design against W (Figs. 9–14, 16,
+//! 18) and the convergence of every study.
+
+use moea::dominance::dominates;
+use ride::RideMetrics;
+
+use crate::error::{Error, Result};
+use crate::objectives::{Objective, Weighting};
+use crate::output::sig;
+use crate::report::plots::{self, Line, MarkKind, Marked, W_COLOUR, Z_COLOUR};
+use crate::report::Study;
+use crate::studydir::series::QUANTITIES;
+use crate::studydir::summary::BumpRoads;
+use crate::studydir::{Point, PointLabel, Series};
+
+/// One figure: its file under `figures/`, its SVG and its caption.
+pub struct Figure {
+    /// File name, e.g. `front-SA-TF.svg`.
+    pub file: String,
+    /// The SVG document.
+    pub svg: String,
+    /// The caption.
+    pub caption: String,
+}
+
+/// The figure-number prefix (`Fig. 3: `) when the study is the paper's, else nothing.
+fn numbered(paper: bool, n: usize) -> String {
+    if paper {
+        format!("Fig. {n}: ")
+    } else {
+        String::new()
+    }
+}
+
+/// How a chosen point is marked on its front: X and Y (or the best of the first and the
+/// second objective) and Z.
+fn mark_kind(label: PointLabel, objectives: &[Objective]) -> Option<MarkKind> {
+    match label {
+        PointLabel::X(_) => Some(MarkKind::X),
+        PointLabel::Y(_) => Some(MarkKind::Y),
+        PointLabel::Z(_) => Some(MarkKind::Z),
+        PointLabel::Best(o) if objectives.first() == Some(&o) => Some(MarkKind::X),
+        PointLabel::Best(o) if objectives.get(1) == Some(&o) => Some(MarkKind::Y),
+        PointLabel::Best(_) => None,
+    }
+}
+
+/// The fronts: one figure per study, in its first two objectives.
+pub fn fronts(
+    studies: &[Study],
+    points: &[Point],
+    w: &RideMetrics,
+    weighting: Option<&Weighting>,
+    paper: bool,
+) -> Result<Vec<Figure>> {
+    let mut out = Vec::new();
+    for (k, st) in studies.iter().enumerate() {
+        let (a, b) = (st.objectives[0], st.objectives[1]);
+        let (ca, cb) = (st.front.column(a), st.front.column(b));
+        let (Some(ca), Some(cb)) = (ca, cb) else {
+            return Err(Error::Failed(format!("front {} lacks its objectives", st.name)));
+        };
+        let pts: Vec<(f64, f64)> =
+            st.front.rows.iter().map(|r| (r.values[ca], r.values[cb])).collect();
+        let value = |o: Objective, m: &RideMetrics| o.value(m, weighting);
+        let mut marks = Vec::new();
+        for p in points.iter().filter(|p| p.study == st.name) {
+            if let Some(kind) = mark_kind(p.label, &st.objectives) {
+                marks.push(Marked { label: p.label.to_string(), at: (p.f[0], p.f[1]), kind });
+            }
+        }
+        let weighted = a.is_weighted() || b.is_weighted();
+        if weighted {
+            for p in points.iter().filter(|p| p.study != st.name) {
+                let at = (value(a, &p.metrics), value(b, &p.metrics));
+                marks.push(Marked { label: p.label.to_string(), at, kind: MarkKind::Other });
+            }
+        }
+        let wat = (value(a, w), value(b, w));
+        let w_shown = wat.0.is_finite() && wat.1.is_finite();
+        if w_shown {
+            marks.push(Marked { label: "W".into(), at: wat, kind: MarkKind::W });
+        }
+        let w_dominated = pts.iter().any(|&(x, y)| dominates(&[x, y], &[wat.0, wat.1]));
+        let title = format!("{}Pareto front {a} vs {b}", numbered(paper, k + 3));
+        let caption = format!(
+            "{title}. Grey: the {} non-dominated designs of the final population. X is the best {a}, Y the best {b}, Z the trade-off point{}{}",
+            pts.len(),
+            if weighted { "; triangles: the points of the other studies" } else { "" },
+            match (w_shown, w_dominated) {
+                (false, _) => ".".to_string(),
+                (true, true) => "; W is the reference design of Shirahatti et al. (2008), dominated by the front.".into(),
+                (true, false) => "; W is the reference design of Shirahatti et al. (2008), not dominated by this front.".into(),
+            },
+        );
+        out.push(Figure {
+            file: format!("front-{}.svg", st.name),
+            svg: plots::front(&title, &a.label(), &b.label(), &pts, &marks)?,
+            caption,
+        });
+    }
+    Ok(out)
+}
+
+/// The responses of the chosen design (`label`) against W on the study road.
+pub fn study_road(series: &Series, label: &str, road: &str, paper: bool) -> Result<Vec<Figure>> {
+    let axes = [
+        ("SA", "seat acceleration z̈p [m/s²]"),
+        ("PA", "body pitch acceleration θ̈ [rad/s²]"),
+        ("RA", "body roll acceleration φ̈ [rad/s²]"),
+        ("Σ|TF_i|", "Σ|dynamic tyre force| [N]"),
+        ("Σ|TV_i|", "Σ|wheel velocity| [m/s]"),
+        ("Σ|SD_i|", "Σ|suspension deflection| [m]"),
+    ];
+    let mut out = Vec::new();
+    for (k, (q, (shown, axis))) in QUANTITIES.iter().zip(axes).enumerate() {
+        let column = |who: &str| {
+            series
+                .points(&format!("{who}_{q}"))
+                .ok_or_else(|| Error::Failed(format!("the study-road responses lack {who}_{q}")))
+        };
+        let (z, wv) = (column(label)?, column("W")?);
+        let peak = |s: &[(f64, f64)]| s.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+        let title = format!("{}{shown} of {label} and W, study road", numbered(paper, 9 + k));
+        let caption = format!(
+            "{title}: {road}. Peak: {label} {}, W {} ({:+.1} % for {label}; sampled at 1 ms, the exact maxima are in the tables).",
+            sig(peak(&z), 4),
+            sig(peak(&wv), 4),
+            100.0 * (peak(&z) / peak(&wv) - 1.0)
+        );
+        let lines = [
+            Line { name: label.into(), points: &z, colour: Z_COLOUR },
+            Line { name: "W".into(), points: &wv, colour: W_COLOUR },
+        ];
+        out.push(Figure {
+            file: format!("study-road-{q}.svg"),
+            svg: plots::lines(&title, "time [s]", axis, &lines)?,
+            caption,
+        });
+    }
+    Ok(out)
+}
+
+/// The seat acceleration of the chosen design against W on the paper's two bump roads.
+pub fn bump_roads(
+    low: &Series,
+    high: &Series,
+    peaks: &BumpRoads,
+    label: &str,
+    paper: bool,
+) -> Result<Vec<Figure>> {
+    let mut out = Vec::new();
+    for (road, series, peak, fig, what) in [
+        ("bumps-low", low, peaks.low, 16, "two bumps λ = 20 m at 20 m/s (1 Hz)"),
+        ("bumps-high", high, peaks.high, 18, "ten bumps λ = 0.4 m at 20 m/s (50 Hz)"),
+    ] {
+        let column = |c: &str| {
+            series.points(c).ok_or_else(|| Error::Failed(format!("{road} responses lack {c}")))
+        };
+        let (z, wv) = (column(&format!("{label}_SA"))?, column("W_SA")?);
+        let title = format!("{}seat acceleration of {label} and W, {road}", numbered(paper, fig));
+        let change = if peak.improvement_percent >= 0.0 { "lowers" } else { "raises" };
+        let caption = format!(
+            "{title}: {what}, h = 5 cm. {label} {change} W's peak seat acceleration by {:.1} % (exact maxima{}).",
+            peak.improvement_percent.abs(),
+            if paper { "; the paper reports about 10 %" } else { "" }
+        );
+        let lines = [
+            Line { name: label.into(), points: &z, colour: Z_COLOUR },
+            Line { name: "W".into(), points: &wv, colour: W_COLOUR },
+        ];
+        out.push(Figure {
+            file: format!("{road}-SA.svg"),
+            svg: plots::lines(&title, "time [s]", "seat acceleration z̈p [m/s²]", &lines)?,
+            caption,
+        });
+    }
+    Ok(out)
+}
+
+/// Hypervolume per generation of every study, divided by its final value.
+pub fn convergence(studies: &[Study]) -> Result<Figure> {
+    let series: Vec<(String, Vec<(f64, f64)>)> = studies
+        .iter()
+        .map(|st| {
+            let last = st.history.last().map_or(1.0, |h| h.hypervolume);
+            let scale = if last > 0.0 { last } else { 1.0 };
+            let pts =
+                st.history.iter().map(|h| (h.generation as f64, h.hypervolume / scale)).collect();
+            (st.name.clone(), pts)
+        })
+        .collect();
+    let lines: Vec<Line> = series
+        .iter()
+        .enumerate()
+        .map(|(k, (n, p))| Line { name: n.clone(), points: p, colour: plots::palette(k) })
+        .collect();
+    Ok(Figure {
+        file: "convergence.svg".into(),
+        svg: plots::lines(
+            "Convergence: hypervolume per generation",
+            "generation",
+            "hypervolume / final hypervolume",
+            &lines,
+        )?,
+        caption: "Hypervolume of each study's feasible first front per generation, divided by its final value (each study's reference point is in history/<study>.csv). Flat lines at 1: converged.".into(),
+    })
+}

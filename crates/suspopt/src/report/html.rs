@@ -1,0 +1,196 @@
+//! The HTML page of the report and the Markdown tables beside it.
+
+use std::fmt::Write as _;
+
+use ride::modal::FULL_CAR_MODE_LABELS;
+use ride::Metric;
+
+use crate::output::{html_escape as esc, sig};
+use crate::report::figures::Figure;
+use crate::report::tables::{self, Cells};
+use crate::studydir::summary::RunKind;
+use crate::studydir::{DesignModes, Point, Summary};
+
+/// The tables of a run: Table 3 always, Tables 4 and 5 for the paper's study.
+pub struct Tables {
+    paper: bool,
+    t3: Cells,
+    t4: Option<(String, Cells)>,
+    t5: Option<Cells>,
+}
+
+impl Tables {
+    pub fn new(s: &Summary, points: &[Point], paper: bool) -> Self {
+        let reproduce = s.command == RunKind::Reproduce;
+        let t4 = reproduce.then(|| {
+            let title = if paper {
+                "Table 4: the reference design W on the paper's step road".to_string()
+            } else {
+                format!("Table 4: the reference design W on the study road ({})", s.road)
+            };
+            (title, tables::table4(&s.w, paper))
+        });
+        Self {
+            paper,
+            t3: tables::table3(points),
+            t4,
+            t5: reproduce.then(|| tables::table5(&s.w, points)),
+        }
+    }
+
+    fn table4_note(paper: bool) -> &'static str {
+        if paper {
+            ""
+        } else {
+            "The paper's Table 4 is for its car on the 5 cm ideal step at 20 m/s; this study's car or road differs, so there is nothing to compare with."
+        }
+    }
+
+    /// `(n, text)` of `table<n>.md`.
+    pub fn markdown(&self, s: &Summary) -> Vec<(u32, String)> {
+        let footer = format!(
+            "\n_Written by suspopt {}; seeds, budgets and the whole configuration are in summary.json._\n",
+            s.suspopt
+        );
+        let mut out = vec![(
+            3,
+            format!(
+                "# Table 3: optimum points of every study\n\nF1, F2, …: the study's objectives in the order of its name (SNC and SNS for the weighted study).\n\n{}{footer}",
+                self.t3.markdown()
+            ),
+        )];
+        if let Some((title, t4)) = &self.t4 {
+            let note = Self::table4_note(self.paper);
+            let note = if note.is_empty() { String::new() } else { format!("{note}\n\n") };
+            out.push((4, format!("# {title}\n\n{note}{}{footer}", t4.markdown())));
+        }
+        if let Some(t5) = &self.t5 {
+            out.push((
+                5,
+                format!(
+                    "# Table 5: maximum seat acceleration of W and of every trade-off point\n\n{}{footer}",
+                    t5.markdown()
+                ),
+            ));
+        }
+        out
+    }
+}
+
+fn section(h: &mut String, id: &str, title: &str, note: &str, cells: &Cells) {
+    let _ =
+        writeln!(h, "<section id=\"{id}\"><h2>{}</h2>{note}{}</section>", esc(title), cells.html());
+}
+
+/// The whole page.
+pub fn page(s: &Summary, tables: &Tables, figures: &[Figure], modes: &[DesignModes]) -> String {
+    let paper = tables.paper;
+    let mut h = String::new();
+    let title = match s.command {
+        RunKind::Reproduce if paper => "suspopt: the paper's study",
+        RunKind::Reproduce => "suspopt: the paper's study on another car or road",
+        RunKind::Optimize => "suspopt: optimisation study",
+    };
+    let _ = write!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{0}</title><style>{CSS}</style></head><body>\n<h1>{0}</h1>\n",
+        esc(title)
+    );
+    run_section(&mut h, s);
+    if let Some((title, t4)) = &tables.t4 {
+        let note = Tables::table4_note(paper);
+        let note = if note.is_empty() { String::new() } else { format!("<p>{}</p>", esc(note)) };
+        section(&mut h, "table4", title, &note, t4);
+    }
+    section(
+        &mut h,
+        "table3",
+        "Table 3: the optimum points of every study",
+        "<p>F1, F2, …: the study's objectives in the order of its name (SNC and SNS for SNC-SNS). X: best F1, Y: best F2, Z: trade-off. Design variables in whole N/m and N·s/m (full precision in points.csv).</p>",
+        &tables.t3,
+    );
+    if let Some(t5) = &tables.t5 {
+        section(
+            &mut h,
+            "table5",
+            "Table 5: maximum seat acceleration of W and of every trade-off point",
+            "",
+            t5,
+        );
+    }
+    h.push_str("<section id=\"figures\"><h2>Figures</h2>\n");
+    for f in figures {
+        let _ = writeln!(
+            h,
+            "<figure id=\"{}\">{}<figcaption>{}</figcaption></figure>",
+            esc(&f.file),
+            f.svg,
+            esc(&f.caption)
+        );
+    }
+    h.push_str("</section>\n");
+    modes_section(&mut h, modes);
+    h.push_str("<footer>Written by suspopt from the files of this directory; regenerate with <code>suspopt report DIR</code>.</footer></body></html>\n");
+    h
+}
+
+fn run_section(h: &mut String, s: &Summary) {
+    let _ = write!(h, "<section id=\"run\"><h2>What was run</h2><table class=\"kv\">");
+    let kv = |h: &mut String, k: &str, v: String| {
+        let _ = write!(h, "<tr><th>{}</th><td>{}</td></tr>", esc(k), esc(&v));
+    };
+    let command = match s.command {
+        RunKind::Reproduce => "reproduce",
+        RunKind::Optimize => "optimize",
+    };
+    kv(h, "program", format!("suspopt {} {command}", s.suspopt));
+    kv(h, "seed", s.seed.to_string());
+    kv(h, "population × generations", format!("{} × {}", s.population, s.generations));
+    kv(h, "variation scheme", s.variation_scheme.name().into());
+    kv(h, "knee method", s.knee_method.name().into());
+    kv(h, "road", s.road.clone());
+    // The one machine-dependent value of the report, marked so that comparisons can skip it.
+    let _ = write!(
+        h,
+        "<tr><th>wall time</th><td id=\"wall-time\">{:.1} s</td></tr>",
+        s.wall_time_s.total
+    );
+    if let Some(sc) = &s.scales {
+        let text: Vec<String> =
+            Metric::ALL.iter().map(|&q| format!("{} = {}", q.code(), sig(sc.get(q), 6))).collect();
+        kv(h, "scales s_q", text.join(", "));
+    }
+    if !s.constraints.is_empty() {
+        let c: Vec<String> = s.constraints.iter().map(|c| c.to_string()).collect();
+        kv(h, "constraints", c.join(", "));
+    }
+    let _ = writeln!(
+        h,
+        "</table><details><summary>Full configuration</summary><pre>{}</pre></details></section>",
+        esc(&s.config.to_toml())
+    );
+}
+
+fn modes_section(h: &mut String, modes: &[DesignModes]) {
+    h.push_str("<section id=\"modes\"><h2>Natural frequencies and damping ratios</h2><p>Undamped-equivalent natural frequency f<sub>n</sub> [Hz] and damping ratio ζ of each mode, labelled by its dominant coordinate.</p><table><tr><th>point</th>");
+    for l in FULL_CAR_MODE_LABELS {
+        let _ = write!(h, "<th>{}</th>", esc(l));
+    }
+    h.push_str("</tr>");
+    for d in modes {
+        let _ = write!(h, "<tr><td>{}</td>", esc(&d.name));
+        for m in &d.modes {
+            let _ = write!(h, "<td>{:.2} Hz<br><span class=\"z\">ζ {:.2}</span></td>", m[0], m[2]);
+        }
+        h.push_str("</tr>");
+    }
+    h.push_str("</table></section>\n");
+}
+
+const CSS: &str = "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}\
+h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}\
+table{border-collapse:collapse;font-size:.85em;margin:.5em 0;display:block;overflow-x:auto}\
+th,td{border:1px solid #ddd;padding:.25em .5em;text-align:right;white-space:nowrap}\
+th{background:#f4f4f4}table.kv th,table.kv td{text-align:left}td:first-child,td:nth-child(2){text-align:left}\
+figure{margin:1.5em 0}figure svg{max-width:100%;height:auto}figcaption{font-size:.9em;color:#444;max-width:720px}\
+.z{color:#777;font-size:.9em}pre{background:#f8f8f8;padding:.5em;font-size:.8em;overflow-x:auto}footer{margin-top:3em;color:#777;font-size:.85em}";

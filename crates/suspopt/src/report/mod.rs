@@ -1,0 +1,94 @@
+//! The report of a study directory, from its files alone: `table3.md` … `table5.md`,
+//! `figures/*.svg` and the self-contained `report.html` (inline SVG and CSS, nothing
+//! fetched). `suspopt report DIR` writes the same bytes as the run that made the directory.
+//!
+//! No model work is redone: W's metrics, the bump roads' peaks and the modes are read from
+//! `summary.json` and `modes.csv`; only arithmetic on them (SNC, SNS) is done here.
+
+mod figures;
+mod html;
+pub mod plots;
+pub mod tables;
+
+use ride::Vehicle;
+
+use crate::config::PAPER_PAIRS;
+use crate::error::Result;
+use crate::objectives::{Objective, Weighting};
+use crate::output::write_atomic;
+use crate::roads::is_paper_step;
+use crate::studydir::series::{study_road_columns, STUDY_ROAD};
+use crate::studydir::summary::RunKind;
+use crate::studydir::{self, Front, HistoryRow, Series, StudyDir, Summary};
+
+/// One study's files, read.
+pub struct Study {
+    /// Its name.
+    pub name: String,
+    /// Its objectives.
+    pub objectives: Vec<Objective>,
+    /// Its front.
+    pub front: Front,
+    /// Its history.
+    pub history: Vec<HistoryRow>,
+}
+
+/// Whether the run is the paper's study under the paper's conditions: its car, its step
+/// road and its five pairs. Only then do Table 4 and the figures compare with and number
+/// as the paper.
+pub fn is_paper_study(s: &Summary) -> bool {
+    s.command == RunKind::Reproduce
+        && s.config.vehicle == Vehicle::default()
+        && is_paper_step(s.config.road())
+        && s.config.study.pairs == PAPER_PAIRS
+}
+
+/// Reads `dir` and writes its tables, figures and report.
+pub fn write(dir: &StudyDir) -> Result<()> {
+    let summary = Summary::read(&dir.summary())?;
+    let studies = summary
+        .studies
+        .iter()
+        .map(|s| {
+            Ok(Study {
+                name: s.study.clone(),
+                objectives: s.objectives.clone(),
+                front: Front::read(&dir.front(&s.study), &s.objectives[..2])?,
+                history: studydir::history::read(&dir.history(&s.study), &s.objectives)?,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let names: Vec<(String, Vec<Objective>)> =
+        summary.studies.iter().map(|s| (s.study.clone(), s.objectives.clone())).collect();
+    let points = studydir::points::read(&dir.points(), &names)?;
+    let mut designs: Vec<String> =
+        points.iter().map(|p| format!("{} {}", p.study, p.label)).collect();
+    designs.push("W".into());
+    let modes = studydir::modes::read(&dir.modes(), &designs)?;
+    let paper = is_paper_study(&summary);
+    let weighting = summary.scales.map(|scales| Weighting { scales, weights: summary.weights });
+    let mut figs = figures::fronts(&studies, &points, &summary.w, weighting.as_ref(), paper)?;
+    if let Some(rp) = &summary.response_point {
+        let label = rp.point.as_str();
+        let names = study_road_columns(label);
+        let columns: Vec<&str> = names.iter().map(String::as_str).collect();
+        let road = Series::read(&dir.response(STUDY_ROAD), &columns)?;
+        figs.extend(figures::study_road(&road, label, &summary.road, paper)?);
+        if let Some(bumps) = &summary.bump_roads {
+            let sa = format!("{label}_SA");
+            let low = Series::read(&dir.response("bumps-low"), &["r1", &sa, "W_SA"])?;
+            let high = Series::read(&dir.response("bumps-high"), &["r1", &sa, "W_SA"])?;
+            figs.extend(figures::bump_roads(&low, &high, bumps, label, paper)?);
+        }
+    }
+    figs.push(figures::convergence(&studies)?);
+    let tables = html::Tables::new(&summary, &points, paper);
+    for (n, text) in tables.markdown(&summary) {
+        write_atomic(&dir.table(n), text.as_bytes())?;
+    }
+    for f in &figs {
+        write_atomic(&dir.figure(&f.file), f.svg.as_bytes())?;
+    }
+    let page = html::page(&summary, &tables, &figs, &modes);
+    write_atomic(&dir.report(), page.as_bytes())
+}

@@ -1,0 +1,275 @@
+//! One Pareto study: NSGA-II on the suspension problem, with its history, checkpoints and
+//! progress, and the feasible front it finds with its extremes and knee.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use moea::decision::{extremes, knee};
+use moea::dominance::lexicographic;
+use moea::indicators::hypervolume;
+use moea::{Algorithm, Nsga2, Nsga2State, State};
+use rand::SeedableRng;
+use rayon::prelude::*;
+use ride::{Design, RideMetrics};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Knee, Scheme};
+use crate::error::{Error, Result};
+use crate::objectives::Objective;
+use crate::output::write_atomic;
+use crate::problem::SuspensionProblem;
+use crate::study::progress::{Bar, Progress};
+use crate::studydir::HistoryRow;
+
+/// A design of a front with its six metrics and objective values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrontPoint {
+    /// The design variables.
+    pub design: Design,
+    /// The six metrics (re-evaluated, the same function as `suspopt evaluate`).
+    pub metrics: RideMetrics,
+    /// The study's objective values.
+    pub f: Vec<f64>,
+}
+
+/// What a finished study gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyResult {
+    /// Name, e.g. `SA-TF`.
+    pub name: String,
+    /// Objectives in order.
+    pub objectives: Vec<Objective>,
+    /// Seed of this study.
+    pub seed: u64,
+    /// Every non-dominated feasible design of the final population, sorted by the
+    /// objectives (lexicographically); exact duplicates removed.
+    pub front: Vec<FrontPoint>,
+    /// Per generation.
+    pub history: Vec<HistoryRow>,
+    /// The fixed hypervolume reference point: 1.1 × the worst value of each objective in
+    /// the initial population.
+    pub reference: Vec<f64>,
+    /// Indices in `front` of the best point of each objective (X, Y, …).
+    pub extremes: Vec<usize>,
+    /// Index in `front` of the trade-off point Z.
+    pub knee: usize,
+    /// Evaluations used.
+    pub evaluations: usize,
+    /// Wall time of this process's part of the study, s.
+    pub wall_time: f64,
+}
+
+/// A checkpoint of a study in progress.
+#[derive(Serialize, Deserialize)]
+struct Checkpoint {
+    /// What the study is (problem, seed, population, scheme): a checkpoint only resumes the
+    /// study that wrote it.
+    settings: serde_json::Value,
+    state: Nsga2State,
+    history: Vec<HistoryRow>,
+    reference: Vec<f64>,
+}
+
+/// Settings of one study run.
+pub struct StudyRun {
+    /// Name (file stem), e.g. `SA-TF`.
+    pub name: String,
+    /// The problem.
+    pub problem: SuspensionProblem,
+    /// Seed.
+    pub seed: u64,
+    /// Population size.
+    pub population: usize,
+    /// Generations.
+    pub generations: usize,
+    /// Variation scheme.
+    pub scheme: Scheme,
+    /// Knee method.
+    pub knee: Knee,
+    /// Where the checkpoint goes (`None`: none).
+    pub checkpoint: Option<PathBuf>,
+    /// Continue from the checkpoint if there is one.
+    pub resume: bool,
+    /// Progress reporting.
+    pub progress: Progress,
+}
+
+impl StudyRun {
+    fn context(&self) -> String {
+        format!("study {}", self.name)
+    }
+
+    fn load_checkpoint(&self) -> Result<Option<Checkpoint>> {
+        let Some(path) = self.checkpoint.as_ref().filter(|p| self.resume && p.exists()) else {
+            return Ok(None);
+        };
+        let bytes = std::fs::read(path).map_err(|e| Error::io("read", path, e))?;
+        let c: Checkpoint = serde_json::from_slice(&bytes).map_err(|e| {
+            Error::damaged(path, format!("not a checkpoint of this version of suspopt ({e})"))
+        })?;
+        if c.settings != self.fingerprint() {
+            return Err(Error::input(format!(
+                "--resume: the checkpoint of study {} was made with other settings (vehicle, bounds, road, objectives, seed, population or scheme); run without --resume",
+                self.name
+            )));
+        }
+        let generation = c.state.state.generation();
+        if generation > self.generations {
+            return Err(Error::input(format!(
+                "--resume: the checkpoint of study {} is at generation {generation}, beyond --generations {}; run without --resume",
+                self.name, self.generations
+            )));
+        }
+        if c.history.len() != generation + 1 || c.reference.len() != self.problem.objectives().len()
+        {
+            return Err(Error::damaged(path, "its history does not match its state"));
+        }
+        Ok(Some(c))
+    }
+
+    /// Runs (or resumes) the study to its generation budget.
+    pub fn run(self) -> Result<StudyResult> {
+        let start = Instant::now();
+        let m = self.problem.objectives().len();
+        let optimizer = |e| Error::Optimizer { context: self.context(), source: e };
+        let (mut alg, mut history, reference) = match self.load_checkpoint()? {
+            Some(c) => {
+                let path = self.checkpoint.as_ref().expect("a checkpoint was read");
+                let alg = Nsga2::resume(&self.problem, c.state)
+                    .map_err(|e| Error::damaged(path, e.to_string()))?;
+                (alg, c.history, c.reference)
+            }
+            None => {
+                let rng = rand_chacha::ChaCha8Rng::seed_from_u64(self.seed);
+                let alg = Nsga2::new(&self.problem, self.population, self.scheme.variation(), rng)
+                    .map_err(optimizer)?;
+                let reference: Vec<f64> = (0..m)
+                    .map(|k| {
+                        1.1 * alg
+                            .state()
+                            .population()
+                            .iter()
+                            .map(|i| i.f[k])
+                            .fold(f64::NEG_INFINITY, f64::max)
+                    })
+                    .collect();
+                let first = record(alg.state(), &reference);
+                (alg, vec![first], reference)
+            }
+        };
+        let bar = Bar::new(self.progress, &self.name, self.generations);
+        while alg.state().generation() < self.generations {
+            alg.step().map_err(optimizer)?;
+            history.push(record(alg.state(), &reference));
+            let s = alg.state();
+            let hv = history.last().map_or(0.0, |h| h.hypervolume);
+            bar.update(s.generation(), s.evaluations(), hv);
+            if s.generation() % 10 == 0 || s.generation() == self.generations {
+                self.save(&alg, &history, &reference)?;
+            }
+        }
+        let s = alg.state();
+        bar.finish(s.generation(), s.evaluations(), history.last().map_or(0.0, |h| h.hypervolume));
+        let front = self.final_front(s)?;
+        let objs: Vec<Vec<f64>> = front.iter().map(|p| p.f.clone()).collect();
+        let Some(z) = knee(&objs, self.knee.method()) else {
+            return Err(Error::Failed(format!(
+                "study {}: no feasible design in the final population; the constraints may be too tight",
+                self.name
+            )));
+        };
+        Ok(StudyResult {
+            name: self.name.clone(),
+            objectives: self.problem.objectives().to_vec(),
+            seed: self.seed,
+            extremes: extremes(&objs),
+            knee: z,
+            front,
+            history,
+            reference,
+            evaluations: s.evaluations(),
+            wall_time: start.elapsed().as_secs_f64(),
+        })
+    }
+
+    fn save(
+        &self,
+        alg: &Nsga2<&SuspensionProblem>,
+        history: &[HistoryRow],
+        reference: &[f64],
+    ) -> Result<()> {
+        let Some(path) = &self.checkpoint else { return Ok(()) };
+        let c = Checkpoint {
+            settings: self.fingerprint(),
+            state: alg.save(),
+            history: history.to_vec(),
+            reference: reference.to_vec(),
+        };
+        let bytes =
+            serde_json::to_vec(&c).map_err(|e| Error::Failed(format!("checkpoint: {e}")))?;
+        write_atomic(path, &bytes)
+    }
+
+    /// The settings that make the study what it is (not its generation budget, which a
+    /// resumed run may extend).
+    fn fingerprint(&self) -> serde_json::Value {
+        let p = &self.problem;
+        serde_json::json!({
+            "suspopt": env!("CARGO_PKG_VERSION"),
+            "vehicle": p.vehicle(),
+            "bounds": p.design_bounds(),
+            "road": p.road(),
+            "objectives": p.objectives(),
+            "constraints": p.constraints(),
+            "weighting": p.weighting(),
+            "seed": self.seed,
+            "population": self.population,
+            "scheme": self.scheme,
+        })
+    }
+
+    /// The feasible first front of the final population, duplicates removed, re-evaluated
+    /// for all six metrics, sorted by the objectives.
+    fn final_front(&self, state: &State) -> Result<Vec<FrontPoint>> {
+        let mut xs: Vec<Vec<f64>> =
+            state.front().iter().filter(|i| i.cv <= 0.0).map(|i| i.x.clone()).collect();
+        xs.sort_by(|a, b| lexicographic(a, b));
+        xs.dedup();
+        let designs: Vec<Design> = xs
+            .iter()
+            .map(|x| Design::try_from(x.as_slice()))
+            .collect::<Result<_, _>>()
+            .map_err(|e| Error::model(self.context(), e))?;
+        let metrics: Vec<RideMetrics> = designs
+            .par_iter()
+            .map(|d| self.problem.metrics(d))
+            .collect::<Result<_, _>>()
+            .map_err(|e| Error::model(self.context(), e))?;
+        let mut front: Vec<FrontPoint> = designs
+            .into_iter()
+            .zip(metrics)
+            .map(|(design, m)| FrontPoint {
+                design,
+                f: self.problem.objective_values(&m),
+                metrics: m,
+            })
+            .collect();
+        front.sort_by(|a, b| lexicographic(&a.f, &b.f));
+        Ok(front)
+    }
+}
+
+/// One generation's record: hypervolume of the feasible first front, best objectives.
+fn record(s: &State, reference: &[f64]) -> HistoryRow {
+    let front: Vec<Vec<f64>> =
+        s.front().iter().filter(|i| i.cv <= 0.0).map(|i| i.f.clone()).collect();
+    let m = reference.len();
+    HistoryRow {
+        generation: s.generation(),
+        evaluations: s.evaluations(),
+        hypervolume: hypervolume(&front, reference),
+        best: (0..m)
+            .map(|k| s.population().iter().map(|i| i.f[k]).fold(f64::INFINITY, f64::min))
+            .collect(),
+    }
+}

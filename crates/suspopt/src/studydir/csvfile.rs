@@ -1,0 +1,190 @@
+//! The one CSV reader of the study directory (and of `--designs` files): a header, then
+//! rows of exactly as many fields; `#` lines are comments, blank lines are skipped. Every
+//! error names the file, the line and the field.
+
+use std::path::{Path, PathBuf};
+
+use ride::{Design, DESIGN_VARIABLES};
+
+use crate::error::{Error, Result};
+
+/// Largest file the reader accepts, bytes (a study's largest file is a few MB).
+pub const MAX_FILE_BYTES: u64 = 256 << 20;
+
+/// A CSV file read whole: the header and its rows with their line numbers.
+#[derive(Debug, Clone)]
+pub struct CsvFile {
+    path: PathBuf,
+    header: Vec<String>,
+    rows: Vec<(usize, Vec<String>)>,
+}
+
+/// One row of a [`CsvFile`], for reading its fields by column name.
+#[derive(Clone, Copy)]
+pub struct Row<'a> {
+    file: &'a CsvFile,
+    line: usize,
+    cells: &'a [String],
+}
+
+impl CsvFile {
+    /// Reads `path`. A missing file, a file over [`MAX_FILE_BYTES`], a missing header or a
+    /// row with another number of fields than the header is an error naming the file (and
+    /// line).
+    pub fn read(path: &Path) -> Result<Self> {
+        let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => Error::damaged(path, "the file is missing"),
+            _ => Error::io("read", path, e),
+        })?;
+        if !meta.is_file() {
+            return Err(Error::damaged(path, "not a regular file"));
+        }
+        if meta.len() > MAX_FILE_BYTES {
+            return Err(Error::damaged(
+                path,
+                format!("{} bytes, over the limit of {MAX_FILE_BYTES}", meta.len()),
+            ));
+        }
+        let damaged = |m: String| Error::damaged(path, m);
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .comment(Some(b'#'))
+            .flexible(false)
+            .from_path(path)
+            .map_err(|e| Error::io("read", path, e.into()))?;
+        let header: Vec<String> = reader
+            .headers()
+            .map_err(|e| damaged(csv_message(&e)))?
+            .iter()
+            .map(|h| h.trim().to_string())
+            .collect();
+        if header.iter().all(|h| h.is_empty()) {
+            return Err(damaged("no header line".into()));
+        }
+        let mut rows = Vec::new();
+        for rec in reader.records() {
+            let rec = rec.map_err(|e| damaged(csv_message(&e)))?;
+            let line = rec.position().map_or(0, |p| p.line() as usize);
+            rows.push((line, rec.iter().map(|c| c.trim().to_string()).collect()));
+        }
+        Ok(Self { path: path.to_path_buf(), header, rows })
+    }
+
+    /// The file's path.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// The column names.
+    pub fn header(&self) -> &[String] {
+        &self.header
+    }
+
+    /// The rows, in file order.
+    pub fn rows(&self) -> impl Iterator<Item = Row<'_>> {
+        self.rows.iter().map(move |(line, cells)| Row { file: self, line: *line, cells })
+    }
+
+    /// Number of rows.
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// Whether there are no rows.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// The index of column `name`, or an error naming the file and the column.
+    pub fn column(&self, name: &str) -> Result<usize> {
+        self.header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| Error::damaged(&self.path, format!("no column {name:?}")))
+    }
+
+    /// An error about this file.
+    pub fn damaged(&self, message: impl Into<String>) -> Error {
+        Error::damaged(&self.path, message)
+    }
+
+    /// Checks that the header is exactly `expected`.
+    pub fn expect_header(&self, expected: &[String]) -> Result<()> {
+        if self.header != expected {
+            return Err(self.damaged(format!(
+                "header {:?}, expected {:?}",
+                self.header.join(","),
+                expected.join(",")
+            )));
+        }
+        Ok(())
+    }
+}
+
+impl Row<'_> {
+    /// The line of the file this row is on.
+    pub fn line(&self) -> usize {
+        self.line
+    }
+
+    /// An error about this row.
+    pub fn damaged(&self, message: impl std::fmt::Display) -> Error {
+        self.file.damaged(format!("line {}: {message}", self.line))
+    }
+
+    /// The text in column `c`.
+    pub fn text(&self, c: usize) -> &str {
+        &self.cells[c]
+    }
+
+    /// The text of the named column.
+    pub fn text_of(&self, name: &str) -> Result<&str> {
+        Ok(self.text(self.file.column(name)?))
+    }
+
+    /// The finite number in column `c`.
+    pub fn number(&self, c: usize) -> Result<f64> {
+        let cell = self.text(c);
+        let name = &self.file.header[c];
+        match cell.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            Ok(v) => Err(self.damaged(format!("field {name} = {v} is not finite"))),
+            Err(_) if cell.is_empty() => Err(self.damaged(format!("field {name} is missing"))),
+            Err(_) => Err(self.damaged(format!("field {name} = {cell:?} is not a number"))),
+        }
+    }
+
+    /// The finite number in the named column.
+    pub fn number_of(&self, name: &str) -> Result<f64> {
+        self.number(self.file.column(name)?)
+    }
+
+    /// A non-negative whole number in the named column.
+    pub fn count_of(&self, name: &str) -> Result<usize> {
+        let cell = self.text_of(name)?;
+        cell.parse().map_err(|_| {
+            self.damaged(format!("field {name} = {cell:?} is not a whole number >= 0"))
+        })
+    }
+
+    /// The six design variables, by their column names.
+    pub fn design(&self) -> Result<Design> {
+        let mut x = [0.0; 6];
+        for (k, name) in DESIGN_VARIABLES.iter().enumerate() {
+            x[k] = self.number_of(name)?;
+        }
+        Ok(Design::from_array(x))
+    }
+}
+
+/// One line of a csv crate error, with its line number where it has one.
+fn csv_message(e: &csv::Error) -> String {
+    let line = e.position().map(|p| format!("line {}: ", p.line())).unwrap_or_default();
+    match e.kind() {
+        csv::ErrorKind::UnequalLengths { expected_len, len, .. } => {
+            format!("{line}{len} fields where the header has {expected_len}")
+        }
+        csv::ErrorKind::Utf8 { .. } => format!("{line}not UTF-8 text"),
+        _ => format!("{line}{}", e.to_string().replace('\n', " ")),
+    }
+}

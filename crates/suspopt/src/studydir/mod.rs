@@ -1,0 +1,151 @@
+//! The study directory as typed files: one model used by the runs that write it and by the
+//! report that reads it. Every reader checks what it reads, and a damaged or hand-edited
+//! file gives one line naming the file, the row and the field (exit code 2).
+//!
+//! | file | type |
+//! |---|---|
+//! | `summary.json` | [`Summary`] |
+//! | `fronts/<study>.csv` | [`Front`] |
+//! | `points.csv` | [`Point`] with its [`PointLabel`] |
+//! | `history/<study>.csv` | [`HistoryRow`] |
+//! | `responses/*.csv` | [`Series`] |
+//! | `modes.csv` | [`DesignModes`] |
+//! | `table3.md` … `table5.md`, `report.html`, `figures/*.svg` | written by the report |
+//! | `checkpoints/<study>.json` | the optimizer's state, for `--resume` |
+
+pub mod csvfile;
+pub mod fronts;
+pub mod history;
+pub mod modes;
+pub mod points;
+pub mod series;
+pub mod summary;
+
+use std::path::{Path, PathBuf};
+
+pub use fronts::{Front, FrontRow};
+pub use history::HistoryRow;
+pub use modes::DesignModes;
+pub use points::{Point, PointLabel};
+pub use series::Series;
+pub use summary::{Summary, SUMMARY_FORMAT};
+
+use crate::error::{Error, Result};
+use crate::output::{is_temporary, write_atomic};
+
+/// Marks an output directory as written by suspopt (so it may be overwritten or resumed).
+const MARKER: &str = ".suspopt-study";
+
+/// A study directory: where each of its files is.
+#[derive(Debug, Clone)]
+pub struct StudyDir {
+    root: PathBuf,
+}
+
+impl StudyDir {
+    /// The directory at `root` (nothing is read or created).
+    pub fn new(root: impl Into<PathBuf>) -> Self {
+        Self { root: root.into() }
+    }
+
+    /// Its path.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    /// `summary.json`.
+    pub fn summary(&self) -> PathBuf {
+        self.root.join("summary.json")
+    }
+
+    /// `fronts/<study>.csv`.
+    pub fn front(&self, study: &str) -> PathBuf {
+        self.root.join("fronts").join(format!("{study}.csv"))
+    }
+
+    /// `history/<study>.csv`.
+    pub fn history(&self, study: &str) -> PathBuf {
+        self.root.join("history").join(format!("{study}.csv"))
+    }
+
+    /// `points.csv`.
+    pub fn points(&self) -> PathBuf {
+        self.root.join("points.csv")
+    }
+
+    /// `modes.csv`.
+    pub fn modes(&self) -> PathBuf {
+        self.root.join("modes.csv")
+    }
+
+    /// `responses/<name>.csv`.
+    pub fn response(&self, name: &str) -> PathBuf {
+        self.root.join("responses").join(format!("{name}.csv"))
+    }
+
+    /// `table<n>.md`.
+    pub fn table(&self, n: u32) -> PathBuf {
+        self.root.join(format!("table{n}.md"))
+    }
+
+    /// `report.html`.
+    pub fn report(&self) -> PathBuf {
+        self.root.join("report.html")
+    }
+
+    /// `figures/<file>`.
+    pub fn figure(&self, file: &str) -> PathBuf {
+        self.root.join("figures").join(file)
+    }
+
+    /// `checkpoints/<study>.json`.
+    pub fn checkpoint(&self, study: &str) -> PathBuf {
+        self.root.join("checkpoints").join(format!("{study}.json"))
+    }
+
+    /// Whether suspopt wrote this directory.
+    pub fn is_ours(&self) -> bool {
+        self.root.join(MARKER).is_file()
+    }
+
+    /// Makes the directory ready for a run: refuses a non-empty directory that is not ours
+    /// unless `force`, then marks it as ours and removes the temporary files an interrupted
+    /// run may have left.
+    pub fn prepare(&self, force: bool) -> Result<()> {
+        let dir = &self.root;
+        if dir.exists() {
+            if !dir.is_dir() {
+                return Err(Error::input(format!(
+                    "--out {}: exists and is not a directory",
+                    dir.display()
+                )));
+            }
+            let empty =
+                std::fs::read_dir(dir).map_err(|e| Error::io("read", dir, e))?.next().is_none();
+            if !self.is_ours() && !empty && !force {
+                return Err(Error::input(format!(
+                    "--out {}: the directory is not empty and was not written by suspopt; give --force to write into it anyway",
+                    dir.display()
+                )));
+            }
+        }
+        std::fs::create_dir_all(dir).map_err(|e| Error::io("create", dir, e))?;
+        remove_stale_temporaries(dir)?;
+        write_atomic(&dir.join(MARKER), b"written by suspopt\n")
+    }
+}
+
+/// Removes the temporary files an interrupted run may have left from a directory of ours
+/// and its subdirectories.
+fn remove_stale_temporaries(dir: &Path) -> Result<()> {
+    for e in std::fs::read_dir(dir).map_err(|e| Error::io("read", dir, e))? {
+        let p = e.map_err(|e| Error::io("read", dir, e))?.path();
+        let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        if p.is_dir() && !p.is_symlink() {
+            remove_stale_temporaries(&p)?;
+        } else if is_temporary(&name) {
+            std::fs::remove_file(&p).map_err(|e| Error::io("remove", &p, e))?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,100 @@
+//! Time series files (`responses/*.csv`): a provenance line, then `time` and named columns.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use crate::error::Result;
+use crate::output::write_atomic;
+use crate::studydir::csvfile::CsvFile;
+
+/// File stem of the responses on the study road (`responses/study-road.csv`).
+pub const STUDY_ROAD: &str = "study-road";
+
+/// The quantities of the study-road responses, in column order (wheel quantities summed
+/// as Σ_i |·| over the four wheels).
+pub const QUANTITIES: [&str; 6] = ["SA", "PA", "RA", "TF", "TV", "SD"];
+
+/// The columns of the study-road responses of `label` and W, after `time`.
+pub fn study_road_columns(label: &str) -> Vec<String> {
+    [label, "W"]
+        .iter()
+        .flat_map(|who| QUANTITIES.iter().map(move |q| format!("{who}_{q}")))
+        .collect()
+}
+
+/// Sampled signals on one time grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Sample times, s, increasing.
+    pub time: Vec<f64>,
+    /// Named signals, each as long as `time`.
+    pub columns: Vec<(String, Vec<f64>)>,
+}
+
+impl Series {
+    /// The signal of column `name` paired with time, for a plot.
+    pub fn points(&self, name: &str) -> Option<Vec<(f64, f64)>> {
+        let (_, v) = self.columns.iter().find(|(n, _)| n == name)?;
+        Some(self.time.iter().copied().zip(v.iter().copied()).collect())
+    }
+
+    /// Writes the file: the provenance line, the header and the rows (time with the
+    /// decimals its sample step needs, signals in full precision).
+    pub fn write(&self, path: &Path, provenance: &str) -> Result<()> {
+        let mut text = format!("# {provenance}\ntime");
+        for (name, _) in &self.columns {
+            let _ = write!(text, ",{name}");
+        }
+        text.push('\n');
+        let step = self.time.get(1).zip(self.time.first()).map_or(1.0, |(b, a)| b - a);
+        let decimals = time_decimals(step);
+        for (k, t) in self.time.iter().enumerate() {
+            let _ = write!(text, "{t:.decimals$}");
+            for (_, v) in &self.columns {
+                let _ = write!(text, ",{:e}", v[k]);
+            }
+            text.push('\n');
+        }
+        write_atomic(path, text.as_bytes())
+    }
+
+    /// Reads a series whose header is exactly `time` then `columns`; time must increase.
+    pub fn read(path: &Path, columns: &[&str]) -> Result<Self> {
+        let file = CsvFile::read(path)?;
+        let mut header = vec!["time".to_string()];
+        header.extend(columns.iter().map(|c| c.to_string()));
+        file.expect_header(&header)?;
+        let t = 0;
+        let mut time = Vec::with_capacity(file.len());
+        let mut columns: Vec<(String, Vec<f64>)> = file
+            .header()
+            .iter()
+            .enumerate()
+            .filter(|&(c, _)| c != t)
+            .map(|(_, n)| (n.clone(), Vec::with_capacity(file.len())))
+            .collect();
+        for row in file.rows() {
+            let now = row.number(t)?;
+            if time.last().is_some_and(|&last| now <= last) {
+                return Err(row.damaged(format!("time {now} does not increase")));
+            }
+            time.push(now);
+            for (name, v) in &mut columns {
+                v.push(row.number_of(name)?);
+            }
+        }
+        if time.len() < 2 {
+            return Err(file.damaged("fewer than two samples"));
+        }
+        Ok(Self { time, columns })
+    }
+}
+
+/// Decimals that write every multiple of `step` seconds exactly enough to tell samples
+/// apart and to read back within a thousandth of a step.
+pub fn time_decimals(step: f64) -> usize {
+    if !(step.is_finite() && step > 0.0) {
+        return 6;
+    }
+    ((-step.log10()).ceil().max(0.0) as usize + 3).min(17)
+}

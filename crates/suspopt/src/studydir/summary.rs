@@ -1,0 +1,188 @@
+//! `summary.json`: what a run was (command, settings, scales, seeds, budgets, the whole
+//! configuration), what it found per study, and W's metrics on the study road: everything
+//! the report needs besides the CSV files. It carries a format version.
+
+use std::path::Path;
+
+use ride::RideMetrics;
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Config, Knee, Scheme};
+use crate::error::{Error, Result};
+use crate::objectives::{Constraint, Objective};
+use crate::output::write_atomic;
+
+/// The version of the `summary.json` format this program writes and reads.
+pub const SUMMARY_FORMAT: u32 = 2;
+
+/// Which command made the directory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RunKind {
+    /// `suspopt reproduce`: the paper's study.
+    Reproduce,
+    /// `suspopt optimize`: one custom study.
+    Optimize,
+}
+
+/// One study of the run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudySummary {
+    /// Name (file stem), e.g. `SA-TF`.
+    pub study: String,
+    /// Its objectives, in order.
+    pub objectives: Vec<Objective>,
+    /// Its seed.
+    pub seed: u64,
+    /// Generations run.
+    pub generations: usize,
+    /// Designs evaluated.
+    pub evaluations: usize,
+    /// Designs on the final front.
+    pub front_size: usize,
+    /// The fixed hypervolume reference point (1.1 × the worst of the initial population).
+    pub reference_point: Vec<f64>,
+    /// Hypervolume of the final front.
+    pub final_hypervolume: f64,
+}
+
+/// The peak seat acceleration of the response point and of W on one bump road.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BumpPeak {
+    /// The response point's exact peak |z̈p|, m/s².
+    pub point_sa: f64,
+    /// W's, m/s².
+    pub w_sa: f64,
+    /// 100 (W − point)/W.
+    pub improvement_percent: f64,
+}
+
+/// The paper's two bump roads (SPEC §2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BumpRoads {
+    /// Two bumps, λ = 20 m, 1 Hz.
+    #[serde(rename = "bumps-low")]
+    pub low: BumpPeak,
+    /// Ten bumps, λ = 0.4 m, 50 Hz.
+    #[serde(rename = "bumps-high")]
+    pub high: BumpPeak,
+}
+
+/// Which design the time responses compare with W.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ResponsePoint {
+    /// Its study.
+    pub study: String,
+    /// Its label, e.g. `Z1`.
+    pub point: String,
+}
+
+/// Wall times, s: the one machine-dependent part of a study directory.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WallTime {
+    /// The whole run.
+    pub total: f64,
+    /// Per study, in run order.
+    pub per_study: Vec<(String, f64)>,
+}
+
+/// The content of `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Summary {
+    /// [`SUMMARY_FORMAT`].
+    pub format_version: u32,
+    /// The program version that wrote it.
+    pub suspopt: String,
+    /// The command.
+    pub command: RunKind,
+    /// Base seed (study k uses seed + k).
+    pub seed: u64,
+    /// Population size.
+    pub population: usize,
+    /// Generations per study.
+    pub generations: usize,
+    /// Variation scheme.
+    pub variation_scheme: Scheme,
+    /// Knee method.
+    pub knee_method: Knee,
+    /// The study road, described.
+    pub road: String,
+    /// Constraints of every study.
+    pub constraints: Vec<Constraint>,
+    /// Scales s_q of the weighted sums, if any study uses them.
+    pub scales: Option<RideMetrics>,
+    /// Weights w_q of the weighted sums.
+    pub weights: RideMetrics,
+    /// The studies, in run order.
+    pub studies: Vec<StudySummary>,
+    /// W's metrics on the study road.
+    #[serde(rename = "W")]
+    pub w: RideMetrics,
+    /// The design compared with W in `responses/`, if the run wrote responses.
+    pub response_point: Option<ResponsePoint>,
+    /// Peak seat accelerations on the bump roads (`reproduce`).
+    pub bump_roads: Option<BumpRoads>,
+    /// Wall times.
+    pub wall_time_s: WallTime,
+    /// The whole configuration of the run.
+    pub config: Config,
+}
+
+impl Summary {
+    /// Writes `summary.json` (pretty JSON).
+    pub fn write(&self, path: &Path) -> Result<()> {
+        let text = serde_json::to_string_pretty(self)
+            .map_err(|e| Error::Failed(format!("summary.json: {e}")))?;
+        write_atomic(path, (text + "\n").as_bytes())
+    }
+
+    /// Reads `summary.json`, refusing another format version with a clear message.
+    pub fn read(path: &Path) -> Result<Self> {
+        let bytes = std::fs::read(path).map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => Error::input(format!(
+                "{}: no summary.json here: not a suspopt study directory",
+                path.parent().unwrap_or(path).display()
+            )),
+            _ => Error::io("read", path, e),
+        })?;
+        let damaged = |m: String| Error::damaged(path, m);
+        let value: serde_json::Value =
+            serde_json::from_slice(&bytes).map_err(|e| damaged(format!("not valid JSON ({e})")))?;
+        match value.get("format_version").and_then(serde_json::Value::as_u64) {
+            Some(v) if v == SUMMARY_FORMAT as u64 => {}
+            Some(v) => {
+                return Err(damaged(format!(
+                    "format version {v}; this suspopt reads version {SUMMARY_FORMAT}: run the study again"
+                )))
+            }
+            None => {
+                return Err(damaged(format!(
+                    "no format_version (written by an older suspopt?); this suspopt reads version {SUMMARY_FORMAT}"
+                )))
+            }
+        }
+        let s: Summary = serde_path_to_error::deserialize(value).map_err(|e| {
+            damaged(format!("field {}: {}", e.path(), e.inner().to_string().replace('\n', " ")))
+        })?;
+        if s.studies.is_empty() {
+            return Err(damaged("field studies: no studies".into()));
+        }
+        for st in &s.studies {
+            if st.objectives.len() < 2
+                || st.reference_point.len() != st.objectives.len()
+                || st.study.is_empty()
+                || st.study.contains(['/', '\\'])
+                || st.study.starts_with('.')
+            {
+                return Err(damaged(format!("field studies: study {:?} is malformed", st.study)));
+            }
+        }
+        Ok(s)
+    }
+}
