@@ -1,4 +1,5 @@
-//! Benchmarks of one design's full evaluation (all six metrics) and of batch throughput.
+//! Benchmarks of one design's full evaluation (all six metrics) on the paper's roads, the
+//! average over 400 random designs, and batch throughput on one and two threads.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::{Rng, SeedableRng};

@@ -8,6 +8,8 @@
 //! diagonal and a road force `k_t r + c_t ṙ`. Nothing is hand-expanded: every model in this
 //! crate (quarter, half and full car) is a list of these elements.
 
+use std::borrow::Cow;
+
 use nalgebra::{DMatrix, DVector};
 
 use crate::error::{non_negative, positive, RideError};
@@ -40,10 +42,15 @@ impl Point {
     /// The point's displacement as a row vector over `n` coordinates.
     pub fn row(&self, n: usize) -> DVector<f64> {
         let mut g = DVector::zeros(n);
-        for &(i, c) in &self.terms {
-            g[i] += c;
-        }
+        self.add_into(g.as_mut_slice(), 1.0);
         g
+    }
+
+    /// Adds `sign ×` the point's row to `g`.
+    fn add_into(&self, g: &mut [f64], sign: f64) {
+        for &(i, c) in &self.terms {
+            g[i] += sign * c;
+        }
     }
 }
 
@@ -51,7 +58,7 @@ impl Point {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Coordinate {
     /// Short name used in files, e.g. `z`, `theta`, `z1`.
-    pub name: String,
+    pub name: Cow<'static, str>,
     /// Mass (kg) for a translation, inertia (kg·m²) for a rotation.
     pub inertia: f64,
 }
@@ -60,7 +67,7 @@ pub struct Coordinate {
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpringDamper {
     /// Name used in error messages and outputs.
-    pub name: String,
+    pub name: Cow<'static, str>,
     /// The upper point (e.g. the body attachment); deflection is `upper − lower`.
     pub upper: Point,
     /// The lower point (e.g. the wheel).
@@ -75,7 +82,7 @@ pub struct SpringDamper {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tyre {
     /// Name used in error messages and outputs.
-    pub name: String,
+    pub name: Cow<'static, str>,
     /// The wheel coordinate it carries.
     pub wheel: usize,
     /// Index of the road input `r_i(t)` under it.
@@ -166,6 +173,40 @@ impl Mechanism {
         ))
     }
 
+    /// Adds every element's `value` into the column-major n × n matrix `out`: `value · g gᵀ`
+    /// for each spring–damper, `value` on the wheel's diagonal for each tyre.
+    pub(crate) fn assemble_into(
+        &self,
+        out: &mut [f64],
+        spring: impl Fn(&SpringDamper) -> f64,
+        tyre: impl Fn(&Tyre) -> f64,
+    ) {
+        let n = self.dof();
+        // A deflection row on the stack for the models of this crate, on the heap beyond.
+        let mut stack = [0.0; 16];
+        let mut heap = Vec::new();
+        let g: &mut [f64] = if n <= stack.len() {
+            &mut stack[..n]
+        } else {
+            heap.resize(n, 0.0);
+            &mut heap
+        };
+        for s in &self.springs {
+            let value = spring(s);
+            s.deflection_into(g);
+            for j in 0..n {
+                if g[j] != 0.0 {
+                    for i in 0..n {
+                        out[j * n + i] += value * g[i] * g[j];
+                    }
+                }
+            }
+        }
+        for t in &self.tyres {
+            out[t.wheel * n + t.wheel] += tyre(t);
+        }
+    }
+
     fn assemble(
         &self,
         spring: impl Fn(&SpringDamper) -> f64,
@@ -173,20 +214,7 @@ impl Mechanism {
     ) -> DMatrix<f64> {
         let n = self.dof();
         let mut m = DMatrix::zeros(n, n);
-        for s in &self.springs {
-            let value = spring(s);
-            let g = s.deflection_row(n);
-            for j in 0..n {
-                if g[j] != 0.0 {
-                    for i in 0..n {
-                        m[(i, j)] += value * g[i] * g[j];
-                    }
-                }
-            }
-        }
-        for t in &self.tyres {
-            m[(t.wheel, t.wheel)] += tyre(t);
-        }
+        self.assemble_into(m.as_mut_slice(), spring, tyre);
         m
     }
 
@@ -231,7 +259,16 @@ impl Mechanism {
 impl SpringDamper {
     /// The deflection `δ = gᵀ q` as the vector g (upper minus lower point).
     pub fn deflection_row(&self, n: usize) -> DVector<f64> {
-        self.upper.row(n) - self.lower.row(n)
+        let mut g = DVector::zeros(n);
+        self.deflection_into(g.as_mut_slice());
+        g
+    }
+
+    /// Writes the deflection row g into `g` (its length is the number of coordinates).
+    pub fn deflection_into(&self, g: &mut [f64]) {
+        g.fill(0.0);
+        self.upper.add_into(g, 1.0);
+        self.lower.add_into(g, -1.0);
     }
 }
 
@@ -259,7 +296,7 @@ mod tests {
         let m = Mechanism {
             coordinates: ["z", "theta", "w"]
                 .iter()
-                .map(|n| Coordinate { name: n.to_string(), inertia: 1.0 })
+                .map(|&n| Coordinate { name: n.into(), inertia: 1.0 })
                 .collect(),
             springs: vec![SpringDamper {
                 name: "s".into(),

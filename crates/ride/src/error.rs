@@ -7,7 +7,7 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum RideError {
     /// A parameter is outside its physical range (NaN, non-positive mass, negative stiffness…).
-    #[error("invalid {name} = {value}: expected {expected}")]
+    #[error("invalid {name} = {}: expected {expected}", shown(*value))]
     InvalidParameter {
         /// The parameter's name as the user spells it.
         name: String,
@@ -30,13 +30,26 @@ pub enum RideError {
     /// The road description is unusable.
     #[error("invalid road: {0}")]
     InvalidRoad(String),
-    /// The response did not decay within the simulated time limit.
+    /// The response did not decay within the time allowed after the road's last input.
     #[error(
-        "the response did not decay within {max_time} s of simulated time; is every mode damped?"
+        "the response did not decay within {max_time} s after the road's last input (at t = {} s); is every mode damped?",
+        shown(*last_input)
     )]
     NotDecayed {
-        /// The time limit that was reached, s.
+        /// The time allowed after the last input, s.
         max_time: f64,
+        /// When the road's last input came, s.
+        last_input: f64,
+    },
+    /// The simulation would take more work than its budget allows.
+    #[error("the simulation needs more than {limit} {what}: {cause}")]
+    WorkBudget {
+        /// What was counted: `grid steps`, `road events`, `samples`.
+        what: &'static str,
+        /// The budget.
+        limit: usize,
+        /// Why it is that much work, in the user's terms.
+        cause: String,
     },
     /// A road profile file could not be read.
     #[error("{path}: {message}")]
@@ -46,6 +59,34 @@ pub enum RideError {
         /// What went wrong, with the line where known.
         message: String,
     },
+}
+
+/// A number for a message: `1e300`-style where plain digits would not read.
+pub fn shown(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e9).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Checks that `value` lies in the physically plausible range `[lo, hi]` (its unit named).
+pub(crate) fn in_range(
+    name: &str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    unit: &str,
+) -> Result<(), RideError> {
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        Ok(())
+    } else {
+        Err(RideError::InvalidParameter {
+            name: name.to_string(),
+            value,
+            expected: format!("{} to {} {unit}", shown(lo), shown(hi)),
+        })
+    }
 }
 
 /// Checks that `value` is finite and strictly positive.
@@ -70,19 +111,6 @@ pub(crate) fn non_negative(name: &str, value: f64) -> Result<(), RideError> {
             name: name.to_string(),
             value,
             expected: "a finite number >= 0".into(),
-        })
-    }
-}
-
-/// Checks that `value` is finite (any sign).
-pub(crate) fn finite(name: &str, value: f64) -> Result<(), RideError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(RideError::InvalidParameter {
-            name: name.to_string(),
-            value,
-            expected: "a finite number".into(),
         })
     }
 }

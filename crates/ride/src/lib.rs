@@ -4,6 +4,7 @@
 //! - [`models`]: the 8-DOF full car with seat of SPEC §1, and quarter/half cars;
 //! - [`vehicle`]: the paper's parameters, design variables, bounds and design W;
 //! - [`road`]: step, cosine bumps and measured profiles with per-wheel delays (SPEC §2);
+//! - [`outputs`]: linear outputs, and [`RideOutput`], the names of the fifteen ride outputs;
 //! - [`sim`]: exact LTI simulation and continuous-time maxima;
 //! - [`metrics`]: the six ride metrics (SPEC §3);
 //! - [`modal`]: natural frequencies, damping ratios and mode labels.
@@ -20,7 +21,6 @@
 
 pub mod elements;
 pub mod error;
-pub mod kernels;
 pub mod metrics;
 pub mod modal;
 pub mod models;
@@ -33,6 +33,8 @@ pub use error::RideError;
 pub use metrics::{
     evaluate, simulator, Metric, PeakEvaluation, RideMetrics, PAPER_TABLE_4, W_STEP_REGRESSION,
 };
+pub use models::{FullCarHistory, FullCarSimulator};
+pub use outputs::{RideOutput, Wheel};
 pub use road::{Road, RoadProfile};
 pub use sim::{History, SimOptions, Simulator};
 pub use vehicle::{Design, DesignBounds, Range, Vehicle, DESIGN_UNITS, DESIGN_VARIABLES};

@@ -7,9 +7,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::RideError;
-use crate::models::FullCar;
+use crate::models::{FullCar, FullCarSimulator};
+use crate::outputs::{RideOutput, RIDE_OUTPUTS};
 use crate::road::Road;
-use crate::sim::{Peak, PeakResult, SimOptions, Simulator};
+use crate::sim::{Peak, PeakResult, SimOptions};
 use crate::vehicle::{Design, Vehicle};
 
 /// One of the six ride metrics; in files and flags by its code (`SA` … `SD`).
@@ -146,13 +147,25 @@ impl RideMetrics {
     }
 }
 
+impl RideMetrics {
+    /// The six metrics from per-output values (SPEC §3): SA, PA, RA are their output's
+    /// value, TF, TV, SD the sum over the four wheels of each wheel's own.
+    pub fn from_outputs(values: &[f64; RIDE_OUTPUTS]) -> Self {
+        let mut m = Self::splat(0.0);
+        for metric in Metric::ALL {
+            m.set(metric, RideOutput::of(metric).map(|o| values[o.index()]).sum());
+        }
+        m
+    }
+}
+
 /// The full result of evaluating one design: metrics, per-output peaks and the solver's work.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PeakEvaluation {
     /// The six metrics.
     pub metrics: RideMetrics,
-    /// Peaks of the 15 ride outputs (SA, PA, RA, TF1..4, TV1..4, SD1..4).
-    pub peaks: Vec<Peak>,
+    /// Peaks of the 15 ride outputs, indexed by [`RideOutput::index`].
+    pub peaks: [Peak; RIDE_OUTPUTS],
     /// Time after which no metric can change, s.
     pub decay_time: f64,
     /// Grid step, s.
@@ -162,35 +175,30 @@ pub struct PeakEvaluation {
 }
 
 impl PeakEvaluation {
-    fn from_peaks(r: PeakResult) -> Self {
-        let p = &r.peaks;
-        let sum = |from: usize| p[from..from + 4].iter().map(|q| q.value).sum::<f64>();
+    fn from_peaks(r: PeakResult<RIDE_OUTPUTS>) -> Self {
         Self {
-            metrics: RideMetrics {
-                SA: p[0].value,
-                PA: p[1].value,
-                RA: p[2].value,
-                TF: sum(3),
-                TV: sum(7),
-                SD: sum(11),
-            },
+            metrics: RideMetrics::from_outputs(&r.peaks.map(|p| p.value)),
             peaks: r.peaks,
             decay_time: r.decay_time,
             step: r.step,
             steps: r.steps,
         }
     }
+
+    /// The peak of one ride output.
+    pub fn peak(&self, o: RideOutput) -> Peak {
+        self.peaks[o.index()]
+    }
 }
 
 /// Builds the simulator of a design's full car with its 15 ride outputs.
-#[inline]
+#[inline(always)]
 pub fn simulator(
     vehicle: &Vehicle,
     design: &Design,
     opts: SimOptions,
-) -> Result<Simulator, RideError> {
-    let car = FullCar::new(vehicle, design)?;
-    Simulator::new(&car.mechanism, |ss| car.ride_outputs(ss), opts)
+) -> Result<FullCarSimulator, RideError> {
+    FullCar::new(vehicle, design)?.simulator(opts)
 }
 
 /// Evaluates one design on one road: the six ride metrics (SPEC §3), exact in continuous time.

@@ -2,10 +2,35 @@
 //! quarter car (2-DOF) and half car (4-DOF pitch plane) used to check the assembly against
 //! closed-form natural frequencies.
 
-use crate::elements::{Coordinate, Mechanism, Point, SpringDamper, StateSpace, Tyre};
+use crate::elements::{Coordinate, Mechanism, Point, SpringDamper, Tyre};
 use crate::error::RideError;
-use crate::outputs::LinearOutput;
+use crate::outputs::{Output, RideOutput, Wheel, RIDE_OUTPUTS};
+use crate::sim::{History, SimOptions, Simulator};
 use crate::vehicle::{Design, Vehicle};
+
+/// The simulator of the full car: 8 coordinates, 16 states, the 15 ride outputs of
+/// [`RideOutput::ALL`], 4 road inputs.
+pub type FullCarSimulator = Simulator<8, 16, RIDE_OUTPUTS, 4>;
+
+/// A sampled history of the full car: 16 states, the 15 ride outputs, 4 road inputs.
+pub type FullCarHistory = History<16, RIDE_OUTPUTS, 4>;
+
+impl FullCarHistory {
+    /// Ride output `o` at sample `k`.
+    pub fn ride(&self, k: usize, o: RideOutput) -> f64 {
+        self.outputs[k][o.index()]
+    }
+
+    /// The paper's time-response quantity of metric `m` at sample `k` (SPEC §5 step 6):
+    /// the output itself for SA, PA, RA, and `Σ_i |·|` over the four wheels for TF, TV, SD.
+    pub fn quantity(&self, k: usize, m: crate::metrics::Metric) -> f64 {
+        let mut outputs = RideOutput::of(m);
+        match (m.is_comfort(), outputs.next()) {
+            (true, Some(o)) => self.ride(k, o),
+            (_, first) => first.into_iter().chain(outputs).map(|o| self.ride(k, o).abs()).sum(),
+        }
+    }
+}
 
 /// Coordinate indices of the full car (SPEC §1).
 pub mod coord {
@@ -23,9 +48,6 @@ pub mod coord {
 
 /// Names of the eight coordinates of the full car, in order.
 pub const COORDINATE_NAMES: [&str; 8] = ["z", "theta", "phi", "z1", "z2", "z3", "z4", "zp"];
-
-/// Wheel labels in order 1..4.
-pub const WHEEL_NAMES: [&str; 4] = ["FR", "FL", "RR", "RL"];
 
 /// The 8-DOF full car of SPEC §1 for one vehicle and one design.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,17 +82,20 @@ impl FullCar {
         .collect();
         let mut springs = Vec::with_capacity(5);
         let mut tyres = Vec::with_capacity(4);
-        for (i, (l, s)) in wheel_points(v).into_iter().enumerate() {
-            let front = i < 2;
+        const SUSPENSIONS: [&str; 4] =
+            ["suspension FR", "suspension FL", "suspension RR", "suspension RL"];
+        const TYRES: [&str; 4] = ["tyre FR", "tyre FL", "tyre RR", "tyre RL"];
+        for (w, (l, s)) in Wheel::ALL.into_iter().zip(wheel_points(v)) {
+            let i = w.index();
             springs.push(SpringDamper {
-                name: format!("suspension {}", WHEEL_NAMES[i]),
+                name: SUSPENSIONS[i].into(),
                 upper: Point::on_body(coord::HEAVE, coord::PITCH, coord::ROLL, l, s),
                 lower: Point::coordinate(coord::WHEEL + i),
-                stiffness: if front { design.k_front } else { design.k_rear },
-                damping: if front { design.c_front } else { design.c_rear },
+                stiffness: if w.is_front() { design.k_front } else { design.k_rear },
+                damping: if w.is_front() { design.c_front } else { design.c_rear },
             });
             tyres.push(Tyre {
-                name: format!("tyre {}", WHEEL_NAMES[i]),
+                name: TYRES[i].into(),
                 wheel: coord::WHEEL + i,
                 road: i,
                 stiffness: v.tyre_stiffness,
@@ -90,27 +115,22 @@ impl FullCar {
             stiffness: design.k_seat,
             damping: design.c_seat,
         });
+        // Valid by construction from a valid vehicle and design; the simulator and the modal
+        // analysis validate every mechanism they are given.
         let mechanism = Mechanism { coordinates, springs, tyres };
-        mechanism.validate()?;
         Ok(Self { vehicle: *vehicle, design: *design, mechanism })
     }
 
-    /// The 15 ride outputs of the state space `ss` of [`Self::mechanism`], in the order SA, PA, RA, TF1..4, TV1..4, SD1..4 (SPEC §3).
-    pub fn ride_outputs(&self, ss: &StateSpace) -> Vec<LinearOutput> {
-        let m = &self.mechanism;
-        let mut out = vec![
-            LinearOutput::acceleration(ss, coord::SEAT),
-            LinearOutput::acceleration(ss, coord::PITCH),
-            LinearOutput::acceleration(ss, coord::ROLL),
-        ];
-        out.extend((0..4).map(|i| LinearOutput::tyre_force(m, i)));
-        out.extend((0..4).map(|i| LinearOutput::velocity(m, coord::WHEEL + i)));
-        out.extend((0..4).map(|i| LinearOutput::deflection(m, i)));
-        out
+    /// The simulator of this car with its fifteen ride outputs ([`RideOutput::ALL`]).
+    #[inline(always)]
+    pub fn simulator(&self, opts: SimOptions) -> Result<FullCarSimulator, RideError> {
+        let outputs: [Output; RIDE_OUTPUTS] = RideOutput::ALL.map(RideOutput::output);
+        Simulator::new(&self.mechanism, &outputs, opts)
     }
 }
 
-/// Longitudinal and lateral offsets (l, s) of the four suspension points FR, FL, RR, RL.
+/// Longitudinal and lateral offsets (l, s) of the four suspension points, in the order of
+/// [`Wheel::ALL`].
 pub fn wheel_points(v: &Vehicle) -> [(f64, f64); 4] {
     let (a, b, h) = (v.cg_to_front_axle, v.cg_to_rear_axle, v.track_width / 2.0);
     [(a, h), (a, -h), (-b, h), (-b, -h)]
@@ -166,7 +186,7 @@ pub fn half_car(p: &HalfCarParams) -> Mechanism {
             .collect(),
         springs: (0..2)
             .map(|i| SpringDamper {
-                name: format!("suspension {i}"),
+                name: format!("suspension {i}").into(),
                 upper: Point::on_beam(0, 1, lever[i]),
                 lower: Point::coordinate(2 + i),
                 stiffness: p.k[i],
@@ -175,7 +195,7 @@ pub fn half_car(p: &HalfCarParams) -> Mechanism {
             .collect(),
         tyres: (0..2)
             .map(|i| Tyre {
-                name: format!("tyre {i}"),
+                name: format!("tyre {i}").into(),
                 wheel: 2 + i,
                 road: i,
                 stiffness: p.kt,

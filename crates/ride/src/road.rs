@@ -12,7 +12,38 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{finite, non_negative, positive, RideError};
+use crate::error::{in_range, shown, RideError};
+
+/// Plausible ranges of a road's parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoadLimits {
+    /// Speed, m/s.
+    pub speed: (f64, f64),
+    /// |height| of a step or bumps, m.
+    pub height: f64,
+    /// Ramp length, m.
+    pub length: f64,
+    /// Bump wavelength, m.
+    pub wavelength: (f64, f64),
+    /// Number of bumps.
+    pub count: u32,
+    /// |distance| of a profile point, m.
+    pub distance: f64,
+    /// |height| of a profile point, m.
+    pub profile_height: f64,
+}
+
+/// The ranges every road is checked against: any speed from walking pace to 360 km/h,
+/// steps and bumps up to 1 m, wavelengths from 1 cm to 10 km.
+pub const ROAD_LIMITS: RoadLimits = RoadLimits {
+    speed: (0.1, 100.0),
+    height: 1.0,
+    length: 1000.0,
+    wavelength: (0.01, 1e4),
+    count: 10_000,
+    distance: 1e7,
+    profile_height: 100.0,
+};
 use crate::vehicle::Vehicle;
 
 /// The shape r(s) of the road as a function of distance s past its start, m.
@@ -70,7 +101,8 @@ pub struct Piece {
 }
 
 impl Piece {
-    fn constant(start: f64, alpha: f64) -> Self {
+    /// A constant piece `α` from `start` on.
+    pub fn constant(start: f64, alpha: f64) -> Self {
         Self { start, alpha, beta: 0.0, gamma: 0.0, eta: 0.0 }
     }
 
@@ -113,12 +145,12 @@ pub struct RoadInput {
 }
 
 impl RoadInput {
-    /// r and ṙ of wheel `w` at time `t`.
+    /// r and ṙ of wheel `w` at time `t` (a binary search of its pieces).
     pub fn eval(&self, w: usize, t: f64) -> (f64, f64) {
         let pieces = &self.wheels[w];
-        match pieces.iter().rposition(|p| p.start <= t) {
-            None => (self.initial[w], 0.0),
-            Some(k) => pieces[k].eval(t - pieces[k].start, self.omega),
+        match pieces.partition_point(|p| p.start <= t) {
+            0 => (self.initial[w], 0.0),
+            k => pieces[k - 1].eval(t - pieces[k - 1].start, self.omega),
         }
     }
 
@@ -193,13 +225,15 @@ impl Road {
         Ok(road)
     }
 
-    /// Checks the road; `tyre_damping` > 0 with an ideal step is an error (infinite force).
+    /// Checks the road against its plausible ranges ([`ROAD_LIMITS`]); `tyre_damping` > 0
+    /// with an ideal step is an error (infinite force).
     pub fn validate(&self, tyre_damping: f64) -> Result<(), RideError> {
-        positive("road.speed", self.speed)?;
+        let l = &ROAD_LIMITS;
+        in_range("road.speed", self.speed, l.speed.0, l.speed.1, "m/s")?;
         match &self.profile {
             RoadProfile::Step { height, ramp_length } => {
-                finite("road.height", *height)?;
-                non_negative("road.ramp_length", *ramp_length)?;
+                in_range("road.height", *height, -l.height, l.height, "m")?;
+                in_range("road.ramp_length", *ramp_length, 0.0, l.length, "m")?;
                 if tyre_damping > 0.0 && *ramp_length == 0.0 {
                     return Err(RideError::InvalidParameter {
                         name: "road.ramp_length".into(),
@@ -211,13 +245,13 @@ impl Road {
                 }
             }
             RoadProfile::Bumps { height, wavelength, count } => {
-                finite("road.height", *height)?;
-                positive("road.wavelength", *wavelength)?;
-                if *count == 0 {
+                in_range("road.height", *height, -l.height, l.height, "m")?;
+                in_range("road.wavelength", *wavelength, l.wavelength.0, l.wavelength.1, "m")?;
+                if *count == 0 || *count > l.count {
                     return Err(RideError::InvalidParameter {
                         name: "road.count".into(),
-                        value: 0.0,
-                        expected: "at least one bump".into(),
+                        value: *count as f64,
+                        expected: format!("1 to {} bumps", l.count),
                     });
                 }
             }
@@ -228,23 +262,33 @@ impl Road {
                         points.len()
                     )));
                 }
+                for (i, &(s, h)) in points.iter().enumerate() {
+                    let at = |what: &str| format!("profile point {}: {what}", i + 1);
+                    in_range(&at("distance"), s, -l.distance, l.distance, "m")?;
+                    in_range(&at("height"), h, -l.profile_height, l.profile_height, "m")?;
+                }
                 for (i, w) in points.windows(2).enumerate() {
-                    if w[1].0 <= w[0].0 || w[1].0.is_nan() {
+                    if w[1].0 <= w[0].0 {
                         return Err(RideError::InvalidRoad(format!(
                             "profile distances must increase strictly: point {} has distance {} after {}",
                             i + 2,
-                            w[1].0,
-                            w[0].0
+                            shown(w[1].0),
+                            shown(w[0].0)
                         )));
                     }
-                }
-                for &(s, h) in points {
-                    finite("profile distance", s)?;
-                    finite("profile height", h)?;
                 }
             }
         }
         Ok(())
+    }
+
+    /// Whether the road is flat: it excites nothing (a zero-height step or bumps, a
+    /// constant profile).
+    pub fn is_flat(&self) -> bool {
+        match &self.profile {
+            RoadProfile::Step { height, .. } | RoadProfile::Bumps { height, .. } => *height == 0.0,
+            RoadProfile::Profile { points } => points.iter().all(|p| p.1 == points[0].1),
+        }
     }
 
     /// Delays t1..t4 at which wheels FR, FL, RR, RL meet the road's start (SPEC §2):

@@ -3,7 +3,51 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{finite, non_negative, positive, RideError};
+use crate::error::{in_range, RideError};
+
+/// Physically plausible ranges `(lower, upper, unit)` of the model's parameters: generous
+/// for any road vehicle, and narrow enough that no value inside makes the simulation take
+/// unbounded work (a mass of 1e-300 kg or a damper of 1e300 N·s/m is an input error).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// Track width, axle distances, m.
+    pub length: (f64, f64, &'static str),
+    /// Seat offsets from the centre of gravity (either sign), m.
+    pub offset: (f64, f64, &'static str),
+    /// Sprung mass, kg.
+    pub sprung_mass: (f64, f64, &'static str),
+    /// Seat and wheel masses, kg.
+    pub small_mass: (f64, f64, &'static str),
+    /// Pitch and roll inertias, kg·m².
+    pub inertia: (f64, f64, &'static str),
+    /// Tyre stiffness, N/m.
+    pub tyre_stiffness: (f64, f64, &'static str),
+    /// Suspension and seat stiffness (design variables and their bounds), N/m.
+    pub stiffness: (f64, f64, &'static str),
+    /// Any damping (tyre, suspension, seat), N·s/m.
+    pub damping: (f64, f64, &'static str),
+}
+
+/// The ranges every vehicle, design and bound is checked against.
+pub const LIMITS: Limits = Limits {
+    length: (0.1, 10.0, "m"),
+    offset: (-10.0, 10.0, "m"),
+    sprung_mass: (10.0, 1e5, "kg"),
+    small_mass: (0.1, 1e4, "kg"),
+    inertia: (0.1, 1e7, "kg·m²"),
+    tyre_stiffness: (1e3, 1e8, "N/m"),
+    stiffness: (0.0, 1e8, "N/m"),
+    damping: (0.0, 1e6, "N·s/m"),
+};
+
+/// The limits of design variable `k` (in the order of [`DESIGN_VARIABLES`]).
+fn variable_limits(k: usize) -> (f64, f64, &'static str) {
+    if DESIGN_VARIABLES[k].starts_with('k') {
+        LIMITS.stiffness
+    } else {
+        LIMITS.damping
+    }
+}
 
 /// Fixed parameters of the full car (the paper's Table 1). Every field is SI.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -59,21 +103,31 @@ impl Default for Vehicle {
 }
 
 impl Vehicle {
-    /// Checks every parameter for physical sense; the error names the field.
+    /// Checks every parameter against its physically plausible range (see [`LIMITS`]);
+    /// the error names the field, the value and the range.
     pub fn validate(&self) -> Result<(), RideError> {
-        positive("vehicle.track_width", self.track_width)?;
-        positive("vehicle.cg_to_front_axle", self.cg_to_front_axle)?;
-        positive("vehicle.cg_to_rear_axle", self.cg_to_rear_axle)?;
-        positive("vehicle.sprung_mass", self.sprung_mass)?;
-        positive("vehicle.pitch_inertia", self.pitch_inertia)?;
-        positive("vehicle.roll_inertia", self.roll_inertia)?;
-        positive("vehicle.seat_mass", self.seat_mass)?;
-        positive("vehicle.front_wheel_mass", self.front_wheel_mass)?;
-        positive("vehicle.rear_wheel_mass", self.rear_wheel_mass)?;
-        positive("vehicle.tyre_stiffness", self.tyre_stiffness)?;
-        non_negative("vehicle.tyre_damping", self.tyre_damping)?;
-        finite("vehicle.seat_lateral_offset", self.seat_lateral_offset)?;
-        finite("vehicle.seat_longitudinal_offset", self.seat_longitudinal_offset)?;
+        let l = &LIMITS;
+        let fields = [
+            ("track_width", self.track_width, l.length),
+            ("cg_to_front_axle", self.cg_to_front_axle, l.length),
+            ("cg_to_rear_axle", self.cg_to_rear_axle, l.length),
+            ("sprung_mass", self.sprung_mass, l.sprung_mass),
+            ("pitch_inertia", self.pitch_inertia, l.inertia),
+            ("roll_inertia", self.roll_inertia, l.inertia),
+            ("seat_mass", self.seat_mass, l.small_mass),
+            ("front_wheel_mass", self.front_wheel_mass, l.small_mass),
+            ("rear_wheel_mass", self.rear_wheel_mass, l.small_mass),
+            ("tyre_stiffness", self.tyre_stiffness, l.tyre_stiffness),
+            ("tyre_damping", self.tyre_damping, l.damping),
+            ("seat_lateral_offset", self.seat_lateral_offset, l.offset),
+            ("seat_longitudinal_offset", self.seat_longitudinal_offset, l.offset),
+        ];
+        for (name, v, (lo, hi, unit)) in fields {
+            // Names are formatted only on failure: validation runs once per evaluated design.
+            if !(lo..=hi).contains(&v) {
+                in_range(&format!("vehicle.{name}"), v, lo, hi, unit)?;
+            }
+        }
         Ok(())
     }
 
@@ -144,10 +198,12 @@ impl Design {
         }
     }
 
-    /// Checks that every stiffness and damping is finite and non-negative.
+    /// Checks that every stiffness and damping is finite, non-negative and within
+    /// [`LIMITS`].
     pub fn validate(&self) -> Result<(), RideError> {
-        for (name, v) in DESIGN_VARIABLES.iter().zip(self.to_array()) {
-            non_negative(name, v)?;
+        for (k, (name, v)) in DESIGN_VARIABLES.iter().zip(self.to_array()).enumerate() {
+            let (lo, hi, unit) = variable_limits(k);
+            in_range(name, v, lo, hi, unit)?;
         }
         Ok(())
     }
@@ -229,11 +285,12 @@ impl DesignBounds {
         self.to_array().iter().map(|r| (r.lower, r.upper)).collect()
     }
 
-    /// Checks that every bound is finite, non-negative and lower ≤ upper.
+    /// Checks that every bound is within [`LIMITS`] and lower ≤ upper.
     pub fn validate(&self) -> Result<(), RideError> {
-        for (name, r) in DESIGN_VARIABLES.iter().zip(self.to_array()) {
-            non_negative(&format!("bounds.{name}.lower"), r.lower)?;
-            non_negative(&format!("bounds.{name}.upper"), r.upper)?;
+        for (k, (name, r)) in DESIGN_VARIABLES.iter().zip(self.to_array()).enumerate() {
+            let (lo, hi, unit) = variable_limits(k);
+            in_range(&format!("bounds.{name}.lower"), r.lower, lo, hi, unit)?;
+            in_range(&format!("bounds.{name}.upper"), r.upper, lo, hi, unit)?;
             if r.lower > r.upper {
                 return Err(RideError::InvalidParameter {
                     name: format!("bounds.{name}.lower"),

@@ -1,9 +1,10 @@
 //! Reference tests of the ride model: the paper's Table 4, an independent RK4 integrator,
 //! step-size convergence, and roads described two ways.
 
+use nalgebra::DVector;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use ride::models::FullCar;
+use ride::models::{wheel_points, FullCar};
 use ride::road::RoadInput;
 use ride::{evaluate, Design, DesignBounds, Road, RoadProfile, SimOptions, Vehicle};
 
@@ -27,32 +28,53 @@ fn design_w_reproduces_table_4_within_half_a_percent() {
     }
 }
 
+/// The fifteen ride quantities written out from the state and its derivative, without the
+/// simulator's output rows: SA, PA, RA, then per wheel TF, TV, SD.
+fn quantities(
+    car: &FullCar,
+    x: &DVector<f64>,
+    xdot: &DVector<f64>,
+    r: &[f64],
+    rd: &[f64],
+) -> [f64; 15] {
+    let v = &car.vehicle;
+    let mut y = [0.0; 15];
+    y[0] = xdot[8 + 7];
+    y[1] = xdot[8 + 1];
+    y[2] = xdot[8 + 2];
+    for (i, (l, s)) in wheel_points(v).into_iter().enumerate() {
+        let (z, zd) = (x[3 + i], x[8 + 3 + i]);
+        y[3 + i] = v.tyre_stiffness * (r[i] - z) + v.tyre_damping * (rd[i] - zd);
+        y[7 + i] = zd;
+        y[11 + i] = x[0] + l * x[1] + s * x[2] - z;
+    }
+    y
+}
+
 /// Classical RK4 at a fixed small step, landing exactly on every input event, with the
 /// outputs sampled at every step (the right limit at events): an independent reference.
 fn rk4_metrics(car: &FullCar, input: &RoadInput, dt: f64, t_end: f64) -> [f64; 6] {
     let ss = car.mechanism.state_space();
-    let outs = car.ride_outputs(&ss);
-    let n2 = ss.a.nrows();
     let w = input.wheels.len();
-    let f = |t: f64, x: &nalgebra::DVector<f64>| {
-        let (r, rd): (Vec<f64>, Vec<f64>) = (0..w).map(|i| input.eval(i, t)).unzip();
-        &ss.a * x
-            + &ss.b_r * nalgebra::DVector::from_vec(r)
-            + &ss.b_v * nalgebra::DVector::from_vec(rd)
+    let road = |t: f64| -> (Vec<f64>, Vec<f64>) { (0..w).map(|i| input.eval(i, t)).unzip() };
+    let f = |t: f64, x: &DVector<f64>| {
+        let (r, rd) = road(t);
+        &ss.a * x + &ss.b_r * DVector::from_vec(r) + &ss.b_v * DVector::from_vec(rd)
     };
     let mut events: Vec<f64> =
         input.wheels.iter().flatten().map(|p| p.start).filter(|&t| t < t_end).collect();
     events.push(t_end);
     events.sort_by(f64::total_cmp);
     // Start at rest on the initial level: x = −A⁻¹B_r r0.
-    let r0 = nalgebra::DVector::from_vec(input.initial.clone());
+    let r0 = DVector::from_vec(input.initial.clone());
     let mut x = -ss.a.clone().lu().solve(&(&ss.b_r * r0)).unwrap();
-    let mut peaks = vec![0.0f64; outs.len()];
+    let mut peaks = [0.0f64; 15];
     let mut t = 0.0;
-    let record = |t: f64, x: &nalgebra::DVector<f64>, peaks: &mut Vec<f64>| {
-        let (r, rd): (Vec<f64>, Vec<f64>) = (0..w).map(|i| input.eval(i, t)).unzip();
-        for (p, o) in peaks.iter_mut().zip(&outs) {
-            *p = p.max(o.eval(x, &r, &rd).abs());
+    let record = |t: f64, x: &DVector<f64>, peaks: &mut [f64; 15]| {
+        let (r, rd) = road(t);
+        let y = quantities(car, x, &f(t, x), &r, &rd);
+        for (p, v) in peaks.iter_mut().zip(y) {
+            *p = p.max(v.abs());
         }
     };
     for &te in &events {
@@ -70,7 +92,6 @@ fn rk4_metrics(car: &FullCar, input: &RoadInput, dt: f64, t_end: f64) -> [f64; 6
         t = te;
         record(t, &x, &mut peaks);
     }
-    assert_eq!(x.len(), n2);
     let sum = |from: usize| peaks[from..from + 4].iter().sum::<f64>();
     [peaks[0], peaks[1], peaks[2], sum(3), sum(7), sum(11)]
 }
@@ -174,20 +195,13 @@ fn history_agrees_with_the_exact_peaks() {
     let input = Road::paper_step().input(&v);
     let peaks = sim.peaks(&input).unwrap();
     let h = sim.history(&input, 1e-4, 3.0).unwrap();
-    for (j, p) in peaks.peaks.iter().enumerate() {
-        let sampled = h.outputs.iter().map(|o| o[j].abs()).fold(0.0, f64::max);
+    for o in ride::RideOutput::ALL {
+        let (j, p) = (o.index(), peaks.peaks[o.index()]);
+        let sampled = h.outputs.iter().map(|y| y[j].abs()).fold(0.0, f64::max);
         // Sampled at 0.1 ms the maximum is just below the continuous one (which is itself
         // within the degree-7 Hermite interpolation error, ~1e-6, of the true peak).
-        assert!(
-            sampled <= p.value * (1.0 + 1e-5),
-            "output {j}: sampled {sampled} > exact {}",
-            p.value
-        );
-        assert!(
-            sampled >= p.value * (1.0 - 1e-4),
-            "output {j}: sampled {sampled} vs exact {}",
-            p.value
-        );
+        assert!(sampled <= p.value * (1.0 + 1e-5), "{o}: sampled {sampled} > exact {}", p.value);
+        assert!(sampled >= p.value * (1.0 - 1e-4), "{o}: sampled {sampled} vs exact {}", p.value);
     }
     // Everything settles on the raised road: the car ends up 5 cm higher.
     let long = sim.history(&input, 0.01, 30.0).unwrap();

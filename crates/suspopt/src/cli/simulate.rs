@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use ride::models::COORDINATE_NAMES;
-use ride::{Design, Road, SimOptions, Vehicle, DESIGN_VARIABLES};
+use ride::{Design, RideOutput, Road, SimOptions, Vehicle, Wheel, DESIGN_VARIABLES};
 
 use crate::cli::args::SimulateArgs;
 use crate::cli::inputs::{load_config, road, single_design};
@@ -59,17 +59,14 @@ fn history_csv(
     );
     let mut header = vec!["time".to_string()];
     header.extend(COORDINATE_NAMES.iter().map(|s| s.to_string()));
-    header.extend((1..=4).map(|i| format!("r{i}")));
-    header.extend(["SA", "PA", "RA"].iter().map(|s| s.to_string()));
-    for q in ["TF", "TV", "SD"] {
-        header.extend((1..=4).map(|i| format!("{q}{i}")));
-    }
+    header.extend(Wheel::ALL.iter().map(|w| format!("r{}", w.number())));
+    header.extend(RideOutput::ALL.iter().map(|o| o.code()));
     out.push_str(&header.join(","));
     out.push('\n');
     let decimals = time_decimals(sample);
     for k in 0..h.time.len() {
         let mut row = vec![format!("{:.decimals$}", h.time[k])];
-        row.extend(h.states[k][..8].iter().map(|v| format!("{v:e}")));
+        row.extend(h.states[k][..COORDINATE_NAMES.len()].iter().map(|v| format!("{v:e}")));
         row.extend(h.road[k].iter().map(|v| format!("{v:e}")));
         row.extend(h.outputs[k].iter().map(|v| format!("{v:e}")));
         out.push_str(&row.join(","));

@@ -10,7 +10,6 @@ use crate::objectives::{Objective, Weighting};
 use crate::output::sig;
 use crate::report::plots::{self, Line, MarkKind, Marked, W_COLOUR, Z_COLOUR};
 use crate::report::Study;
-use crate::studydir::series::QUANTITIES;
 use crate::studydir::summary::BumpRoads;
 use crate::studydir::{Point, PointLabel, Series};
 
@@ -114,7 +113,8 @@ pub fn study_road(series: &Series, label: &str, road: &str, paper: bool) -> Resu
         ("Σ|SD_i|", "Σ|suspension deflection| [m]"),
     ];
     let mut out = Vec::new();
-    for (k, (q, (shown, axis))) in QUANTITIES.iter().zip(axes).enumerate() {
+    for (k, (q, (shown, axis))) in ride::Metric::ALL.iter().map(|m| m.code()).zip(axes).enumerate()
+    {
         let column = |who: &str| {
             series
                 .points(&format!("{who}_{q}"))

@@ -2,11 +2,11 @@
 //! Figs. 9–14, wheel quantities summed as Σ_i |·|) and on the paper's two bump roads
 //! (Figs. 16, 18), with their exact peak seat accelerations.
 
-use ride::{Design, Road, SimOptions, Vehicle};
+use ride::{Design, FullCarHistory, Metric, RideOutput, Road, SimOptions, Vehicle};
 
 use crate::error::{Error, Result};
 use crate::roads::describe;
-use crate::studydir::series::{QUANTITIES, STUDY_ROAD};
+use crate::studydir::series::STUDY_ROAD;
 use crate::studydir::summary::{BumpPeak, BumpRoads};
 use crate::studydir::{Series, StudyDir};
 
@@ -16,12 +16,12 @@ fn history(
     road: &Road,
     sample: f64,
     duration: f64,
-) -> Result<(ride::History, f64)> {
+) -> Result<(FullCarHistory, f64)> {
     let what = |e| Error::model(format!("responses on {}", describe(road)), e);
     let sim = ride::simulator(vehicle, d, SimOptions::default()).map_err(what)?;
     let input = road.input(vehicle);
     let h = sim.history(&input, sample, duration).map_err(what)?;
-    let sa = sim.peaks(&input).map_err(what)?.peaks[0].value;
+    let sa = sim.peaks(&input).map_err(what)?.peaks[RideOutput::SeatAcc.index()].value;
     Ok((h, sa))
 }
 
@@ -35,18 +35,12 @@ pub fn write(
     point: &Design,
 ) -> Result<BumpRoads> {
     let designs = [(label, *point), ("W", Design::W)];
-    let sums = |o: &[f64]| -> [f64; 6] {
-        let s = |from: usize| o[from..from + 4].iter().map(|v| v.abs()).sum::<f64>();
-        [o[0], o[1], o[2], s(3), s(7), s(11)]
-    };
     let mut series = Series { time: Vec::new(), columns: Vec::new() };
     for (name, d) in &designs {
         let (h, _) = history(vehicle, d, road, 0.001, 3.0)?;
-        let rows: Vec<[f64; 6]> = h.outputs.iter().map(|o| sums(o)).collect();
-        for (q, quantity) in QUANTITIES.iter().enumerate() {
-            series
-                .columns
-                .push((format!("{name}_{quantity}"), rows.iter().map(|r| r[q]).collect()));
+        for m in Metric::ALL {
+            let values = (0..h.time.len()).map(|k| h.quantity(k, m)).collect();
+            series.columns.push((format!("{name}_{}", m.code()), values));
         }
         series.time = h.time;
     }
@@ -68,9 +62,11 @@ pub fn write(
         for (who, d) in &designs {
             let (h, peak) = history(vehicle, d, &road, sample, duration)?;
             if s.columns.is_empty() {
-                s.columns.push(("r1".into(), h.road.iter().map(|r| r[0]).collect()));
+                let front_right = ride::Wheel::FrontRight.index();
+                s.columns.push(("r1".into(), h.road.iter().map(|r| r[front_right]).collect()));
             }
-            s.columns.push((format!("{who}_SA"), h.outputs.iter().map(|o| o[0]).collect()));
+            let seat = (0..h.time.len()).map(|k| h.ride(k, RideOutput::SeatAcc)).collect();
+            s.columns.push((format!("{who}_SA"), seat));
             s.time = h.time;
             sa.push(peak);
         }

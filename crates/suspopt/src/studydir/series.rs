@@ -10,15 +10,12 @@ use crate::studydir::csvfile::CsvFile;
 /// File stem of the responses on the study road (`responses/study-road.csv`).
 pub const STUDY_ROAD: &str = "study-road";
 
-/// The quantities of the study-road responses, in column order (wheel quantities summed
-/// as Σ_i |·| over the four wheels).
-pub const QUANTITIES: [&str; 6] = ["SA", "PA", "RA", "TF", "TV", "SD"];
-
-/// The columns of the study-road responses of `label` and W, after `time`.
+/// The columns of the study-road responses of `label` and W, after `time`: one per
+/// design and metric code (wheel quantities summed as Σ_i |·| over the four wheels).
 pub fn study_road_columns(label: &str) -> Vec<String> {
     [label, "W"]
         .iter()
-        .flat_map(|who| QUANTITIES.iter().map(move |q| format!("{who}_{q}")))
+        .flat_map(|who| ride::Metric::ALL.iter().map(move |m| format!("{who}_{}", m.code())))
         .collect()
 }
 
