@@ -37,7 +37,7 @@ pub fn constrained_dominates(fa: &[f64], cva: f64, fb: &[f64], cvb: f64) -> bool
 /// a front. Two objectives (with all points feasible) use an O(n log n) sweep; otherwise the
 /// sequential-search variant of efficient non-dominated sorting (Zhang et al. 2015), which
 /// gives the same fronts as Deb's fast sort.
-pub fn non_dominated_sort(f: &[Vec<f64>], cv: &[f64]) -> Vec<Vec<usize>> {
+pub fn non_dominated_sort<F: AsRef<[f64]>>(f: &[F], cv: &[f64]) -> Vec<Vec<usize>> {
     let n = f.len();
     if n == 0 {
         return Vec::new();
@@ -45,8 +45,9 @@ pub fn non_dominated_sort(f: &[Vec<f64>], cv: &[f64]) -> Vec<Vec<usize>> {
     // Infeasible points form fronts of their own after all feasible ones, ordered by
     // violation (equal violations share a front).
     let (feasible, mut infeasible): (Vec<usize>, Vec<usize>) = (0..n).partition(|&i| cv[i] <= 0.0);
-    let mut fronts = if f[0].len() == 2 { sort_2d(f, &feasible) } else { sort_ens(f, &feasible) };
-    infeasible.sort_by(|&a, &b| cv[a].total_cmp(&cv[b]).then(a.cmp(&b)));
+    let mut fronts =
+        if f[0].as_ref().len() == 2 { sort_2d(f, &feasible) } else { sort_ens(f, &feasible) };
+    infeasible.sort_unstable_by(|&a, &b| cv[a].total_cmp(&cv[b]).then(a.cmp(&b)));
     let mut k = 0;
     while k < infeasible.len() {
         let mut front = vec![infeasible[k]];
@@ -71,20 +72,42 @@ pub fn lexicographic(a: &[f64], b: &[f64]) -> Ordering {
         .unwrap_or_else(|| a.len().cmp(&b.len()))
 }
 
-/// Lexicographic order of the objective vectors (ties by index, for determinism).
-fn lex_sorted(f: &[Vec<f64>], idx: &[usize]) -> Vec<usize> {
-    let mut order = idx.to_vec();
-    order.sort_by(|&a, &b| lexicographic(&f[a], &f[b]).then(a.cmp(&b)));
-    order
+/// An integer whose order is `f64::total_cmp`'s (the IEEE 754 total order).
+#[inline(always)]
+fn total_key(x: f64) -> i64 {
+    let b = x.to_bits() as i64;
+    b ^ (((b >> 63) as u64) >> 1) as i64
+}
+
+/// Lexicographic order of the objective vectors (ties by index, for determinism): the
+/// order of [`lexicographic`], on integer keys formed once per point.
+fn lex_sorted<F: AsRef<[f64]>>(f: &[F], idx: &[usize]) -> Vec<usize> {
+    let m = idx.first().map_or(0, |&i| f[i].as_ref().len());
+    let mut keys: Vec<(usize, Vec<i64>)> = Vec::new();
+    if m == 2 {
+        let mut pairs: Vec<(i64, i64, usize)> = idx
+            .iter()
+            .map(|&i| {
+                let v = f[i].as_ref();
+                (total_key(v[0]), total_key(v[1]), i)
+            })
+            .collect();
+        pairs.sort_unstable();
+        return pairs.into_iter().map(|p| p.2).collect();
+    }
+    keys.extend(idx.iter().map(|&i| (i, f[i].as_ref().iter().map(|&v| total_key(v)).collect())));
+    keys.sort_unstable_by(|a, b| a.1.cmp(&b.1).then(a.0.cmp(&b.0)));
+    keys.into_iter().map(|k| k.0).collect()
 }
 
 /// Efficient non-dominated sort, sequential search: points in lexicographic order can only
 /// be dominated by earlier ones; each goes to the first front with no member dominating it.
-fn sort_ens(f: &[Vec<f64>], idx: &[usize]) -> Vec<Vec<usize>> {
+fn sort_ens<F: AsRef<[f64]>>(f: &[F], idx: &[usize]) -> Vec<Vec<usize>> {
     let mut fronts: Vec<Vec<usize>> = Vec::new();
     for p in lex_sorted(f, idx) {
-        let k =
-            fronts.iter().position(|front| !front.iter().rev().any(|&q| dominates(&f[q], &f[p])));
+        let k = fronts.iter().position(|front| {
+            !front.iter().rev().any(|&q| dominates(f[q].as_ref(), f[p].as_ref()))
+        });
         match k {
             Some(k) => fronts[k].push(p),
             None => fronts.push(vec![p]),
@@ -96,46 +119,61 @@ fn sort_ens(f: &[Vec<f64>], idx: &[usize]) -> Vec<Vec<usize>> {
 /// Two objectives: in lexicographic order each front's last member has the front's smallest
 /// f2, so p is dominated by front k iff that f2 is ≤ p's (strictly, or equal with a smaller
 /// f1). Fronts' last f2 increase with k: binary search.
-fn sort_2d(f: &[Vec<f64>], idx: &[usize]) -> Vec<Vec<usize>> {
-    let mut fronts: Vec<Vec<usize>> = Vec::new();
-    for p in lex_sorted(f, idx) {
-        let dominated_by = |front: &Vec<usize>| {
-            let q = *front.last().expect("fronts are not empty");
-            dominates(&f[q], &f[p])
-        };
+fn sort_2d<F: AsRef<[f64]>>(f: &[F], idx: &[usize]) -> Vec<Vec<usize>> {
+    let order = lex_sorted(f, idx);
+    // The last member of each front so far, and each point's front.
+    let mut last: Vec<usize> = Vec::new();
+    let mut rank = Vec::with_capacity(order.len());
+    for &p in &order {
         // First front that does not dominate p (fronts dominate p as a prefix).
-        let (mut lo, mut hi) = (0, fronts.len());
+        let (mut lo, mut hi) = (0, last.len());
         while lo < hi {
             let mid = (lo + hi) / 2;
-            if dominated_by(&fronts[mid]) {
+            if dominates(f[last[mid]].as_ref(), f[p].as_ref()) {
                 lo = mid + 1;
             } else {
                 hi = mid;
             }
         }
-        if lo == fronts.len() {
-            fronts.push(vec![p]);
+        if lo == last.len() {
+            last.push(p);
         } else {
-            fronts[lo].push(p);
+            last[lo] = p;
         }
+        rank.push(lo);
+    }
+    // The fronts, each allocated once at its size, members in lexicographic order.
+    let mut sizes = vec![0usize; last.len()];
+    for &r in &rank {
+        sizes[r] += 1;
+    }
+    let mut fronts: Vec<Vec<usize>> = sizes.into_iter().map(Vec::with_capacity).collect();
+    for (&p, &r) in order.iter().zip(&rank) {
+        fronts[r].push(p);
     }
     fronts
 }
 
 /// Crowding distance of each member of one front (same order as `front`): the sum over
 /// objectives of the normalised gap between its neighbours; boundary points get +∞.
-pub fn crowding_distance(f: &[Vec<f64>], front: &[usize]) -> Vec<f64> {
+pub fn crowding_distance<F: AsRef<[f64]>>(f: &[F], front: &[usize]) -> Vec<f64> {
     let n = front.len();
     let mut d = vec![0.0; n];
     if n <= 2 {
         return vec![f64::INFINITY; n];
     }
-    let m = f[front[0]].len();
+    let m = f[front[0]].as_ref().len();
     let mut order: Vec<usize> = (0..n).collect();
+    let mut keyed: Vec<(i64, usize)> = Vec::with_capacity(n);
     for k in 0..m {
-        order.sort_by(|&a, &b| f[front[a]][k].total_cmp(&f[front[b]][k]).then(a.cmp(&b)));
-        let lo = f[front[order[0]]][k];
-        let hi = f[front[order[n - 1]]][k];
+        keyed.clear();
+        keyed.extend((0..n).map(|a| (total_key(f[front[a]].as_ref()[k]), a)));
+        keyed.sort_unstable();
+        for (o, &(_, a)) in order.iter_mut().zip(&keyed) {
+            *o = a;
+        }
+        let at = |w: usize| f[front[order[w]]].as_ref()[k];
+        let (lo, hi) = (at(0), at(n - 1));
         d[order[0]] = f64::INFINITY;
         d[order[n - 1]] = f64::INFINITY;
         let range = hi - lo;
@@ -143,7 +181,7 @@ pub fn crowding_distance(f: &[Vec<f64>], front: &[usize]) -> Vec<f64> {
             continue;
         }
         for w in 1..n - 1 {
-            let gap = f[front[order[w + 1]]][k] - f[front[order[w - 1]]][k];
+            let gap = at(w + 1) - at(w - 1);
             d[order[w]] += gap / range;
         }
     }

@@ -10,6 +10,59 @@
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
+/// The powers `x^n` and roots `x^(1/n)` of one distribution index `n = η + 1`, decided once
+/// per operator call: by repeated multiplication when n is a whole number of moderate size
+/// and by square roots when it is a power of two (SBX's default η_c = 15 makes n = 16), else
+/// as `e^{±ln x / n}`. Within a few ulps of `powf` at a fraction of its cost; the operators
+/// draw random numbers, so the last ulps carry no meaning.
+#[derive(Clone, Copy)]
+struct Index {
+    n: f64,
+    whole: Option<u32>,
+    square_roots: Option<u32>,
+}
+
+impl Index {
+    fn new(n: f64) -> Self {
+        let w = n as u32;
+        let whole = (w as f64 == n && (1..=64).contains(&w)).then_some(w);
+        Self {
+            n,
+            whole,
+            square_roots: whole.filter(|w| w.is_power_of_two()).map(|w| w.trailing_zeros()),
+        }
+    }
+
+    /// `x^n`.
+    #[inline(always)]
+    fn power(self, x: f64) -> f64 {
+        match self.whole {
+            Some(w) => {
+                // Exponentiation by squaring.
+                let (mut result, mut base, mut e) = (1.0, x, w);
+                while e > 0 {
+                    if e & 1 == 1 {
+                        result *= base;
+                    }
+                    base *= base;
+                    e >>= 1;
+                }
+                result
+            }
+            None => (self.n * x.ln()).exp(),
+        }
+    }
+
+    /// `x^(1/n)`.
+    #[inline(always)]
+    fn root(self, x: f64) -> f64 {
+        match self.square_roots {
+            Some(k) => (0..k).fold(x, |r, _| r.sqrt()),
+            None => (x.ln() / self.n).exp(),
+        }
+    }
+}
+
 /// SBX of two parents into two children, each variable crossing with probability 1/2.
 pub fn sbx<R: Rng>(
     p1: &[f64],
@@ -20,19 +73,20 @@ pub fn sbx<R: Rng>(
 ) -> (Vec<f64>, Vec<f64>) {
     let mut c1 = p1.to_vec();
     let mut c2 = p2.to_vec();
-    for i in 0..p1.len() {
-        let (lo, hi) = bounds[i];
-        if rng.gen::<f64>() > 0.5 || (p1[i] - p2[i]).abs() <= 1e-14 || hi <= lo {
+    let index = Index::new(eta + 1.0);
+    for ((v1, v2), &(lo, hi)) in c1.iter_mut().zip(c2.iter_mut()).zip(bounds) {
+        let (x1, x2) = (*v1, *v2);
+        if rng.gen::<f64>() > 0.5 || (x1 - x2).abs() <= 1e-14 || hi <= lo {
             continue;
         }
-        let (y1, y2) = if p1[i] < p2[i] { (p1[i], p2[i]) } else { (p2[i], p1[i]) };
+        let (y1, y2) = if x1 < x2 { (x1, x2) } else { (x2, x1) };
         let u: f64 = rng.gen();
         let spread = |beta: f64| {
-            let alpha = 2.0 - beta.powf(-(eta + 1.0));
+            let alpha = 2.0 - 1.0 / index.power(beta);
             if u <= 1.0 / alpha {
-                (u * alpha).powf(1.0 / (eta + 1.0))
+                index.root(u * alpha)
             } else {
-                (1.0 / (2.0 - u * alpha)).powf(1.0 / (eta + 1.0))
+                index.root(1.0 / (2.0 - u * alpha))
             }
         };
         let dy = y2 - y1;
@@ -43,8 +97,8 @@ pub fn sbx<R: Rng>(
         if rng.gen::<f64>() <= 0.5 {
             std::mem::swap(&mut a, &mut b);
         }
-        c1[i] = a;
-        c2[i] = b;
+        *v1 = a;
+        *v2 = b;
     }
     (c1, c2)
 }
@@ -57,24 +111,24 @@ pub fn polynomial_mutation<R: Rng>(
     eta: f64,
     rng: &mut R,
 ) {
-    for i in 0..x.len() {
-        let (lo, hi) = bounds[i];
+    let index = Index::new(eta + 1.0);
+    for (xi, &(lo, hi)) in x.iter_mut().zip(bounds) {
         if rng.gen::<f64>() > prob || hi <= lo {
             continue;
         }
-        let y = x[i];
+        let y = *xi;
         let d1 = (y - lo) / (hi - lo);
         let d2 = (hi - y) / (hi - lo);
         let u: f64 = rng.gen();
-        let pow = 1.0 / (eta + 1.0);
+
         let dq = if u < 0.5 {
-            let v = 2.0 * u + (1.0 - 2.0 * u) * (1.0 - d1).powf(eta + 1.0);
-            v.powf(pow) - 1.0
+            let v = 2.0 * u + (1.0 - 2.0 * u) * index.power(1.0 - d1);
+            index.root(v) - 1.0
         } else {
-            let v = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * (1.0 - d2).powf(eta + 1.0);
-            1.0 - v.powf(pow)
+            let v = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * index.power(1.0 - d2);
+            1.0 - index.root(v)
         };
-        x[i] = (y + dq * (hi - lo)).clamp(lo, hi);
+        *xi = (y + dq * (hi - lo)).clamp(lo, hi);
     }
 }
 

@@ -7,7 +7,7 @@ use crate::state::Individual;
 /// Keeps the best `n` of `pop` by rank, then crowding distance (descending), ties broken by
 /// position; sets rank and crowding; returns them in that order.
 pub fn rank_and_crowding(pop: Vec<Individual>, n: usize) -> Vec<Individual> {
-    let f: Vec<Vec<f64>> = pop.iter().map(|i| i.f.clone()).collect();
+    let f: Vec<&[f64]> = pop.iter().map(|i| i.f.as_slice()).collect();
     let cv: Vec<f64> = pop.iter().map(|i| i.cv).collect();
     let fronts = non_dominated_sort(&f, &cv);
     let mut keep: Vec<(usize, usize, f64)> = Vec::with_capacity(n);
@@ -19,12 +19,12 @@ pub fn rank_and_crowding(pop: Vec<Individual>, n: usize) -> Vec<Individual> {
         let mut members: Vec<(usize, usize, f64)> =
             front.iter().zip(d).map(|(&i, c)| (i, rank, c)).collect();
         if keep.len() + members.len() > n {
-            members.sort_by(|a, b| b.2.total_cmp(&a.2).then(a.0.cmp(&b.0)));
+            members.sort_unstable_by(|a, b| b.2.total_cmp(&a.2).then(a.0.cmp(&b.0)));
             members.truncate(n - keep.len());
         }
         keep.extend(members);
     }
-    keep.sort_by(|a, b| a.1.cmp(&b.1).then(b.2.total_cmp(&a.2)).then(a.0.cmp(&b.0)));
+    keep.sort_unstable_by(|a, b| a.1.cmp(&b.1).then(b.2.total_cmp(&a.2)).then(a.0.cmp(&b.0)));
     take(pop, keep)
 }
 
