@@ -11,6 +11,7 @@ use std::fmt;
 use crate::elements::Mechanism;
 use crate::metrics::Metric;
 use crate::models::coord;
+use crate::sim::linear::{row, Mat};
 
 /// A wheel of the full car, in the order of SPEC §1: 1 front right, 2 front left, 3 rear
 /// right, 4 rear left.
@@ -192,22 +193,30 @@ pub struct LinearOutput<const S: usize, const W: usize> {
 }
 
 impl<const S: usize, const W: usize> LinearOutput<S, W> {
-    /// The output `o` of `mech`, whose state matrix rows are `a` and input rows `b_r`,
-    /// `b_v` (row i of `[A | B_r | B_v]` is `(a[i], b_r[i], b_v[i])`).
+    /// The zero output (a placeholder before an array of outputs is filled).
+    pub const ZERO: Self = Self { c: [0.0; S], d_r: [0.0; W], d_v: [0.0; W], rate: None };
+
+    /// The output `o` of `mech`, whose first-order form is `ẋ = A x + B_r r + B_v ṙ`.
     #[inline(always)]
     pub(crate) fn new(
         o: Output,
         mech: &Mechanism,
-        row: impl Fn(usize) -> ([f64; S], [f64; W], [f64; W]),
+        a: &Mat<S, S>,
+        b_r: &Mat<S, W>,
+        b_v: &Mat<S, W>,
     ) -> Self {
         let n = S / 2;
         let mut out = Self { c: [0.0; S], d_r: [0.0; W], d_v: [0.0; W], rate: None };
         match o {
             Output::Acceleration(j) => {
-                let (c, d_r, d_v) = row(n + j);
                 let mut rate = [0.0; S];
                 rate[n + j] = 1.0;
-                out = Self { c, d_r, d_v, rate: Some(rate) };
+                out = Self {
+                    c: row(a, n + j),
+                    d_r: row(b_r, n + j),
+                    d_v: row(b_v, n + j),
+                    rate: Some(rate),
+                };
             }
             Output::Velocity(j) => {
                 out.c[n + j] = 1.0;

@@ -1,19 +1,42 @@
 //! Proving that no later time can raise a maximum. After the last input event the road is
-//! constant and the mechanical energy of the homogeneous part `e`,
-//! `E = ½(qᵀK q + q̇ᵀM q̇)`, cannot grow (C is positive semi-definite). Any output then obeys
-//! `|y(t)| ≤ |y_∞| + √(2E) · √(cᵀP⁻¹c)`, `P = diag(K, M)`; and because `ė = A e` obeys the
-//! same equation, also `|y(t)| ≤ |y_∞| + √(2E') · √(c'ᵀP⁻¹c')` where `y = c'·ė` is known.
+//! constant, the homogeneous part obeys `ė = A e`, and so does every `f_k = Aᵏe`. The
+//! mechanical energy of such a state, `E(f) = ½ fᵀP f` with `P = diag(K, M)`, cannot grow
+//! (C is positive semi-definite). An output `y = y_∞ + c·e` is also `y_∞ + (cA⁻ᵏ)·f_k`, so for
+//! every k and all later times
+//!
+//! `|y(t)| ≤ |y_∞| + ‖cA⁻ᵏ‖_{P⁻¹} · √(2E(f_k))`.
+//!
+//! The simulation takes the least of these for k = 0…[`ORDERS`]−1. k = 0 is the plain energy
+//! bound; the higher ones weigh the fast modes more, and for accelerations they prove decay in
+//! a fraction of the time (design W on the step road: from 1.58 s to under 0.8 s).
 
 use crate::outputs::LinearOutput;
 use crate::sim::system::System;
 
-/// The coefficients of both bounds per output.
+/// How many states `f_k = Aᵏe` the bound uses.
+pub const ORDERS: usize = 4;
+
+/// The coefficients `‖cA⁻ᵏ‖_{P⁻¹}` of every output and order.
 #[derive(Debug, Clone)]
 pub struct DecayBound<const O: usize> {
-    /// `√(cᵀP⁻¹c)` of each output.
-    pub energy: [f64; O],
-    /// `√(c'ᵀP⁻¹c')`, or ∞ where `c'` is not known.
-    pub rate: [f64; O],
+    /// Per output, per order k.
+    pub norms: [[f64; ORDERS]; O],
+}
+
+/// `√(cᵀP⁻¹c)`, P = diag(K, M): the norm of an output row dual to the energy.
+#[inline(always)]
+fn energy_norm<const N: usize, const S: usize, const W: usize>(
+    sys: &System<N, S, W>,
+    c: &[f64; S],
+) -> f64 {
+    let mut q = [0.0; N];
+    q.copy_from_slice(&c[..N]);
+    let kq = sys.k_solve(&q);
+    let mut s = 0.0;
+    for i in 0..N {
+        s += q[i] * kq[i] + c[N + i] * c[N + i] / sys.m[i];
+    }
+    s.max(0.0).sqrt()
 }
 
 /// `2E = qᵀKq + q̇ᵀMq̇` of a state `e`.
@@ -24,7 +47,10 @@ pub fn energy2<const N: usize, const S: usize, const W: usize>(
 ) -> f64 {
     let mut s = 0.0;
     for j in 0..N {
-        let kq: f64 = (0..N).map(|i| sys.k[j][i] * e[i]).sum();
+        let mut kq = 0.0;
+        for i in 0..N {
+            kq += sys.k[j][i] * e[i];
+        }
         s += kq * e[j] + sys.m[j] * e[N + j] * e[N + j];
     }
     s
@@ -37,38 +63,43 @@ impl<const O: usize> DecayBound<O> {
         sys: &System<N, S, W>,
         outputs: &[LinearOutput<S, W>; O],
     ) -> Self {
-        let norm = |c: &[f64; S]| {
-            let q: [f64; N] = std::array::from_fn(|i| c[i]);
-            let kq = sys.k_solve(&q);
-            let s: f64 = (0..N).map(|i| q[i] * kq[i] + c[N + i] * c[N + i] / sys.m[i]).sum();
-            s.max(0.0).sqrt()
-        };
-        Self {
-            energy: std::array::from_fn(|j| norm(&outputs[j].c)),
-            rate: std::array::from_fn(|j| outputs[j].rate.as_ref().map_or(f64::INFINITY, norm)),
+        let mut norms = [[0.0; ORDERS]; O];
+        for (n, o) in norms.iter_mut().zip(outputs) {
+            let mut row = o.c;
+            for nk in n.iter_mut() {
+                *nk = energy_norm(sys, &row);
+                row = sys.solve_transposed(&row);
+            }
         }
+        Self { norms }
     }
 
     /// Marks in `settled` every output that can no longer exceed its running maximum:
-    /// `y_inf` are the final (constant) particular outputs, `e` the homogeneous state,
-    /// `ae = A e`. A settled output stays settled (E and E' cannot grow, the maxima cannot
-    /// shrink), so marks are only added. Returns whether every output is settled.
+    /// `y_inf` are the final (constant) particular outputs, `e` the homogeneous state. A
+    /// settled output stays settled (the energies cannot grow, the maxima cannot shrink), so
+    /// marks are only added. Returns whether every output is settled.
     #[inline(always)]
     pub fn settle<const N: usize, const S: usize, const W: usize>(
         &self,
         sys: &System<N, S, W>,
         e: &[f64; S],
-        ae: &[f64; S],
         y_inf: &[f64; O],
         peaks: &[f64; O],
         settled: &mut [bool; O],
     ) -> bool {
-        let amp = energy2(sys, e).max(0.0).sqrt();
-        let rate_amp = energy2(sys, ae).max(0.0).sqrt();
+        let mut amp = [0.0; ORDERS];
+        let mut f = *e;
+        for a in amp.iter_mut() {
+            *a = energy2(sys, &f).max(0.0).sqrt();
+            f = sys.apply(&f);
+        }
         let mut all = true;
         for j in 0..O {
             if !settled[j] {
-                let b = (self.energy[j] * amp).min(self.rate[j] * rate_amp);
+                let mut b = f64::INFINITY;
+                for k in 0..ORDERS {
+                    b = b.min(self.norms[j][k] * amp[k]);
+                }
                 settled[j] = y_inf[j].abs() + b <= peaks[j];
                 all &= settled[j];
             }

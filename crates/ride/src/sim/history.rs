@@ -4,7 +4,7 @@
 
 use crate::error::{shown, RideError};
 use crate::road::RoadInput;
-use crate::sim::linear::mul;
+use crate::sim::linear::{add, mul, sub};
 use crate::sim::segments::segments;
 use crate::sim::Simulator;
 
@@ -95,11 +95,11 @@ impl<const N: usize, const S: usize, const O: usize, const W: usize> Simulator<N
                 if let Some((k, p)) = &seg {
                     self.propagate(&mut e, te - t_cur, sample, &phi);
                     let xp = p.state(te - segments[*k].start, omega);
-                    x = std::array::from_fn(|i| e[i] + xp[i]);
+                    x = add(&e, &xp);
                 }
                 let p = self.gains.particular(&segments[next].pieces, harmonic.as_ref());
                 let xp = p.state(0.0, omega);
-                e = std::array::from_fn(|i| x[i] - xp[i]);
+                e = sub(&x, &xp);
                 t_cur = te;
                 seg = Some((next, p));
             }
@@ -107,7 +107,7 @@ impl<const N: usize, const S: usize, const O: usize, const W: usize> Simulator<N
                 self.propagate(&mut e, t - t_cur, sample, &phi);
                 t_cur = t;
                 let xp = p.state(t - segments[*k].start, omega);
-                x = std::array::from_fn(|i| e[i] + xp[i]);
+                x = add(&e, &xp);
             }
             let mut r = [0.0; W];
             let mut rd = [0.0; W];

@@ -1,6 +1,11 @@
 //! Fixed-size dense kernels on the stack: column-major matrices `[[f64; R]; C]` (C columns
 //! of R rows), their products, and the matrix exponential.
 //!
+//! The simulator's hot code is compiled for AVX2, where the CPU has it, by inlining it into
+//! one dispatching function ([`crate::metrics::evaluate`]). A function that is not inlined is
+//! compiled without AVX2, and closures are not reliably inlined: so the hot code is written
+//! as loops and `#[inline(always)]` functions, not closures.
+//!
 //! The exponential is a Taylor polynomial of degree 18 evaluated by Paterson–Stockmeyer
 //! after scaling the matrix to 1-norm ≤ 1 (truncation error ≤ 1/19! < 1e-17), then squared
 //! back (Higham, *Functions of Matrices*, 2008, §10.3); it is checked against nalgebra's
@@ -8,6 +13,26 @@
 
 /// A column-major matrix of `C` columns of `R` rows.
 pub type Mat<const R: usize, const C: usize> = [[f64; R]; C];
+
+/// `a + b`.
+#[inline(always)]
+pub fn add<const S: usize>(a: &[f64; S], b: &[f64; S]) -> [f64; S] {
+    let mut out = *a;
+    for (o, y) in out.iter_mut().zip(b) {
+        *o += y;
+    }
+    out
+}
+
+/// `a − b`.
+#[inline(always)]
+pub fn sub<const S: usize>(a: &[f64; S], b: &[f64; S]) -> [f64; S] {
+    let mut out = *a;
+    for (o, y) in out.iter_mut().zip(b) {
+        *o -= y;
+    }
+    out
+}
 
 /// `y = A x`.
 #[inline(always)]
@@ -67,13 +92,21 @@ pub fn max_abs<const S: usize>(v: &[f64; S]) -> f64 {
 /// Row `i` of a column-major matrix.
 #[inline(always)]
 pub fn row<const R: usize, const C: usize>(a: &Mat<R, C>, i: usize) -> [f64; C] {
-    std::array::from_fn(|j| a[j][i])
+    let mut out = [0.0; C];
+    for (o, col) in out.iter_mut().zip(a) {
+        *o = col[i];
+    }
+    out
 }
 
 /// The transpose.
 #[inline(always)]
 pub fn transpose<const R: usize, const C: usize>(a: &Mat<R, C>) -> Mat<C, R> {
-    std::array::from_fn(|i| row(a, i))
+    let mut out = [[0.0; C]; R];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = row(a, i);
+    }
+    out
 }
 
 /// `X Y` for `X = [[0, σI], [X21, X22]]` (the form of a state matrix, balanced or not): the

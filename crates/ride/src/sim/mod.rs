@@ -143,21 +143,30 @@ impl<const N: usize, const S: usize, const O: usize, const W: usize> Simulator<N
         crate::error::positive("radians_per_step", opts.radians_per_step)?;
         crate::error::positive("max_time", opts.max_time)?;
         let sys = System::<N, S, W>::new(mech)?;
-        let lin: [LinearOutput<S, W>; O] = std::array::from_fn(|j| {
-            LinearOutput::new(outputs[j], mech, |i| {
-                (linear::row(&sys.a, i), linear::row(&sys.b_r, i), linear::row(&sys.b_v, i))
-            })
-        });
-        let c: Mat<O, S> = std::array::from_fn(|k| std::array::from_fn(|j| lin[j].c[k]));
+        let mut lin = [LinearOutput::ZERO; O];
+        for (l, &o) in lin.iter_mut().zip(outputs) {
+            *l = LinearOutput::new(o, mech, &sys.a, &sys.b_r, &sys.b_v);
+        }
+        let (mut c, mut d_r, mut d_v) = ([[0.0; O]; S], [[0.0; O]; W], [[0.0; O]; W]);
+        for (j, l) in lin.iter().enumerate() {
+            for k in 0..S {
+                c[k][j] = l.c[k];
+            }
+            for w in 0..W {
+                d_r[w][j] = l.d_r[w];
+                d_v[w][j] = l.d_v[w];
+            }
+        }
         let ca = times_a(&sys, &c);
         let ca2 = times_a(&sys, &ca);
         let ca3 = times_a(&sys, &ca2);
-        let deriv: [Mat<4, S>; O] = std::array::from_fn(|j| {
-            std::array::from_fn(|k| [c[k][j], ca[k][j], ca2[k][j], ca3[k][j]])
-        });
+        let mut deriv = [[[0.0; 4]; S]; O];
+        for (j, d) in deriv.iter_mut().enumerate() {
+            for k in 0..S {
+                d[k] = [c[k][j], ca[k][j], ca2[k][j], ca3[k][j]];
+            }
+        }
         let omega_bound = frequency_scale(&sys).max(damping_scale(&sys));
-        let d_r: Mat<O, W> = std::array::from_fn(|w| std::array::from_fn(|j| lin[j].d_r[w]));
-        let d_v: Mat<O, W> = std::array::from_fn(|w| std::array::from_fn(|j| lin[j].d_v[w]));
         Ok(Self {
             gains: Gains::new(&sys, &c, &d_r, &d_v),
             decay: DecayBound::new(&sys, &lin),
@@ -204,11 +213,20 @@ impl<const N: usize, const S: usize, const O: usize, const W: usize> Simulator<N
     pub fn transition(&self, dt: f64) -> Mat<S, S> {
         let s = self.omega_bound.max(1e-300);
         let scale = |i: usize| if i < N { s } else { 1.0 };
-        let balanced: Mat<S, S> = std::array::from_fn(|j| {
-            std::array::from_fn(|i| self.sys.a[j][i] * scale(i) / scale(j) * dt)
-        });
+        let mut balanced = [[0.0; S]; S];
+        for (j, col) in balanced.iter_mut().enumerate() {
+            for (i, v) in col.iter_mut().enumerate() {
+                *v = self.sys.a[j][i] * scale(i) / scale(j) * dt;
+            }
+        }
         let e = expm(&balanced);
-        std::array::from_fn(|j| std::array::from_fn(|i| e[j][i] * scale(j) / scale(i)))
+        let mut phi = e;
+        for (j, col) in phi.iter_mut().enumerate() {
+            for (i, v) in col.iter_mut().enumerate() {
+                *v = *v * scale(j) / scale(i);
+            }
+        }
+        phi
     }
 
     /// `e^{Aτ} e` by the Taylor series, for `τ` up to a few grid steps.
@@ -256,7 +274,8 @@ impl<const N: usize, const S: usize, const O: usize, const W: usize> Simulator<N
     /// The initial equilibrium state on the roads' initial levels.
     #[inline(always)]
     pub(crate) fn initial_state(&self, input: &RoadInput) -> [f64; S] {
-        let level: [f64; W] = std::array::from_fn(|w| input.initial[w]);
+        let mut level = [0.0; W];
+        level.copy_from_slice(&input.initial[..W]);
         mul(&self.gains.e_alpha, &level)
     }
 

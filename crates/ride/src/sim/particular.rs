@@ -11,7 +11,7 @@ use num_complex::Complex64;
 
 use crate::error::RideError;
 use crate::road::Piece;
-use crate::sim::linear::{mul, Mat};
+use crate::sim::linear::{add, mul, Mat};
 use crate::sim::system::System;
 
 /// The maps from a segment's road coefficients to its particular solution, for one design.
@@ -86,13 +86,17 @@ impl<const S: usize, const O: usize, const W: usize> Gains<S, O, W> {
         d_r: &Mat<O, W>,
         d_v: &Mat<O, W>,
     ) -> Self {
-        let a_inv_br: Mat<S, W> = sys.b_r.map(|b| sys.solve(&b));
-        let a_inv_bv: Mat<S, W> = sys.b_v.map(|b| sys.solve(&b));
-        let e_alpha: Mat<S, W> = a_inv_br.map(|col| col.map(|v| -v));
-        let e_beta: Mat<S, W> = std::array::from_fn(|w| {
-            let a2 = sys.solve(&a_inv_br[w]);
-            std::array::from_fn(|i| -a2[i] - a_inv_bv[w][i])
-        });
+        let mut e_alpha = [[0.0; S]; W];
+        let mut e_beta = [[0.0; S]; W];
+        for w in 0..W {
+            let a_inv_br = sys.solve(&sys.b_r[w]);
+            let a_inv_bv = sys.solve(&sys.b_v[w]);
+            let a2 = sys.solve(&a_inv_br);
+            for i in 0..S {
+                e_alpha[w][i] = -a_inv_br[i];
+                e_beta[w][i] = -a2[i] - a_inv_bv[i];
+            }
+        }
         Self {
             g_alpha: outputs_of(c, &e_alpha, d_r),
             g_beta: outputs_of(c, &e_beta, d_v),
@@ -132,10 +136,11 @@ impl<const S: usize, const O: usize, const W: usize> Gains<S, O, W> {
         pieces: &[Piece; W],
         harmonic: Option<&Harmonic<S, O, W>>,
     ) -> Particular<S, O> {
-        let alpha = pieces.map(|p| p.alpha);
-        let beta = pieces.map(|p| p.beta);
-        let add = |a: [f64; S], b: [f64; S]| -> [f64; S] { std::array::from_fn(|i| a[i] + b[i]) };
-        let add_o = |a: [f64; O], b: [f64; O]| -> [f64; O] { std::array::from_fn(|i| a[i] + b[i]) };
+        let (mut alpha, mut beta) = ([0.0; W], [0.0; W]);
+        for (w, piece) in pieces.iter().enumerate() {
+            alpha[w] = piece.alpha;
+            beta[w] = piece.beta;
+        }
         let constant = pieces.iter().all(Piece::is_constant);
         let mut p = Particular {
             p0: mul(&self.e_alpha, &alpha),
@@ -152,10 +157,13 @@ impl<const S: usize, const O: usize, const W: usize> Gains<S, O, W> {
             return p;
         }
         p.p1 = mul(&self.e_alpha, &beta);
-        p.p0 = add(p.p0, mul(&self.e_beta, &beta));
+        p.p0 = add(&p.p0, &mul(&self.e_beta, &beta));
         p.g1 = mul(&self.g_alpha, &beta);
-        p.g0 = add_o(p.g0, mul(&self.g_beta, &beta));
-        let rho = pieces.map(|p| Complex64::new(p.gamma, -p.eta));
+        p.g0 = add(&p.g0, &mul(&self.g_beta, &beta));
+        let mut rho = [Complex64::new(0.0, 0.0); W];
+        for (r, piece) in rho.iter_mut().zip(pieces) {
+            *r = Complex64::new(piece.gamma, -piece.eta);
+        }
         if let Some(h) = harmonic.filter(|_| rho.iter().any(|r| *r != Complex64::new(0.0, 0.0))) {
             for w in 0..W {
                 for i in 0..S {
@@ -182,6 +190,10 @@ impl<const S: usize, const O: usize> Particular<S, O> {
             return self.p0;
         }
         let (s, c) = (omega * tau).sin_cos();
-        std::array::from_fn(|i| self.p0[i] + tau * self.p1[i] + c * self.pc[i] + s * self.ps[i])
+        let mut x = self.p0;
+        for i in 0..S {
+            x[i] += tau * self.p1[i] + c * self.pc[i] + s * self.ps[i];
+        }
+        x
     }
 }

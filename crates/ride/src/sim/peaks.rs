@@ -10,7 +10,7 @@
 
 use crate::error::{shown, RideError};
 use crate::road::RoadInput;
-use crate::sim::linear::{mul, Mat};
+use crate::sim::linear::{add, mul, sub, Mat};
 use crate::sim::particular::Harmonic;
 use crate::sim::scan::{Peak, Scan, Window};
 use crate::sim::segments::Segment;
@@ -40,7 +40,8 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
     #[inline(always)]
     pub fn new(sim: &'a Simulator<N, S, O, W>, input: &'a RoadInput) -> Result<Self, RideError> {
         let dt = sim.step_for(input.omega);
-        let level: [f64; W] = std::array::from_fn(|w| input.initial[w]);
+        let mut level = [0.0; W];
+        level.copy_from_slice(&input.initial[..W]);
         let rest = sim.outputs_at(&sim.initial_state(input), &level, &[0.0; W]);
         Ok(Self {
             harmonic: sim.harmonic(input)?,
@@ -104,7 +105,7 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
         let omega = self.input.omega;
         let p = self.sim.gains.particular(&seg.pieces, self.harmonic.as_ref());
         let xp = p.state(0.0, omega);
-        let e0: [f64; S] = std::array::from_fn(|i| x[i] - xp[i]);
+        let e0 = sub(&x, &xp);
         let scan = Scan { deriv: &self.sim.deriv, c: &self.sim.c, p: &p, omega, t0: seg.start };
         let first = scan.sample(&e0, 0.0);
         for (pk, &y) in self.peaks.iter_mut().zip(&first.y) {
@@ -130,7 +131,7 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
                 scan.refine_end(&window, &mut self.peaks, &[false; O]);
                 let newest = window.newest();
                 let xp = p.state(length, omega);
-                return Ok(std::array::from_fn(|i| newest.e[i] + xp[i]));
+                return Ok(add(&newest.e, &xp));
             }
         }
     }
@@ -142,7 +143,7 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
         let sim = self.sim;
         let p = sim.gains.particular(&seg.pieces, None);
         debug_assert!(p.constant, "the last piece of every road is constant");
-        let e0: [f64; S] = std::array::from_fn(|i| x[i] - p.p0[i]);
+        let e0 = sub(&x, &p.p0);
         let scan = Scan { deriv: &sim.deriv, c: &sim.c, p: &p, omega: 0.0, t0: seg.start };
         // The road no longer varies: the step follows the fastest mode alone.
         let (dt, phi) = match sim.opts.step {
@@ -180,13 +181,18 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
             // The decay bound costs two quadratic forms: test every fourth sample.
             if m.is_multiple_of(4) {
                 let newest = window.newest();
-                let ae = sim.sys.apply(&newest.e);
-                let value = self.peaks.map(|pk| pk.value);
+                let mut value = [0.0; O];
+                for (v, pk) in value.iter_mut().zip(&self.peaks) {
+                    *v = pk.value;
+                }
                 let before = settled;
-                let done = sim.decay.settle(&sim.sys, &newest.e, &ae, &p.g0, &value, &mut settled);
+                let done = sim.decay.settle(&sim.sys, &newest.e, &p.g0, &value, &mut settled);
                 // The bound covers the time from now on; the last step of an output settled
                 // just now may still hide a rise that peaked inside it.
-                let not_new: [bool; O] = std::array::from_fn(|j| before[j] || !settled[j]);
+                let mut not_new = [false; O];
+                for j in 0..O {
+                    not_new[j] = before[j] || !settled[j];
+                }
                 scan.refine_end(&window, &mut self.peaks, &not_new);
                 open = settled.iter().filter(|s| !**s).count();
                 if done {

@@ -71,7 +71,10 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
                 mech.roads()
             )));
         }
-        let m: [f64; N] = std::array::from_fn(|i| mech.coordinates[i].inertia);
+        let mut m = [0.0; N];
+        for (mi, c) in m.iter_mut().zip(&mech.coordinates) {
+            *mi = c.inertia;
+        }
         let mut k = [[0.0; N]; N];
         let mut c = [[0.0; N]; N];
         mech.assemble_into(k.as_flattened_mut(), |s| s.stiffness, |t| t.stiffness);
@@ -83,7 +86,10 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
                     .into(),
             )
         })?;
-        let minv: [f64; N] = m.map(|v| 1.0 / v);
+        let mut minv = [0.0; N];
+        for (v, mi) in minv.iter_mut().zip(&m) {
+            *v = 1.0 / mi;
+        }
         let mut a = [[0.0; S]; S];
         for i in 0..N {
             a[N + i][i] = 1.0;
@@ -98,11 +104,12 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
             b_r[t.road][N + t.wheel] += minv[t.wheel] * t.stiffness;
             b_v[t.road][N + t.wheel] += minv[t.wheel] * t.damping;
         }
-        let k_inv: Mat<N, N> = std::array::from_fn(|j| {
+        let mut k_inv = [[0.0; N]; N];
+        for (j, col) in k_inv.iter_mut().enumerate() {
             let mut unit = [0.0; N];
             unit[j] = 1.0;
-            cholesky_solve(&k_chol, &unit)
-        });
+            *col = cholesky_solve(&k_chol, &unit);
+        }
         Ok(Self { m, k, c, a, b_r, b_v, k_inv })
     }
 
@@ -115,14 +122,38 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
     /// The solution of `A x = b`.
     #[inline(always)]
     pub fn solve(&self, b: &[f64; S]) -> [f64; S] {
-        let mut rhs: [f64; N] = std::array::from_fn(|i| self.m[i] * b[N + i]);
+        let mut rhs = [0.0; N];
+        for i in 0..N {
+            rhs[i] = self.m[i] * b[N + i];
+        }
         for (col, &bj) in self.c.iter().zip(b) {
             for i in 0..N {
                 rhs[i] += col[i] * bj;
             }
         }
         let xq = self.k_solve(&rhs);
-        std::array::from_fn(|i| if i < N { -xq[i] } else { b[i - N] })
+        let mut x = [0.0; S];
+        for i in 0..N {
+            x[i] = -xq[i];
+            x[N + i] = b[i];
+        }
+        x
+    }
+
+    /// The solution u of `Aᵀ u = c` (a row vector times A⁻¹): with `w = K⁻¹ c_q`,
+    /// `u_v = −M w` and `u_q = c_v − C w`.
+    #[inline(always)]
+    pub fn solve_transposed(&self, c: &[f64; S]) -> [f64; S] {
+        let mut cq = [0.0; N];
+        cq.copy_from_slice(&c[..N]);
+        let w = self.k_solve(&cq);
+        let cw = mul(&self.c, &w);
+        let mut u = [0.0; S];
+        for i in 0..N {
+            u[i] = c[N + i] - cw[i];
+            u[N + i] = -self.m[i] * w[i];
+        }
+        u
     }
 
     /// `A e` by the block structure `[e_v; P e_q + Q e_v]` (P = −M⁻¹K, Q = −M⁻¹C): the same
@@ -170,6 +201,7 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
 }
 
 /// `K⁻¹ r` by forward and back substitution with the Cholesky factor `l`.
+#[inline(always)]
 fn cholesky_solve<const N: usize>(l: &Mat<N, N>, r: &[f64; N]) -> [f64; N] {
     let mut y = *r;
     for j in 0..N {
@@ -237,6 +269,12 @@ mod tests {
         let ax = dense(&sys.a) * nalgebra::Vector4::from_column_slice(&x);
         for i in 0..4 {
             assert!((ax[i] - b[i]).abs() < 1e-12, "{ax:?} vs {b:?}");
+        }
+        let c = [0.4, 1.1, -0.2, 0.9];
+        let u = sys.solve_transposed(&c);
+        let atu = dense(&sys.a).transpose() * nalgebra::Vector4::from_column_slice(&u);
+        for i in 0..4 {
+            assert!((atu[i] - c[i]).abs() < 1e-12, "{atu:?} vs {c:?}");
         }
         let omega = 7.3;
         let r = [0.2, -0.4, 1.0, 0.5].map(|v| Complex64::new(v, 0.3 * v));
