@@ -243,6 +243,11 @@ fn evaluate_impl(
     road: &Road,
     opts: SimOptions,
 ) -> Result<PeakEvaluation, RideError> {
-    let sim = simulator(vehicle, design, opts)?;
+    // The simulator (about 18 kB) is used where it was built: `?` would copy it out first.
+    let built = simulator(vehicle, design, opts);
+    let sim = match &built {
+        Ok(sim) => sim,
+        Err(e) => return Err(e.clone()),
+    };
     Ok(PeakEvaluation::from_peaks(sim.peaks(&road.input(vehicle))?))
 }
