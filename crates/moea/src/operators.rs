@@ -37,6 +37,7 @@ impl Index {
     #[inline(always)]
     fn power(self, x: f64) -> f64 {
         match self.whole {
+            Some(w) if w.is_power_of_two() => (0..w.trailing_zeros()).fold(x, |r, _| r * r),
             Some(w) => {
                 // Exponentiation by squaring.
                 let (mut result, mut base, mut e) = (1.0, x, w);
@@ -103,7 +104,9 @@ pub fn sbx<R: Rng>(
     (c1, c2)
 }
 
-/// Polynomial mutation in place: each variable mutates with probability `prob`.
+/// Polynomial mutation in place: each variable mutates with probability `prob`, independently.
+/// The mutated variables are found by geometric skips (one random number per mutation, not
+/// one per variable), the same distribution as a coin per variable.
 pub fn polynomial_mutation<R: Rng>(
     x: &mut [f64],
     bounds: &[(f64, f64)],
@@ -111,24 +114,43 @@ pub fn polynomial_mutation<R: Rng>(
     eta: f64,
     rng: &mut R,
 ) {
+    if prob <= 0.0 {
+        return;
+    }
     let index = Index::new(eta + 1.0);
-    for (xi, &(lo, hi)) in x.iter_mut().zip(bounds) {
-        if rng.gen::<f64>() > prob || hi <= lo {
-            continue;
+    let log_keep = (1.0 - prob).ln();
+    let n = x.len();
+    // Variables passed over before the next mutated one: floor(ln U / ln(1 − p)).
+    let skip = |rng: &mut R| -> usize {
+        if prob >= 1.0 {
+            return 0;
         }
-        let y = *xi;
-        let d1 = (y - lo) / (hi - lo);
-        let d2 = (hi - y) / (hi - lo);
-        let u: f64 = rng.gen();
-
-        let dq = if u < 0.5 {
-            let v = 2.0 * u + (1.0 - 2.0 * u) * index.power(1.0 - d1);
-            index.root(v) - 1.0
+        let u: f64 = 1.0 - rng.gen::<f64>();
+        let k = (u.ln() / log_keep).floor();
+        if k < n as f64 {
+            k as usize
         } else {
-            let v = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * index.power(1.0 - d2);
-            1.0 - index.root(v)
-        };
-        *xi = (y + dq * (hi - lo)).clamp(lo, hi);
+            n
+        }
+    };
+    let mut i = skip(rng);
+    while i < n {
+        let (lo, hi) = bounds[i];
+        if hi > lo {
+            let y = x[i];
+            let d1 = (y - lo) / (hi - lo);
+            let d2 = (hi - y) / (hi - lo);
+            let u: f64 = rng.gen();
+            let dq = if u < 0.5 {
+                let v = 2.0 * u + (1.0 - 2.0 * u) * index.power(1.0 - d1);
+                index.root(v) - 1.0
+            } else {
+                let v = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * index.power(1.0 - d2);
+                1.0 - index.root(v)
+            };
+            x[i] = (y + dq * (hi - lo)).clamp(lo, hi);
+        }
+        i = i.saturating_add(1).saturating_add(skip(rng));
     }
 }
 
