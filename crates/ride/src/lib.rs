@@ -37,4 +37,6 @@ pub use models::{FullCarHistory, FullCarSimulator};
 pub use outputs::{RideOutput, Wheel};
 pub use road::{Road, RoadProfile};
 pub use sim::{History, SimOptions, Simulator};
-pub use vehicle::{Design, DesignBounds, Range, Vehicle, DESIGN_UNITS, DESIGN_VARIABLES};
+pub use vehicle::{
+    Design, DesignBounds, Limits, Range, Vehicle, DESIGN_UNITS, DESIGN_VARIABLES, LIMITS,
+};
