@@ -64,7 +64,34 @@ impl Index {
     }
 }
 
-/// SBX of two parents into two children, each variable crossing with probability 1/2.
+/// Fair coins drawn 64 at a time from one random word (the same distribution as a draw per
+/// coin, at a 64th of the random numbers).
+struct Coins {
+    bits: u64,
+    left: u32,
+}
+
+impl Coins {
+    fn new() -> Self {
+        Self { bits: 0, left: 0 }
+    }
+
+    /// Heads with probability exactly 1/2.
+    #[inline(always)]
+    fn flip<R: Rng>(&mut self, rng: &mut R) -> bool {
+        if self.left == 0 {
+            self.bits = rng.next_u64();
+            self.left = 64;
+        }
+        let heads = self.bits & 1 == 1;
+        self.bits >>= 1;
+        self.left -= 1;
+        heads
+    }
+}
+
+/// SBX of two parents into two children, each variable crossing with probability 1/2 (and
+/// the children swapping places with probability 1/2, as in pymoo).
 pub fn sbx<R: Rng>(
     p1: &[f64],
     p2: &[f64],
@@ -75,9 +102,10 @@ pub fn sbx<R: Rng>(
     let mut c1 = p1.to_vec();
     let mut c2 = p2.to_vec();
     let index = Index::new(eta + 1.0);
+    let mut coins = Coins::new();
     for ((v1, v2), &(lo, hi)) in c1.iter_mut().zip(c2.iter_mut()).zip(bounds) {
         let (x1, x2) = (*v1, *v2);
-        if rng.gen::<f64>() > 0.5 || (x1 - x2).abs() <= 1e-14 || hi <= lo {
+        if coins.flip(rng) || (x1 - x2).abs() <= 1e-14 || hi <= lo {
             continue;
         }
         let (y1, y2) = if x1 < x2 { (x1, x2) } else { (x2, x1) };
@@ -95,7 +123,7 @@ pub fn sbx<R: Rng>(
         let bq2 = spread(1.0 + 2.0 * (hi - y2) / dy);
         let mut a = (0.5 * ((y1 + y2) - bq1 * dy)).clamp(lo, hi);
         let mut b = (0.5 * ((y1 + y2) + bq2 * dy)).clamp(lo, hi);
-        if rng.gen::<f64>() <= 0.5 {
+        if coins.flip(rng) {
             std::mem::swap(&mut a, &mut b);
         }
         *v1 = a;
