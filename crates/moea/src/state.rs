@@ -121,7 +121,7 @@ impl State {
 
     /// Checks a state read back (a checkpoint) against the problem it is to continue:
     /// same bounds, a full population of the right shapes, finite values, counters that fit.
-    pub(crate) fn check_against<P: Problem>(&self, problem: &P) -> Result<(), MoeaError> {
+    pub fn check_against<P: Problem>(&self, problem: &P) -> Result<(), MoeaError> {
         let bad = |m: String| Err(MoeaError::InvalidState(m));
         if self.bounds != problem.bounds() {
             return bad("its variable bounds differ from the problem's".into());

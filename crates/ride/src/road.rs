@@ -189,24 +189,30 @@ impl Road {
         }
     }
 
-    /// A profile road read from a CSV file with columns distance (m), height (m) and a header.
+    /// A profile road read from a CSV file whose header names its columns `distance` (m) and
+    /// `height` (m), in either order; any other header is refused, as is a file without one.
     pub fn from_csv(path: &Path, speed: f64) -> Result<Self, RideError> {
         let io = |message: String| RideError::Io { path: path.display().to_string(), message };
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(true)
             .trim(csv::Trim::All)
+            .comment(Some(b'#'))
             .from_path(path)
             .map_err(|e| io(e.to_string()))?;
+        let header = reader.headers().map_err(|e| io(format!("line 1: {e}")))?.clone();
+        let names: Vec<&str> = header.iter().collect();
+        let column = |name: &str| names.iter().position(|h| *h == name);
+        let (Some(dist), Some(height), 2) = (column("distance"), column("height"), names.len())
+        else {
+            return Err(io(format!(
+                "the header is {:?}: expected the column names distance,height (m), in either order",
+                names.join(",")
+            )));
+        };
         let mut points = Vec::new();
-        for (i, rec) in reader.records().enumerate() {
-            let line = i + 2;
-            let rec = rec.map_err(|e| io(format!("line {line}: {e}")))?;
-            if rec.len() < 2 {
-                return Err(io(format!(
-                    "line {line}: expected 2 fields (distance, height), found {}",
-                    rec.len()
-                )));
-            }
+        for rec in reader.records() {
+            let rec = rec.map_err(|e| io(e.to_string()))?;
+            let line = rec.position().map_or(0, |p| p.line());
             let field = |k: usize, name: &str| -> Result<f64, RideError> {
                 let s = rec.get(k).unwrap_or("");
                 let v: f64 = s
@@ -218,7 +224,7 @@ impl Road {
                     Err(io(format!("line {line}: {name} = {v} is not finite")))
                 }
             };
-            points.push((field(0, "distance")?, field(1, "height")?));
+            points.push((field(dist, "distance")?, field(height, "height")?));
         }
         let road = Self { speed, profile: RoadProfile::Profile { points } };
         road.validate(0.0).map_err(|e| io(e.to_string()))?;

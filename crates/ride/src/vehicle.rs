@@ -22,10 +22,14 @@ pub struct Limits {
     pub inertia: (f64, f64, &'static str),
     /// Tyre stiffness, N/m.
     pub tyre_stiffness: (f64, f64, &'static str),
-    /// Suspension and seat stiffness (design variables and their bounds), N/m.
+    /// Suspension and seat stiffness (design variables and their bounds), N/m: at least
+    /// 1000 (1 N/mm), so that every coordinate is held.
     pub stiffness: (f64, f64, &'static str),
-    /// Any damping (tyre, suspension, seat), N·s/m.
+    /// Suspension and seat damping (design variables and their bounds), N·s/m: at least
+    /// 10, for a response that decays in minutes, not hours.
     pub damping: (f64, f64, &'static str),
+    /// Tyre damping, N·s/m (0, the paper's, is allowed).
+    pub tyre_damping: (f64, f64, &'static str),
 }
 
 /// The ranges every vehicle, design and bound is checked against.
@@ -36,8 +40,9 @@ pub const LIMITS: Limits = Limits {
     small_mass: (0.1, 1e4, "kg"),
     inertia: (0.1, 1e7, "kg·m²"),
     tyre_stiffness: (1e3, 1e8, "N/m"),
-    stiffness: (0.0, 1e8, "N/m"),
-    damping: (0.0, 1e6, "N·s/m"),
+    stiffness: (1e3, 1e8, "N/m"),
+    damping: (10.0, 1e6, "N·s/m"),
+    tyre_damping: (0.0, 1e6, "N·s/m"),
 };
 
 /// The limits of design variable `k` (in the order of [`DESIGN_VARIABLES`]).
@@ -118,7 +123,7 @@ impl Vehicle {
             ("front_wheel_mass", self.front_wheel_mass, l.small_mass),
             ("rear_wheel_mass", self.rear_wheel_mass, l.small_mass),
             ("tyre_stiffness", self.tyre_stiffness, l.tyre_stiffness),
-            ("tyre_damping", self.tyre_damping, l.damping),
+            ("tyre_damping", self.tyre_damping, l.tyre_damping),
             ("seat_lateral_offset", self.seat_lateral_offset, l.offset),
             ("seat_longitudinal_offset", self.seat_longitudinal_offset, l.offset),
         ];

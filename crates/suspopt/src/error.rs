@@ -76,6 +76,12 @@ impl Error {
         Error::Io { action, path: path.to_path_buf(), source }
     }
 
+    /// A model error on a design the user gave (`evaluate`, `simulate`, `modes`): the
+    /// design is bad input for this road (it does not decay, or needs too many steps).
+    pub fn user_design(context: impl std::fmt::Display, source: RideError) -> Self {
+        Error::Input(format!("{context}: {source}"))
+    }
+
     /// A model error on a design the program chose (not the user's input).
     pub fn model(context: impl Into<String>, source: RideError) -> Self {
         Error::Model { context: context.into(), source }

@@ -5,10 +5,21 @@
 use std::process::ExitCode;
 
 use clap::Parser;
-use suspopt::cli::{run, Cli};
+use suspopt::cli::{one_line, run, Cli};
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            // --help and --version: printed to stdout, success.
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("error: {}", one_line(&e));
+            return ExitCode::from(2);
+        }
+    };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         // A closed pipe (`suspopt evaluate … | head`) is not an error.

@@ -9,7 +9,7 @@ use crate::objectives::{Constraint, Objective, Weighting};
 use crate::problem::SuspensionProblem;
 use crate::roads::describe;
 use crate::study::setup::{study_name, study_run, study_summary, w_metrics, RunOptions};
-use crate::study::{choose_points, files};
+use crate::study::{choose_points, files, StudyRun};
 use crate::studydir::summary::{RunKind, WallTime};
 use crate::studydir::{StudyDir, Summary, SUMMARY_FORMAT};
 
@@ -39,18 +39,23 @@ pub fn problem(config: &Config, goals: &Goals) -> Result<SuspensionProblem> {
     )
 }
 
-/// Runs one custom study into `dir` (already prepared).
-pub fn optimize(
+/// The run of a custom study, set up before anything is written.
+pub fn plan(
     config: &Config,
     problem: SuspensionProblem,
     dir: &StudyDir,
     opts: RunOptions,
-) -> Result<Summary> {
-    let start = Instant::now();
+) -> Result<StudyRun> {
     let name = study_name(problem.objectives());
-    let weighting = problem.weighting().copied();
-    let constraints = problem.constraints().to_vec();
-    let r = study_run(config, dir, name, problem, 0, opts)?.run()?;
+    study_run(config, dir, name, problem, 0, opts)
+}
+
+/// Runs one custom study into `dir` (already locked and started).
+pub fn optimize(config: &Config, run: StudyRun, dir: &StudyDir) -> Result<Summary> {
+    let start = Instant::now();
+    let weighting = run.problem.weighting().copied();
+    let constraints = run.problem.constraints().to_vec();
+    let r = run.run()?;
     files::write_study(dir, &r, weighting.as_ref())?;
     let points = choose_points(std::slice::from_ref(&r));
     files::write_points(dir, &config.vehicle, &points)?;

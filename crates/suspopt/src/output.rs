@@ -27,6 +27,36 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
     result.map_err(|e| Error::io("write", path, e))
 }
 
+/// Reads a whole regular file of at most `max` bytes. A missing file, a directory or device
+/// (`/dev/zero`), or a file over the limit is bad input naming the path and the limit.
+pub fn read_limited(path: &Path, max: u64) -> Result<Vec<u8>> {
+    let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => Error::input(format!("{}: no such file", path.display())),
+        _ => Error::io("read", path, e),
+    })?;
+    if !meta.is_file() {
+        return Err(Error::input(format!("{}: not a regular file", path.display())));
+    }
+    if meta.len() > max {
+        return Err(Error::input(format!(
+            "{}: {} bytes, over the limit of {max} bytes for this kind of file",
+            path.display(),
+            meta.len()
+        )));
+    }
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    std::fs::File::open(path)
+        .and_then(|f| std::io::Read::read_to_end(&mut std::io::Read::take(f, max + 1), &mut bytes))
+        .map_err(|e| Error::io("read", path, e))?;
+    if bytes.len() as u64 > max {
+        return Err(Error::input(format!(
+            "{}: grew over the limit of {max} bytes while it was read",
+            path.display()
+        )));
+    }
+    Ok(bytes)
+}
+
 /// Whether a file name is a temporary file left by an interrupted [`write_atomic`].
 pub fn is_temporary(name: &str) -> bool {
     name.starts_with('.')
@@ -90,13 +120,7 @@ pub fn exact(v: f64) -> String {
 }
 
 /// A number for a message: plain where it reads well, `1e300`-style where it is extreme.
-pub fn shown(v: f64) -> String {
-    if v != 0.0 && v.is_finite() && !(1e-4..1e9).contains(&v.abs()) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
+pub use ride::error::shown;
 
 /// Escapes text for HTML element content and attribute values.
 pub fn html_escape(s: &str) -> String {

@@ -12,7 +12,7 @@ use crate::objectives::{Objective, Weighting};
 use crate::problem::SuspensionProblem;
 use crate::roads::describe;
 use crate::study::setup::{study_name, study_run, study_summary, w_metrics, RunOptions};
-use crate::study::{choose_points, files, responses, StudyResult};
+use crate::study::{choose_points, files, responses, StudyResult, StudyRun};
 use crate::studydir::summary::{ResponsePoint, RunKind, WallTime};
 use crate::studydir::{StudyDir, Summary, SUMMARY_FORMAT};
 
@@ -36,35 +36,54 @@ fn scales(results: &[StudyResult]) -> Result<RideMetrics> {
     Ok(s)
 }
 
-/// Runs the paper's whole study into `dir` (already prepared).
-pub fn reproduce(config: &Config, dir: &StudyDir, opts: RunOptions) -> Result<Summary> {
+/// The paper's double-objective studies, checked and set up before anything is written.
+pub fn plan(config: &Config, dir: &StudyDir, opts: RunOptions) -> Result<Vec<StudyRun>> {
     config.validate_paper_study()?;
-    let start = Instant::now();
-    let problem = |objectives: Vec<Objective>, weighting| {
-        SuspensionProblem::new(
-            config.vehicle,
-            config.bounds,
-            config.road().clone(),
-            objectives,
-            Vec::new(),
-            weighting,
-        )
-    };
     let mut runs = Vec::new();
     for (k, pair) in config.study.pairs.iter().enumerate() {
         let objectives: Vec<Objective> = pair.iter().map(|&m| Objective::Metric(m)).collect();
         let name = study_name(&objectives);
-        runs.push(study_run(config, dir, name, problem(objectives, None)?, k as u64, opts)?);
+        runs.push(study_run(
+            config,
+            dir,
+            name,
+            problem(config, objectives, None)?,
+            k as u64,
+            opts,
+        )?);
     }
-    let weighted_index = config.study.pairs.len() as u64;
-    // Checked before any study runs: the seed of the last study must exist.
-    config.study.seed.checked_add(weighted_index).ok_or_else(|| {
-        Error::input(format!(
-            "study.seed = {}: the weighted study would need seed + {weighted_index}, beyond {}",
-            config.study.seed,
-            u64::MAX
-        ))
-    })?;
+    Ok(runs)
+}
+
+/// The name of the weighted-sum study.
+pub const WEIGHTED_STUDY: &str = "SNC-SNS";
+
+fn problem(
+    config: &Config,
+    objectives: Vec<Objective>,
+    weighting: Option<Weighting>,
+) -> Result<SuspensionProblem> {
+    SuspensionProblem::new(
+        config.vehicle,
+        config.bounds,
+        config.road().clone(),
+        objectives,
+        Vec::new(),
+        weighting,
+    )
+}
+
+/// Runs the paper's whole study into `dir` (already locked and started): the planned
+/// double-objective studies, then the weighted-sum study on their scales, the points, the
+/// responses, the summary and the report.
+pub fn reproduce(
+    config: &Config,
+    runs: Vec<StudyRun>,
+    dir: &StudyDir,
+    opts: RunOptions,
+) -> Result<Summary> {
+    let start = Instant::now();
+    let weighted_index = runs.len() as u64;
     let mut results: Vec<StudyResult> = Vec::new();
     for run in runs {
         let r = run.run()?;
@@ -72,8 +91,8 @@ pub fn reproduce(config: &Config, dir: &StudyDir, opts: RunOptions) -> Result<Su
         results.push(r);
     }
     let weighting = Weighting { scales: scales(&results)?, weights: config.study.weights };
-    let weighted = problem(vec![Objective::Snc, Objective::Sns], Some(weighting))?;
-    let run = study_run(config, dir, "SNC-SNS".into(), weighted, weighted_index, opts)?;
+    let weighted = problem(config, vec![Objective::Snc, Objective::Sns], Some(weighting))?;
+    let run = study_run(config, dir, WEIGHTED_STUDY.into(), weighted, weighted_index, opts)?;
     let r = run.run()?;
     files::write_study(dir, &r, Some(&weighting))?;
     results.push(r);

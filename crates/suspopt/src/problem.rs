@@ -51,6 +51,26 @@ impl SuspensionProblem {
                 "SNC and SNS need scales: give [optimize] scales = { SA = …, PA = …, RA = …, TF = …, TV = …, SD = … } in --config (reproduce writes them to summary.json)",
             ));
         }
+        if let Some(w) = &weighting {
+            let used: Vec<Objective> = objectives
+                .iter()
+                .chain(constraints.iter().map(|c| &c.objective))
+                .copied()
+                .collect();
+            for (sum, comfort, group) in
+                [(Objective::Snc, true, "SA, PA, RA"), (Objective::Sns, false, "TF, TV, SD")]
+            {
+                let zero = ride::Metric::ALL
+                    .iter()
+                    .filter(|m| m.is_comfort() == comfort)
+                    .all(|&m| w.weights.get(m) == 0.0);
+                if used.contains(&sum) && zero {
+                    return Err(Error::input(format!(
+                        "study.weights: {group} are all 0, so {sum} would be 0 for every design: give one a weight > 0"
+                    )));
+                }
+            }
+        }
         Ok(Self { vehicle, bounds, road, objectives, constraints, weighting })
     }
 

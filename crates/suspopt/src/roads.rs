@@ -172,7 +172,11 @@ impl RoadConfig {
                         let road = Road::from_csv(&path, speed)?;
                         (road.profile, Some(f))
                     }
-                    (None, Some(points)) => (RoadProfile::Profile { points }, None),
+                    (None, Some(points)) => {
+                        let road = Road { speed, profile: RoadProfile::Profile { points } };
+                        road.validate(0.0).map_err(|e| Error::input(format!("road.points: {e}")))?;
+                        (road.profile, None)
+                    }
                 }
             }
         };
@@ -215,7 +219,7 @@ impl RoadConfig {
             .map_err(|e| {
                 let path = e.path().to_string();
                 let key = if path == "." { String::new() } else { format!(".{path}") };
-                Error::input(format!("{prefix}{key}: {}", e.inner()))
+                Error::input(format!("{prefix}{key}: {}", e.inner().message().replace('\n', "; ")))
             })?;
         Self::from_keys(speed, shape, base)
     }

@@ -3,27 +3,10 @@
 //! nothing else in the directory is written. Benign edits (a trailing blank line) still
 //! give the same report.
 
-use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 mod common;
-
-/// Every file below `dir` with its bytes.
-fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
-    let mut out = BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                out.insert(p.strip_prefix(dir).unwrap().to_path_buf(), std::fs::read(&p).unwrap());
-            }
-        }
-    }
-    out
-}
+use common::snapshot;
 
 /// The ways one text file is damaged: (what, new content or None for "delete the file").
 fn damages(name: &str, text: &str) -> Vec<(String, Option<String>)> {
@@ -160,6 +143,9 @@ fn report_on_a_damaged_directory_never_panics_and_writes_nothing() {
             // Put everything back, so that one failure does not cascade.
             std::fs::write(&path, &original).unwrap();
             for (p, bytes) in &before {
+                if out.join(p).is_dir() {
+                    continue;
+                }
                 if std::fs::read(out.join(p)).ok().as_ref() != Some(bytes) {
                     std::fs::write(out.join(p), bytes).unwrap();
                 }

@@ -19,36 +19,20 @@ fn reproduce_small(out: &Path, threads: &str) {
     run(&args);
 }
 
-/// Every file below `dir` (relative path → bytes), checkpoints excluded, the wall times of
-/// summary.json and report.html removed (the only content that depends on the machine's
-/// speed).
+/// Everything below `dir` (relative path → bytes), the wall times of summary.json and
+/// report.html removed (the only content that depends on the machine's speed).
 fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
-    let mut out = BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            let rel = p.strip_prefix(dir).unwrap().to_path_buf();
-            if p.is_dir() {
-                if rel != Path::new("checkpoints") {
-                    stack.push(p);
-                }
-                continue;
-            }
-            let mut bytes = std::fs::read(&p).unwrap();
-            if rel == Path::new("summary.json") {
-                let mut v: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
-                v.as_object_mut().unwrap().remove("wall_time_s");
-                bytes = serde_json::to_vec_pretty(&v).unwrap();
-            }
-            if rel == Path::new("report.html") {
-                let text = String::from_utf8(bytes).unwrap();
-                let start = text.find("<td id=\"wall-time\">").expect("wall time cell");
-                let end = start + text[start..].find("</td>").unwrap();
-                bytes = format!("{}{}", &text[..start], &text[end..]).into_bytes();
-            }
-            out.insert(rel, bytes);
-        }
+    let mut out = common::snapshot(dir);
+    if let Some(bytes) = out.get_mut(Path::new("summary.json")) {
+        let mut v: serde_json::Value = serde_json::from_slice(bytes).unwrap();
+        v.as_object_mut().unwrap().remove("wall_time_s");
+        *bytes = serde_json::to_vec_pretty(&v).unwrap();
+    }
+    if let Some(bytes) = out.get_mut(Path::new("report.html")) {
+        let text = String::from_utf8(bytes.clone()).unwrap();
+        let start = text.find("<td id=\"wall-time\">").expect("wall time cell");
+        let end = start + text[start..].find("</td>").unwrap();
+        *bytes = format!("{}{}", &text[..start], &text[end..]).into_bytes();
     }
     out
 }
@@ -245,15 +229,23 @@ fn a_killed_run_resumes_to_exactly_the_uninterrupted_files() {
     child.kill().unwrap();
     child.wait().unwrap();
     assert!(!killed.join("summary.json").exists(), "the run finished before it was killed");
-    // Nothing half-written: every checkpoint present is complete JSON (a write interrupted
-    // by the kill can only leave a `.NAME.tmpPID` file, which the next run removes).
+    // Nothing half-written: every checkpoint present is a sealed, complete JSON body (a
+    // write interrupted by the kill can only leave a `.NAME.tmpPID` file, which the next
+    // run removes). The directory says its run did not finish.
     for e in std::fs::read_dir(killed.join("checkpoints")).unwrap() {
         let p = e.unwrap().path();
         if p.file_name().unwrap().to_string_lossy().starts_with('.') {
             continue;
         }
-        let _: serde_json::Value = serde_json::from_slice(&std::fs::read(&p).unwrap()).unwrap();
+        let text = std::fs::read_to_string(&p).unwrap();
+        let (seal, body) = text.split_once('\n').unwrap();
+        assert!(seal.starts_with("suspopt-checkpoint sha256:"), "{seal}");
+        let _: serde_json::Value = serde_json::from_str(body).unwrap();
     }
+    let o = bin().args(["report", killed.to_str().unwrap()]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("did not finish") && err.contains("--resume"), "{err}");
     // Resuming with other settings is refused, and changes nothing.
     let mut other = args(&killed);
     other[4] = "41".into();

@@ -56,15 +56,22 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
 
     /// The error of a run over its work budget.
     pub fn budget(&self, what: &'static str) -> RideError {
-        RideError::WorkBudget {
-            what,
-            limit: self.sim.opts.max_steps,
-            cause: format!(
-                "the road's inputs last {} s and the grid step is {} s (1.8 rad of the fastest mode); a slower speed or a longer road lengthens the run",
-                shown(self.input.last_event()),
+        let last = self.input.last_event();
+        let reached = self.steps as f64 * self.dt;
+        let cause = if what == "road events" || reached <= last {
+            format!(
+                "the road's inputs last {} s and the grid step is {} s (1.8 rad of the fastest mode): a slower speed, a shorter road or softer, less damped suspension shortens the run",
+                shown(last),
                 shown(self.dt)
-            ),
-        }
+            )
+        } else {
+            format!(
+                "at a grid step of {} s (1.8 rad of the fastest mode) the response had not decayed {} s after the road's last input: the design has both very fast and very slow modes (very stiff or very strongly damped elements)",
+                shown(self.dt),
+                shown(reached - last)
+            )
+        };
+        RideError::WorkBudget { what, limit: self.sim.opts.max_steps, cause }
     }
 
     /// The result once the decay is proven at `decay_time`.

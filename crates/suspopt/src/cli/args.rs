@@ -49,13 +49,13 @@ pub struct StudyArgs {
     #[command(flatten)]
     /// The configuration file.
     pub config: ConfigFile,
-    /// Base seed (study k uses seed + k).
+    /// Base seed, 0 to 2^53 - 1 (study k uses seed + k).
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Population size.
+    /// Population size, 4 to 10 000.
     #[arg(long)]
     pub pop: Option<usize>,
-    /// Generations per study.
+    /// Generations per study, 1 to 100 000.
     #[arg(long)]
     pub generations: Option<usize>,
     /// Variation scheme.
@@ -64,7 +64,7 @@ pub struct StudyArgs {
     /// How the trade-off point Z is picked.
     #[arg(long, value_enum)]
     pub knee: Option<Knee>,
-    /// Worker threads (default: all cores); outputs do not depend on it.
+    /// Worker threads, 1 to 256 (default: one per core); outputs do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
     /// Continue an interrupted run from its checkpoints.
@@ -184,7 +184,7 @@ pub struct EvaluateArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
-    /// Worker threads (default: all cores); results do not depend on it.
+    /// Worker threads, 1 to 256 (default: one per core); results do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
 }

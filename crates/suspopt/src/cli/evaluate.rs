@@ -35,7 +35,7 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
                         Some(path) => format!("{}, design {name}", path.display()),
                         None => format!("design {name}"),
                     };
-                    Error::model(what, e)
+                    Error::user_design(what, e)
                 })
             })
             .collect::<Result<_>>()

@@ -91,8 +91,18 @@ pub fn study_config(a: &StudyArgs) -> Result<Config> {
     Ok(config)
 }
 
-/// A thread pool of `threads` workers (default: one per core).
+/// The most worker threads a run accepts.
+pub const MAX_THREADS: usize = 256;
+
+/// A thread pool of `threads` workers, 1 to [`MAX_THREADS`] (default: one per core).
 pub fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
+    if let Some(t) = threads {
+        if !(1..=MAX_THREADS).contains(&t) {
+            return Err(Error::input(format!(
+                "--threads {t}: expected 1 to {MAX_THREADS} (leave it out to use every core)"
+            )));
+        }
+    }
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))
         .build()

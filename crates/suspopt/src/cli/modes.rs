@@ -17,7 +17,7 @@ pub fn run(a: &ModesArgs) -> Result<()> {
     let (name, design) = single_design(&a.design)?;
     let car = FullCar::new(&config.vehicle, &design)?;
     let m = modes(&car.mechanism, &FULL_CAR_MODE_LABELS)
-        .map_err(|e| Error::model(format!("modes of {name}"), e))?;
+        .map_err(|e| Error::user_design(format!("modes of {name}"), e))?;
     match a.format {
         Format::Table => {
             let header: Vec<String> = ["mode", "natural [Hz]", "damped [Hz]", "damping ratio"]

@@ -3,12 +3,14 @@
 use std::fmt::Write as _;
 
 use ride::models::COORDINATE_NAMES;
-use ride::{Design, RideOutput, Road, SimOptions, Vehicle, Wheel, DESIGN_VARIABLES};
+use ride::{
+    Design, FullCarSimulator, RideOutput, Road, SimOptions, Vehicle, Wheel, DESIGN_VARIABLES,
+};
 
 use crate::cli::args::SimulateArgs;
 use crate::cli::inputs::{load_config, road, single_design};
 use crate::error::{Error, Result};
-use crate::output::write_atomic;
+use crate::output::{shown, write_atomic};
 use crate::roads::describe;
 use crate::studydir::series::time_decimals;
 
@@ -18,11 +20,14 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let road = road(&a.road, &config)?;
     let (name, design) = single_design(&a.design)?;
     if !(a.sample.is_finite() && a.sample > 0.0) {
-        return Err(Error::input(format!("--sample = {}: expected a step > 0 s", a.sample)));
+        return Err(Error::input(format!("--sample {}: expected a step > 0 s", shown(a.sample))));
     }
     if let Some(d) = a.duration {
         if !(d.is_finite() && d > 0.0) {
-            return Err(Error::input(format!("--duration = {d}: expected a duration > 0 s")));
+            return Err(Error::input(format!(
+                "--duration {}: expected a duration > 0 s",
+                shown(d)
+            )));
         }
     }
     let text = history_csv(&config.vehicle, &design, &road, a.sample, a.duration)?;
@@ -39,13 +44,19 @@ fn history_csv(
     sample: f64,
     duration: Option<f64>,
 ) -> Result<String> {
-    let model = |e| Error::model(format!("simulating on {}", describe(road)), e);
+    let model = |e| Error::user_design(format!("simulating on {}", describe(road)), e);
     let sim = ride::simulator(vehicle, design, SimOptions::default())?;
     let input = road.input(vehicle);
-    let duration = match duration {
-        Some(d) => d,
-        None => (sim.peaks(&input).map_err(model)?.decay_time + 1.0).ceil(),
+    let (duration, given) = match duration {
+        Some(d) => (d, format!("--duration {}", shown(d))),
+        None => {
+            let d = (sim.peaks(&input).map_err(model)?.decay_time + 1.0).ceil();
+            (d, format!("the default duration of {} s", shown(d)))
+        }
     };
+    // Too many rows is the user's choice of --sample and --duration, not a model failure.
+    FullCarSimulator::samples(sample, duration)
+        .map_err(|e| Error::input(format!("--sample {} with {given}: {e}", shown(sample))))?;
     let h = sim.history(&input, sample, duration).map_err(model)?;
     let mut out = String::new();
     let variables: Vec<String> =

@@ -16,11 +16,15 @@ use serde::{Deserialize, Deserializer, Serialize};
 
 pub use defaults::{DEFAULT_CONFIG, DEFAULT_STUDY};
 pub use settings::{
-    Knee, OptimizeSettings, Scheme, StudySettings, DEFAULT_GENERATIONS, PAPER_PAIRS,
+    Knee, OptimizeSettings, Scheme, StudySettings, DEFAULT_GENERATIONS, MAX_GENERATIONS,
+    MAX_POPULATION, MAX_SEED, PAPER_PAIRS,
 };
 
 use crate::error::{Error, Result};
-use crate::output::shown;
+use crate::output::{read_limited, shown};
+
+/// Largest configuration file read, bytes (a profile of 40 000 inline points is about 1 MB).
+pub const MAX_CONFIG_BYTES: u64 = 16 << 20;
 use crate::roads::RoadConfig;
 
 /// Vehicle, bounds and road of a run, and the settings of studies.
@@ -144,14 +148,38 @@ fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].matches('\n').count() + 1
 }
 
+/// Prefixes a `road.KEY: …` message with the line where KEY is set in the `[road]` (or
+/// `[road.profile]`) section of `text`, when it is there: the road's table is read as a
+/// value, which keeps no positions.
+fn with_line_of_road_key(text: &str, message: String) -> String {
+    let Some(rest) = message.strip_prefix("road.") else { return message };
+    let key = rest.split([':', ' ', '.', '[']).find(|k| !k.is_empty() && *k != "profile");
+    let Some(key) = key else { return message };
+    let mut in_road = false;
+    for (k, line) in text.lines().enumerate() {
+        let t = line.trim();
+        if t.starts_with('[') {
+            in_road = t == "[road]" || t == "[road.profile]";
+        } else if in_road && t.split('=').next().map(str::trim) == Some(key) {
+            return format!("line {}: {message}", k + 1);
+        }
+    }
+    message
+}
+
 impl Config {
     /// Reads and validates a TOML file; a profile file it names is relative to it.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| match e.kind() {
-            std::io::ErrorKind::NotFound | std::io::ErrorKind::InvalidData => {
-                Error::input(format!("--config {}: {e}", path.display()))
-            }
-            _ => Error::io("read", path, e),
+        let bytes = read_limited(path, MAX_CONFIG_BYTES).map_err(|e| match e {
+            Error::Input(m) => Error::input(format!("--config {m}")),
+            e => e,
+        })?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            Error::input(format!(
+                "--config {}: not UTF-8 text (byte {})",
+                path.display(),
+                e.utf8_error().valid_up_to()
+            ))
         })?;
         let base = path.parent().unwrap_or(Path::new("."));
         Self::parse_in(&text, base).map_err(|e| Error::input(format!("{}: {e}", path.display())))
@@ -166,13 +194,26 @@ impl Config {
         let de = toml::Deserializer::new(text);
         let s: Sections = serde_path_to_error::deserialize(de).map_err(|e| {
             let inner = e.inner();
-            let at = inner.span().map(|s| format!("line {}: ", line_of(text, s.start)));
             let path = e.path().to_string();
+            let at = inner.span().map(|s| {
+                let line = line_of(text, s.start);
+                if path == "." {
+                    // No key known: show the line itself.
+                    let t: String =
+                        text.lines().nth(line - 1).unwrap_or("").trim().chars().take(60).collect();
+                    format!("line {line} ({t}): ")
+                } else {
+                    format!("line {line}: ")
+                }
+            });
             let key = if path == "." { String::new() } else { format!("{path}: ") };
             let msg = inner.message().replace('\n', "; ");
             Error::input(format!("{}{key}{msg}", at.unwrap_or_default()))
         })?;
-        let road = RoadConfig::from_table(s.road, base)?;
+        let road = RoadConfig::from_table(s.road, base).map_err(|e| match e {
+            Error::Input(m) => Error::input(with_line_of_road_key(text, m)),
+            e => e,
+        })?;
         let c = Config {
             vehicle: s.vehicle,
             bounds: s.bounds,
@@ -195,14 +236,23 @@ impl Config {
         self.bounds.validate()?;
         self.road().validate(self.vehicle.tyre_damping)?;
         let s = &self.study;
-        if s.population < 4 {
+        if !(4..=MAX_POPULATION).contains(&s.population) {
             return Err(Error::input(format!(
-                "study.population = {}: expected at least 4",
+                "population = {} (--pop, [study] population): expected 4 to {MAX_POPULATION}",
                 s.population
             )));
         }
-        if s.generations < 1 {
-            return Err(Error::input("study.generations = 0: expected at least 1"));
+        if !(1..=MAX_GENERATIONS).contains(&s.generations) {
+            return Err(Error::input(format!(
+                "generations = {} (--generations, [study] generations): expected 1 to {MAX_GENERATIONS}",
+                s.generations
+            )));
+        }
+        if s.seed > MAX_SEED {
+            return Err(Error::input(format!(
+                "seed = {} (--seed, [study] seed): expected 0 to {MAX_SEED} = 2^53 - 1 (study k uses seed + k; every JSON reader keeps such seeds exact)",
+                s.seed
+            )));
         }
         for m in Metric::ALL {
             let w = s.weights.get(m);

@@ -82,11 +82,22 @@ pub struct StudySettings {
     /// How Z is picked.
     pub knee: Knee,
     /// The double-objective studies of `reproduce`: (comfort metric, safety metric).
+    #[serde(deserialize_with = "pairs_of_two")]
     pub pairs: Vec<[Metric; 2]>,
     /// Weights w_q of SNC and SNS; a metric not given weighs 1.
     #[serde(deserialize_with = "weights_or_one")]
     pub weights: RideMetrics,
 }
+
+/// The largest population a study accepts (memory grows with it; 10 000 × 10 000 designs
+/// in a front would be hours of work).
+pub const MAX_POPULATION: usize = 10_000;
+
+/// The most generations a study accepts.
+pub const MAX_GENERATIONS: usize = 100_000;
+
+/// The largest base seed: 2^53 − 1, exact in every JSON reader; study k adds k.
+pub const MAX_SEED: u64 = (1 << 53) - 1;
 
 /// The default number of generations per study (converged: see docs/STUDY.md).
 pub const DEFAULT_GENERATIONS: usize = 200;
@@ -151,4 +162,26 @@ fn weights_or_one<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<RideMe
         w.set(m, v);
     }
     Ok(w)
+}
+
+/// The pairs of `reproduce`, each exactly two metrics (a third is refused, not cut off).
+fn pairs_of_two<'de, D: Deserializer<'de>>(
+    d: D,
+) -> std::result::Result<Vec<[Metric; 2]>, D::Error> {
+    let given: Vec<Vec<Metric>> = Vec::deserialize(d)?;
+    given
+        .into_iter()
+        .enumerate()
+        .map(|(k, pair)| match pair[..] {
+            [a, b] => Ok([a, b]),
+            _ => {
+                let codes: Vec<&str> = pair.iter().map(|m| m.code()).collect();
+                Err(serde::de::Error::custom(format!(
+                    "pair {k} is [{}], {} metrics: expected exactly two, e.g. [\"SA\", \"TF\"]",
+                    codes.join(", "),
+                    pair.len()
+                )))
+            }
+        })
+        .collect()
 }

@@ -58,11 +58,30 @@ pub enum MarkKind {
     Other,
 }
 
+/// The axis range of `values` with a margin: finite values only, and a valid range (start
+/// below end, both finite) whatever they are — none, one, all equal or extreme.
 fn range(values: impl Iterator<Item = f64> + Clone) -> std::ops::Range<f64> {
-    let lo = values.clone().fold(f64::INFINITY, f64::min);
-    let hi = values.fold(f64::NEG_INFINITY, f64::max);
-    let pad = if hi > lo { 0.06 * (hi - lo) } else { 0.05 * lo.abs().max(1e-9) };
-    (lo - pad)..(hi + pad)
+    let finite = values.filter(|v| v.is_finite());
+    let lo = finite.clone().fold(f64::INFINITY, f64::min);
+    let hi = finite.fold(f64::NEG_INFINITY, f64::max);
+    if lo > hi {
+        return 0.0..1.0;
+    }
+    let span = hi - lo;
+    let pad = if span > 0.0 && span.is_finite() { 0.06 * span } else { 0.05 * lo.abs().max(1e-9) };
+    let r = (lo - pad)..(hi + pad);
+    if r.start.is_finite() && r.end.is_finite() && r.start < r.end {
+        r
+    } else {
+        // Near the largest doubles: no margin outside them.
+        let half = f64::MAX / 2.0;
+        let (a, b) = (lo.clamp(-half, half), hi.clamp(-half, half));
+        if a < b {
+            a..b
+        } else {
+            (a - a.abs() * 0.05 - 1.0)..(a + a.abs() * 0.05 + 1.0)
+        }
+    }
 }
 
 /// Tick labels with as many decimals as the span needs.
@@ -312,4 +331,32 @@ pub fn lines(title: &str, x_label: &str, y_label: &str, series: &[Line<'_>]) -> 
 /// The palette colour of series `k`.
 pub fn palette(k: usize) -> RGBColor {
     PALETTE[k % PALETTE.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::range;
+
+    #[test]
+    fn every_range_is_valid() {
+        let cases: [&[f64]; 8] = [
+            &[],
+            &[f64::NAN],
+            &[1.0, 1.0],
+            &[0.0],
+            &[1e300, 1e300],
+            &[-f64::MAX, f64::MAX],
+            &[f64::MAX],
+            &[f64::INFINITY, 2.0, f64::NAN, 3.0],
+        ];
+        for c in cases {
+            let r = range(c.iter().copied());
+            assert!(r.start.is_finite() && r.end.is_finite() && r.start < r.end, "{c:?}: {r:?}");
+            // Beyond ±MAX/2 the span itself would overflow: such values are clipped.
+            for v in c.iter().filter(|v| v.is_finite() && v.abs() <= f64::MAX / 2.0) {
+                assert!(r.start <= *v && *v <= r.end, "{c:?}: {r:?}");
+            }
+        }
+        assert_eq!(range([2.0, 3.0].into_iter()), 1.94..3.06);
+    }
 }

@@ -7,18 +7,17 @@ use std::time::Instant;
 use moea::decision::{extremes, knee};
 use moea::dominance::lexicographic;
 use moea::indicators::hypervolume;
-use moea::{Algorithm, Nsga2, Nsga2State, State};
+use moea::{Algorithm, Nsga2, State};
 use rand::SeedableRng;
 use rayon::prelude::*;
 use ride::{Design, RideMetrics};
-use serde::{Deserialize, Serialize};
 
 use crate::config::{Knee, Scheme};
 use crate::error::{Error, Result};
 use crate::objectives::Objective;
-use crate::output::write_atomic;
 use crate::problem::SuspensionProblem;
 use crate::study::progress::{Bar, Progress};
+use crate::studydir::checkpoint::Checkpoint;
 use crate::studydir::HistoryRow;
 
 /// A design of a front with its six metrics and objective values.
@@ -59,17 +58,6 @@ pub struct StudyResult {
     pub wall_time: f64,
 }
 
-/// A checkpoint of a study in progress.
-#[derive(Serialize, Deserialize)]
-struct Checkpoint {
-    /// What the study is (problem, seed, population, scheme): a checkpoint only resumes the
-    /// study that wrote it.
-    settings: serde_json::Value,
-    state: Nsga2State,
-    history: Vec<HistoryRow>,
-    reference: Vec<f64>,
-}
-
 /// Settings of one study run.
 pub struct StudyRun {
     /// Name (file stem), e.g. `SA-TF`.
@@ -99,18 +87,19 @@ impl StudyRun {
         format!("study {}", self.name)
     }
 
-    fn load_checkpoint(&self) -> Result<Option<Checkpoint>> {
+    /// The checkpoint to resume from, checked against this study: `None` when not resuming
+    /// or when the study has none yet. Reads only; a run checks every study's checkpoint
+    /// this way before it writes anything.
+    pub fn checkpoint_to_resume(&self) -> Result<Option<Checkpoint>> {
         let Some(path) = self.checkpoint.as_ref().filter(|p| self.resume && p.exists()) else {
             return Ok(None);
         };
-        let bytes = std::fs::read(path).map_err(|e| Error::io("read", path, e))?;
-        let c: Checkpoint = serde_json::from_slice(&bytes).map_err(|e| {
-            Error::damaged(path, format!("not a checkpoint of this version of suspopt ({e})"))
-        })?;
+        let c = Checkpoint::read(path)?;
         if c.settings != self.fingerprint() {
             return Err(Error::input(format!(
-                "--resume: the checkpoint of study {} was made with other settings (vehicle, bounds, road, objectives, seed, population or scheme); run without --resume",
-                self.name
+                "--resume: the checkpoint of study {} ({}) was made with other settings (vehicle, bounds, road, objectives, seed, population or scheme); run without --resume",
+                self.name,
+                path.display()
             )));
         }
         let generation = c.state.state.generation();
@@ -124,6 +113,10 @@ impl StudyRun {
         {
             return Err(Error::damaged(path, "its history does not match its state"));
         }
+        c.state
+            .state
+            .check_against(&self.problem)
+            .map_err(|e| Error::damaged(path, e.to_string()))?;
         Ok(Some(c))
     }
 
@@ -132,7 +125,7 @@ impl StudyRun {
         let start = Instant::now();
         let m = self.problem.objectives().len();
         let optimizer = |e| Error::Optimizer { context: self.context(), source: e };
-        let (mut alg, mut history, reference) = match self.load_checkpoint()? {
+        let (mut alg, mut history, reference) = match self.checkpoint_to_resume()? {
             Some(c) => {
                 let path = self.checkpoint.as_ref().expect("a checkpoint was read");
                 let alg = Nsga2::resume(&self.problem, c.state)
@@ -199,15 +192,13 @@ impl StudyRun {
         reference: &[f64],
     ) -> Result<()> {
         let Some(path) = &self.checkpoint else { return Ok(()) };
-        let c = Checkpoint {
+        Checkpoint {
             settings: self.fingerprint(),
             state: alg.save(),
             history: history.to_vec(),
             reference: reference.to_vec(),
-        };
-        let bytes =
-            serde_json::to_vec(&c).map_err(|e| Error::Failed(format!("checkpoint: {e}")))?;
-        write_atomic(path, &bytes)
+        }
+        .write(path)
     }
 
     /// The settings that make the study what it is (not its generation budget, which a

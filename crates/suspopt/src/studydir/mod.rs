@@ -11,14 +11,17 @@
 //! | `responses/*.csv` | [`Series`] |
 //! | `modes.csv` | [`DesignModes`] |
 //! | `table3.md` … `table5.md`, `report.html`, `figures/*.svg` | written by the report |
-//! | `checkpoints/<study>.json` | the optimizer's state, for `--resume` |
+//! | `checkpoints/<study>.json` | [`checkpoint::Checkpoint`], for `--resume` |
+//! | `.suspopt-study`, `.suspopt-lock` | [`Marker`] (command and state), [`DirLock`] |
 
+pub mod checkpoint;
 pub mod csvfile;
 pub mod fronts;
 pub mod history;
 pub mod modes;
 pub mod points;
 pub mod series;
+pub mod state;
 pub mod summary;
 
 use std::path::{Path, PathBuf};
@@ -28,13 +31,8 @@ pub use history::HistoryRow;
 pub use modes::DesignModes;
 pub use points::{Point, PointLabel};
 pub use series::Series;
+pub use state::{DirLock, Marker, RunState};
 pub use summary::{Summary, SUMMARY_FORMAT};
-
-use crate::error::{Error, Result};
-use crate::output::{is_temporary, write_atomic};
-
-/// Marks an output directory as written by suspopt (so it may be overwritten or resumed).
-const MARKER: &str = ".suspopt-study";
 
 /// A study directory: where each of its files is.
 #[derive(Debug, Clone)]
@@ -105,47 +103,6 @@ impl StudyDir {
 
     /// Whether suspopt wrote this directory.
     pub fn is_ours(&self) -> bool {
-        self.root.join(MARKER).is_file()
+        self.root.join(state::MARKER).is_file()
     }
-
-    /// Makes the directory ready for a run: refuses a non-empty directory that is not ours
-    /// unless `force`, then marks it as ours and removes the temporary files an interrupted
-    /// run may have left.
-    pub fn prepare(&self, force: bool) -> Result<()> {
-        let dir = &self.root;
-        if dir.exists() {
-            if !dir.is_dir() {
-                return Err(Error::input(format!(
-                    "--out {}: exists and is not a directory",
-                    dir.display()
-                )));
-            }
-            let empty =
-                std::fs::read_dir(dir).map_err(|e| Error::io("read", dir, e))?.next().is_none();
-            if !self.is_ours() && !empty && !force {
-                return Err(Error::input(format!(
-                    "--out {}: the directory is not empty and was not written by suspopt; give --force to write into it anyway",
-                    dir.display()
-                )));
-            }
-        }
-        std::fs::create_dir_all(dir).map_err(|e| Error::io("create", dir, e))?;
-        remove_stale_temporaries(dir)?;
-        write_atomic(&dir.join(MARKER), b"written by suspopt\n")
-    }
-}
-
-/// Removes the temporary files an interrupted run may have left from a directory of ours
-/// and its subdirectories.
-fn remove_stale_temporaries(dir: &Path) -> Result<()> {
-    for e in std::fs::read_dir(dir).map_err(|e| Error::io("read", dir, e))? {
-        let p = e.map_err(|e| Error::io("read", dir, e))?.path();
-        let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-        if p.is_dir() && !p.is_symlink() {
-            remove_stale_temporaries(&p)?;
-        } else if is_temporary(&name) {
-            std::fs::remove_file(&p).map_err(|e| Error::io("remove", &p, e))?;
-        }
-    }
-    Ok(())
 }

@@ -10,7 +10,10 @@ use serde::{Deserialize, Serialize};
 use crate::config::{Config, Knee, Scheme};
 use crate::error::{Error, Result};
 use crate::objectives::{Constraint, Objective};
-use crate::output::write_atomic;
+use crate::output::{read_limited, write_atomic};
+
+/// Largest `summary.json` read, bytes (it embeds the configuration, profile points and all).
+pub const MAX_SUMMARY_BYTES: u64 = 64 << 20;
 
 /// The version of the `summary.json` format this program writes and reads.
 pub const SUMMARY_FORMAT: u32 = 2;
@@ -144,13 +147,13 @@ impl Summary {
 
     /// Reads `summary.json`, refusing another format version with a clear message.
     pub fn read(path: &Path) -> Result<Self> {
-        let bytes = std::fs::read(path).map_err(|e| match e.kind() {
-            std::io::ErrorKind::NotFound => Error::input(format!(
+        if !path.exists() {
+            return Err(Error::input(format!(
                 "{}: no summary.json here: not a suspopt study directory",
                 path.parent().unwrap_or(path).display()
-            )),
-            _ => Error::io("read", path, e),
-        })?;
+            )));
+        }
+        let bytes = read_limited(path, MAX_SUMMARY_BYTES)?;
         let damaged = |m: String| Error::damaged(path, m);
         let value: serde_json::Value =
             serde_json::from_slice(&bytes).map_err(|e| damaged(format!("not valid JSON ({e})")))?;
