@@ -1,5 +1,6 @@
 //! Benchmarks of one design's full evaluation (all six metrics) on the paper's roads, the
-//! average over 400 random designs, and batch throughput on one and two threads.
+//! average over 400 random designs, batch throughput on one and two threads, and the ten
+//! stochastic metrics of SPEC §7 on a class C road.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::{Rng, SeedableRng};
@@ -52,5 +53,21 @@ fn batch(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, single, batch);
+fn stochastic(c: &mut Criterion) {
+    use ride::spectral::{stochastic, RandomRoad, RoadClass};
+    let v = Vehicle::default();
+    let road = RandomRoad::class(RoadClass::C, 20.0);
+    let mut g = c.benchmark_group("stochastic");
+    g.bench_function("design_w/class_c", |b| {
+        b.iter(|| stochastic(&v, &Design::W, &road).unwrap().metrics)
+    });
+    let ds = designs(100);
+    g.throughput(Throughput::Elements(ds.len() as u64));
+    g.bench_function("random_100/class_c", |b| {
+        b.iter(|| ds.iter().map(|d| stochastic(&v, d, &road).unwrap().metrics.aw_SA).sum::<f64>())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, single, batch, stochastic);
 criterion_main!(benches);

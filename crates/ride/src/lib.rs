@@ -7,7 +7,9 @@
 //! - [`outputs`]: linear outputs, and [`RideOutput`], the names of the fifteen ride outputs;
 //! - [`sim`]: exact LTI simulation and continuous-time maxima;
 //! - [`metrics`]: the six ride metrics (SPEC §3);
-//! - [`modal`]: natural frequencies, damping ratios and mode labels.
+//! - [`modal`]: natural frequencies, damping ratios and mode labels;
+//! - [`spectral`]: random roads (ISO 8608), ISO 2631 weightings, frequency response and the
+//!   stochastic ride metrics of SPEC §7.
 //!
 //! ```
 //! use ride::{evaluate, Design, Road, SimOptions, Vehicle};
@@ -27,6 +29,7 @@ pub mod models;
 pub mod outputs;
 pub mod road;
 pub mod sim;
+pub mod spectral;
 pub mod vehicle;
 
 pub use error::RideError;

@@ -1,0 +1,426 @@
+//! Frequency response of a mechanism's outputs to its road inputs, exact at every
+//! frequency: `H(jω)` from one complex LDLᵀ factorisation of the dynamic stiffness
+//! `Z(jω) = K − ω²M + jωC` per frequency.
+//!
+//! Z is complex symmetric and, for a vehicle, sparse: each wheel and the seat couple only to
+//! the body. Such *leaves* (coordinates coupled to no other leaf, found once from the
+//! pattern of K and C) are condensed onto the *core* by one rank-one update each, the core
+//! is solved densely, and the leaves follow: the full car's eight coordinates cost five
+//! scalar condensations and a 3 × 3 body solve per frequency, not a dense 8 × 8 one. A
+//! pivot that is tiny for its size falls back to a dense LU with partial pivoting.
+//!
+//! Each output is written in second-order terms, `y = Σ c·(jω)^p·q_j + Σ d·(jω)^p·r_w`
+//! (an acceleration is `(jω)² q_j`, a tyre force `k_t(r − q) + c_t(jω)(r − q)`), which is
+//! exact and needs no matrix A.
+
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+
+use crate::elements::Mechanism;
+use crate::error::RideError;
+use crate::outputs::Output;
+use crate::spectral::lanes::Lanes;
+
+/// Most terms of one output (a deflection between two body points has up to six).
+const MAX_TERMS: usize = 8;
+
+/// One term `coef · (jω)^order · v`, of coordinate or road `index`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Term {
+    index: usize,
+    order: u8,
+    coef: f64,
+}
+
+/// An output as sums of terms over coordinates and over road inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct OutputTerms {
+    q: [Term; MAX_TERMS],
+    nq: usize,
+    r: [Term; 2],
+    nr: usize,
+}
+
+const NO_TERM: Term = Term { index: 0, order: 0, coef: 0.0 };
+
+impl OutputTerms {
+    fn new(o: Output, mech: &Mechanism) -> Result<Self, RideError> {
+        let mut t = Self { q: [NO_TERM; MAX_TERMS], nq: 0, r: [NO_TERM; 2], nr: 0 };
+        let mut push = |index: usize, order: u8, coef: f64| -> Result<(), RideError> {
+            if coef == 0.0 {
+                return Ok(());
+            }
+            if t.nq == MAX_TERMS {
+                return Err(RideError::InvalidModel(format!(
+                    "output {o:?} has more than {MAX_TERMS} terms"
+                )));
+            }
+            t.q[t.nq] = Term { index, order, coef };
+            t.nq += 1;
+            Ok(())
+        };
+        match o {
+            Output::Acceleration(j) => push(j, 2, 1.0)?,
+            Output::Velocity(j) => push(j, 1, 1.0)?,
+            Output::Displacement(j) => push(j, 0, 1.0)?,
+            Output::Deflection(s) => {
+                let mut g = vec![0.0; mech.dof()];
+                mech.springs[s].deflection_into(&mut g);
+                for (j, &v) in g.iter().enumerate() {
+                    push(j, 0, v)?;
+                }
+            }
+            Output::TyreForce(k) => {
+                let tyre = &mech.tyres[k];
+                push(tyre.wheel, 0, -tyre.stiffness)?;
+                push(tyre.wheel, 1, -tyre.damping)?;
+                t.r[0] = Term { index: tyre.road, order: 0, coef: tyre.stiffness };
+                t.r[1] = Term { index: tyre.road, order: 1, coef: tyre.damping };
+                t.nr = 2;
+            }
+        }
+        Ok(t)
+    }
+}
+
+/// The frequency response of `O` outputs of a mechanism with `N` coordinates to its `W`
+/// road inputs.
+#[derive(Debug, Clone)]
+pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
+    /// M (diagonal), K and C in solve order: the leaves first, then the core.
+    m: [f64; N],
+    k: [[f64; N]; N],
+    c: [[f64; N]; N],
+    /// `perm[p]` is the coordinate at position p.
+    perm: [usize; N],
+    /// Positions `0..leaves` are leaves: coordinates coupled to no other leaf.
+    leaves: usize,
+    /// Per leaf, the core positions it couples to.
+    links: [[usize; N]; N],
+    links_len: [usize; N],
+    /// Per road input, its tyre's coordinate (position), stiffness and damping: the road
+    /// force `(k_t + jω c_t) r`.
+    road: [(usize, f64, f64); W],
+    outputs: [OutputTerms; O],
+}
+
+impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> {
+    /// Prepares the mechanism and its outputs; the sizes must match.
+    pub fn new(mech: &Mechanism, outputs: &[Output; O]) -> Result<Self, RideError> {
+        mech.validate()?;
+        if mech.dof() != N || mech.roads() != W || mech.tyres.len() != W {
+            return Err(RideError::InvalidModel(format!(
+                "a mechanism of {} coordinates, {} roads and {} tyres for a response of {N} and {W}",
+                mech.dof(),
+                mech.roads(),
+                mech.tyres.len()
+            )));
+        }
+        let (mut k0, mut c0) = ([[0.0; N]; N], [[0.0; N]; N]);
+        mech.assemble_into(k0.as_flattened_mut(), |s| s.stiffness, |t| t.stiffness);
+        mech.assemble_into(c0.as_flattened_mut(), |s| s.damping, |t| t.damping);
+        let coupled = |i: usize, j: usize| {
+            i != j && (k0[j][i] != 0.0 || c0[j][i] != 0.0 || k0[i][j] != 0.0 || c0[i][j] != 0.0)
+        };
+        // Leaves, fewest couplings first, each coupled to no leaf chosen before it.
+        let degree = |i: usize| (0..N).filter(|&j| coupled(i, j)).count();
+        let mut by_degree: Vec<usize> = (0..N).collect();
+        by_degree.sort_by_key(|&i| (degree(i), i));
+        let mut is_leaf = [false; N];
+        for &i in &by_degree {
+            if (0..N).all(|j| !(is_leaf[j] && coupled(i, j))) {
+                is_leaf[i] = true;
+            }
+        }
+        if is_leaf.iter().all(|l| *l) {
+            // Uncoupled coordinates: keep the last as the core.
+            is_leaf[N - 1] = false;
+        }
+        let mut perm = [0usize; N];
+        let order: Vec<usize> =
+            (0..N).filter(|&i| is_leaf[i]).chain((0..N).filter(|&i| !is_leaf[i])).collect();
+        perm.copy_from_slice(&order);
+        let leaves = is_leaf.iter().filter(|l| **l).count();
+        let mut pos = [0usize; N];
+        for (p, &i) in perm.iter().enumerate() {
+            pos[i] = p;
+        }
+        let (mut m, mut k, mut c) = ([0.0; N], [[0.0; N]; N], [[0.0; N]; N]);
+        for p in 0..N {
+            m[p] = mech.coordinates[perm[p]].inertia;
+            for q in 0..N {
+                k[q][p] = k0[perm[q]][perm[p]];
+                c[q][p] = c0[perm[q]][perm[p]];
+            }
+        }
+        let mut links = [[0usize; N]; N];
+        let mut links_len = [0usize; N];
+        for l in 0..leaves {
+            for q in leaves..N {
+                if coupled(perm[l], perm[q]) {
+                    links[l][links_len[l]] = q;
+                    links_len[l] += 1;
+                }
+            }
+        }
+        let mut road = [(0, 0.0, 0.0); W];
+        for t in &mech.tyres {
+            road[t.road] = (pos[t.wheel], t.stiffness, t.damping);
+        }
+        let mut terms = [OutputTerms::new(Output::Displacement(0), mech)?; O];
+        for (t, &o) in terms.iter_mut().zip(outputs) {
+            *t = OutputTerms::new(o, mech)?;
+            for term in &mut t.q[..t.nq] {
+                term.index = pos[term.index];
+            }
+        }
+        Ok(Self { m, k, c, perm, leaves, links, links_len, road, outputs: terms })
+    }
+
+    /// `H(jω)`: per output, its response to a unit harmonic input at each road input.
+    #[inline(always)]
+    pub fn at(&self, omega: f64) -> [[Complex64; W]; O] {
+        let unit: [[Complex64; W]; W] = std::array::from_fn(|i| {
+            std::array::from_fn(|j| Complex64::new(if i == j { 1.0 } else { 0.0 }, 0.0))
+        });
+        self.combined(omega, &unit)
+    }
+
+    /// The responses to `P` combined inputs: combination p drives road input w with the
+    /// complex amplitude `inputs[p][w]` (e.g. one track under a front and a delayed rear
+    /// wheel). Costs P solves, not W.
+    #[inline(always)]
+    pub fn combined<const P: usize>(
+        &self,
+        omega: f64,
+        inputs: &[[Complex64; W]; P],
+    ) -> [[Complex64; P]; O] {
+        let lanes = inputs.map(|i| i.map(|c| Lanes::new([c.re], [c.im])));
+        self.combined_lanes(&[omega], &lanes).map(|o| o.map(|c| Complex64::new(c.re[0], c.im[0])))
+    }
+
+    /// [`FrequencyResponse::combined`] at `L` frequencies at once, lane by lane (compiled
+    /// for AVX2 where the CPU has it: four frequencies per register, no FMA, the same bits).
+    pub fn combined_lanes<const P: usize, const L: usize>(
+        &self,
+        omega: &[f64; L],
+        inputs: &[[Lanes<L>; W]; P],
+    ) -> [[Lanes<L>; P]; O] {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { self.combined_lanes_avx2(omega, inputs) };
+        }
+        self.combined_lanes_impl(omega, inputs)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn combined_lanes_avx2<const P: usize, const L: usize>(
+        &self,
+        omega: &[f64; L],
+        inputs: &[[Lanes<L>; W]; P],
+    ) -> [[Lanes<L>; P]; O] {
+        self.combined_lanes_impl(omega, inputs)
+    }
+
+    #[inline(always)]
+    fn combined_lanes_impl<const P: usize, const L: usize>(
+        &self,
+        omega: &[f64; L],
+        inputs: &[[Lanes<L>; W]; P],
+    ) -> [[Lanes<L>; P]; O] {
+        let q = self.coordinates_at(omega, inputs);
+        let mut jw = Lanes::ZERO;
+        jw.im = *omega;
+        let powers = [Lanes::real(1.0), jw, jw * jw];
+        let mut h = [[Lanes::ZERO; P]; O];
+        for (ho, t) in h.iter_mut().zip(&self.outputs) {
+            // The output's coefficient on each coordinate at these frequencies.
+            let mut terms = [Lanes::ZERO; MAX_TERMS];
+            for (c, term) in terms.iter_mut().zip(&t.q[..t.nq]) {
+                *c = powers[term.order as usize].times(term.coef);
+            }
+            let mut road = [Lanes::ZERO; 2];
+            for (c, term) in road.iter_mut().zip(&t.r[..t.nr]) {
+                *c = powers[term.order as usize].times(term.coef);
+            }
+            for p in 0..P {
+                let mut y = Lanes::ZERO;
+                for (c, term) in terms.iter().zip(&t.q[..t.nq]) {
+                    y += q[p][term.index] * *c;
+                }
+                for (c, term) in road.iter().zip(&t.r[..t.nr]) {
+                    y += inputs[p][term.index] * *c;
+                }
+                ho[p] = y;
+            }
+        }
+        h
+    }
+
+    /// The coordinates (solve order) for each combined input: the leaves are condensed
+    /// onto the core (a rank-one update each), the core is solved densely, and the leaves
+    /// follow from it.
+    #[inline(always)]
+    fn coordinates_at<const P: usize, const L: usize>(
+        &self,
+        omega: &[f64; L],
+        inputs: &[[Lanes<L>; W]; P],
+    ) -> [[Lanes<L>; N]; P] {
+        let w2: [f64; L] = omega.map(|w| w * w);
+        let nl = self.leaves;
+        let entry = |p: usize, q: usize| {
+            let m = if p == q { self.m[p] } else { 0.0 };
+            let mut z = Lanes::ZERO;
+            for l in 0..L {
+                z.re[l] = self.k[q][p] - w2[l] * m;
+                z.im[l] = omega[l] * self.c[q][p];
+            }
+            z
+        };
+        let small = |z: &Lanes<L>, scale: &[f64; L]| {
+            let n = z.norm_sqr();
+            (0..L).any(|l| !(n[l] > 1e-24 * scale[l] && n[l] > 0.0))
+        };
+        // The core block (lower triangle, column-major over core positions).
+        let mut s = [[Lanes::ZERO; N]; N];
+        let mut scale = [0.0f64; L];
+        for a in nl..N {
+            for b in a..N {
+                s[a][b] = entry(b, a);
+            }
+            let n = s[a][a].norm_sqr();
+            for l in 0..L {
+                scale[l] = scale[l].max(n[l]);
+            }
+        }
+        // Leaves: their pivots and links, condensed onto the core.
+        let mut inv = [Lanes::ZERO; N];
+        let mut link = [[Lanes::ZERO; N]; N];
+        for l in 0..nl {
+            let d = entry(l, l);
+            let n = d.norm_sqr();
+            let own: [f64; L] = std::array::from_fn(|i| scale[i].max(n[i]));
+            if small(&d, &own) {
+                return self.dense_fallback(omega, inputs);
+            }
+            inv[l] = d.inv();
+            let ls = &self.links[l][..self.links_len[l]];
+            for &q in ls {
+                link[l][q] = entry(q, l);
+            }
+            for (i, &a) in ls.iter().enumerate() {
+                let t = link[l][a] * inv[l];
+                for &b in &ls[i..] {
+                    s[a][b] -= t * link[l][b];
+                }
+            }
+        }
+        // Dense LDLᵀ of the condensed core; `s[a][b]` for b > a becomes L_ba.
+        for a in nl..N {
+            if small(&s[a][a], &scale) {
+                return self.dense_fallback(omega, inputs);
+            }
+            inv[a] = s[a][a].inv();
+            for b in a + 1..N {
+                let t = s[a][b] * inv[a];
+                for c in b..N {
+                    let sac = s[a][c];
+                    s[b][c] -= t * sac;
+                }
+            }
+            for b in a + 1..N {
+                s[a][b] = s[a][b] * inv[a];
+            }
+        }
+        let mut out = [[Lanes::ZERO; N]; P];
+        for (x, input) in out.iter_mut().zip(inputs) {
+            *x = self.forces(omega, input);
+            // Condense the leaves' forces onto the core.
+            for l in 0..nl {
+                if !x[l].is_zero() {
+                    let xl = x[l] * inv[l];
+                    for &q in &self.links[l][..self.links_len[l]] {
+                        x[q] -= link[l][q] * xl;
+                    }
+                }
+            }
+            // Core: forward, diagonal, backward.
+            for a in nl..N {
+                let xa = x[a];
+                for b in a + 1..N {
+                    x[b] -= s[a][b] * xa;
+                }
+            }
+            for a in nl..N {
+                x[a] = x[a] * inv[a];
+            }
+            for a in (nl..N).rev() {
+                let mut v = x[a];
+                for b in a + 1..N {
+                    v -= s[a][b] * x[b];
+                }
+                x[a] = v;
+            }
+            // Leaves from the core.
+            for l in 0..nl {
+                let mut v = x[l];
+                for &q in &self.links[l][..self.links_len[l]] {
+                    v -= link[l][q] * x[q];
+                }
+                x[l] = v * inv[l];
+            }
+        }
+        out
+    }
+
+    /// The road forces `(k_t + jω c_t) r_w` on the coordinates (solve order).
+    #[inline(always)]
+    fn forces<const L: usize>(&self, omega: &[f64; L], input: &[Lanes<L>; W]) -> [Lanes<L>; N] {
+        let mut b = [Lanes::ZERO; N];
+        for (w, &(p, kt, ct)) in self.road.iter().enumerate() {
+            let mut g = Lanes::real(kt);
+            g.im = omega.map(|o| o * ct);
+            b[p] += input[w] * g;
+        }
+        b
+    }
+
+    /// The same by a dense LU with partial pivoting, lane by lane (a pivot was tiny).
+    #[cold]
+    fn dense_fallback<const P: usize, const L: usize>(
+        &self,
+        omega: &[f64; L],
+        inputs: &[[Lanes<L>; W]; P],
+    ) -> [[Lanes<L>; N]; P] {
+        let mut out = [[Lanes { re: [f64::NAN; L], im: [f64::NAN; L] }; N]; P];
+        for l in 0..L {
+            let w = omega[l];
+            let z = DMatrix::from_fn(N, N, |i, j| {
+                let m = if i == j { self.m[i] } else { 0.0 };
+                Complex64::new(self.k[j][i] - w * w * m, w * self.c[j][i])
+            });
+            let lu = z.lu();
+            for (x, input) in out.iter_mut().zip(inputs) {
+                let mut b = nalgebra::DVector::from_element(N, Complex64::new(0.0, 0.0));
+                for (wi, &(p, kt, ct)) in self.road.iter().enumerate() {
+                    let r = Complex64::new(input[wi].re[l], input[wi].im[l]);
+                    b[p] += r * Complex64::new(kt, w * ct);
+                }
+                if let Some(sol) = lu.solve(&b) {
+                    for i in 0..N {
+                        x[i].re[l] = sol[i].re;
+                        x[i].im[l] = sol[i].im;
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The coordinates in solve order, and how many of them (the first) are leaves.
+    pub fn solve_order(&self) -> ([usize; N], usize) {
+        (self.perm, self.leaves)
+    }
+}

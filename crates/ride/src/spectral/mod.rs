@@ -1,0 +1,24 @@
+//! Random roads and frequency-domain ride: ISO 8608 road spectra ([`spectrum`]), the
+//! ISO 2631-1 weightings ([`weighting`]), the exact frequency response of the car
+//! ([`frf`]) and the stationary RMS metrics of SPEC §7 ([`stochastic`]), integrated by
+//! adaptive Gauss–Kronrod quadrature ([`quadrature`]); and the synthesis of random
+//! two-track profiles ([`synthesis`]).
+
+pub mod frf;
+pub mod lanes;
+pub mod quadrature;
+pub mod spectrum;
+pub mod stochastic;
+pub mod synthesis;
+pub mod weighting;
+
+pub use frf::FrequencyResponse;
+pub use spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
+pub use stochastic::{
+    stochastic, stochastic_on, FullCarResponse, PreparedRoad, StochasticEvaluation,
+    StochasticMetrics, STOCHASTIC_CODES, STOCHASTIC_UNITS,
+};
+pub use weighting::Weighting;
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,369 @@
+//! The stochastic ride metrics of SPEC §7: stationary RMS values of the full car's outputs
+//! on a random road, the integrals of their response spectra over the road's band.
+//!
+//! For output y with frequency response `H_w(jω)` to wheel input w (FR, FL, RR, RL), the
+//! right track feeds wheels FR and RR, the left FL and RL, and a rear wheel sees its front
+//! wheel's track `τ = (a+b)/v` later. With each track's one-sided PSD `G_t(f)` and their
+//! coherence γ, the output's one-sided PSD is
+//!
+//! `G_y(f) = G_t(f) · (|h_R|² + |h_L|² + 2γ Re(h_R h̄_L))`,
+//! `h_R = H_FR + e^{−jωτ} H_RR`, `h_L = H_FL + e^{−jωτ} H_RL`,
+//!
+//! exact for the linear model: the delay and the coherence enter as they are, with no
+//! rational approximation. Weighted metrics multiply `G_y` by `|W(f)|²` (ISO 2631-1). The
+//! variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in `ln f` by adaptive
+//! Gauss–Kronrod ([`super::quadrature`]), from panels with an edge at every mode's undamped
+//! frequency, until the embedded Gauss rule's error bound is 0.2 % of every variance
+//! ([`VARIANCE_TOLERANCE`]: 0.1 % of an RMS value even for the cruder rule). The 15-point
+//! Kronrod estimate used is far better: within 10⁻⁴ of a brute-force integral of the
+//! definition over random designs and roads (test). The
+//! response is evaluated at four frequencies at once, in the lanes of a vector register.
+
+use nalgebra::{DMatrix, SymmetricEigen};
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+use crate::elements::Mechanism;
+use crate::error::RideError;
+use crate::models::FullCar;
+use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
+use crate::spectral::frf::FrequencyResponse;
+use crate::spectral::lanes::Lanes;
+use crate::spectral::quadrature::{integrate, Integral};
+use crate::spectral::spectrum::RandomRoad;
+use crate::spectral::weighting::Weighting;
+use crate::vehicle::{Design, Vehicle};
+
+/// The frequency response of the full car's fifteen ride outputs to its four wheels.
+pub type FullCarResponse = FrequencyResponse<8, RIDE_OUTPUTS, 4>;
+
+impl FullCar {
+    /// The frequency response of this car's fifteen ride outputs ([`RideOutput::ALL`]).
+    pub fn frequency_response(&self) -> Result<FullCarResponse, RideError> {
+        let outputs: [Output; RIDE_OUTPUTS] = RideOutput::ALL.map(RideOutput::output);
+        FrequencyResponse::new(&self.mechanism, &outputs)
+    }
+}
+
+/// The codes of the ten stochastic metrics, in the order of [`StochasticMetrics::to_array`].
+pub const STOCHASTIC_CODES: [&str; 10] =
+    ["aw_SA", "aw_PA", "aw_RA", "av", "rms_SA", "rms_PA", "rms_RA", "rms_TF", "rms_TV", "rms_SD"];
+
+/// The units of the ten stochastic metrics, in the same order.
+pub const STOCHASTIC_UNITS: [&str; 10] =
+    ["m/s²", "rad/s²", "rad/s²", "m/s²", "m/s²", "rad/s²", "rad/s²", "N", "m/s", "m"];
+
+/// ISO 2631-1 factors of pitch (ry) and roll (rx) acceleration in the comfort total `av`.
+pub const AV_FACTORS: (f64, f64) = (0.40, 0.63);
+
+/// The ten metrics of SPEC §7 of one design on one random road.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[allow(non_snake_case, missing_docs)]
+pub struct StochasticMetrics {
+    /// Wk-weighted RMS seat acceleration, m/s².
+    pub aw_SA: f64,
+    /// We-weighted RMS pitch acceleration, rad/s².
+    pub aw_PA: f64,
+    /// We-weighted RMS roll acceleration, rad/s².
+    pub aw_RA: f64,
+    /// Comfort total `√(aw_SA² + (0.40 aw_PA)² + (0.63 aw_RA)²)`, m/s².
+    pub av: f64,
+    pub rms_SA: f64,
+    pub rms_PA: f64,
+    pub rms_RA: f64,
+    /// RMS dynamic tyre force of the worst wheel, N.
+    pub rms_TF: f64,
+    /// RMS wheel velocity of the worst wheel, m/s.
+    pub rms_TV: f64,
+    /// RMS suspension deflection of the worst wheel, m.
+    pub rms_SD: f64,
+}
+
+impl StochasticMetrics {
+    /// The values in the order of [`STOCHASTIC_CODES`].
+    pub fn to_array(&self) -> [f64; 10] {
+        [
+            self.aw_SA,
+            self.aw_PA,
+            self.aw_RA,
+            self.av,
+            self.rms_SA,
+            self.rms_PA,
+            self.rms_RA,
+            self.rms_TF,
+            self.rms_TV,
+            self.rms_SD,
+        ]
+    }
+
+    /// The value of a code of [`STOCHASTIC_CODES`].
+    pub fn get(&self, code: &str) -> Option<f64> {
+        STOCHASTIC_CODES.iter().position(|c| *c == code).map(|k| self.to_array()[k])
+    }
+}
+
+/// The stochastic metrics with the quadrature's account.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StochasticEvaluation {
+    /// The ten metrics.
+    pub metrics: StochasticMetrics,
+    /// Per ride output ([`RideOutput::ALL`]), the RMS value (unweighted).
+    pub rms: [f64; RIDE_OUTPUTS],
+    /// The quadrature's error bound on the variances, relative (an RMS value's is half).
+    pub relative_error: f64,
+    /// Frequencies at which the response was evaluated.
+    pub frequencies: usize,
+}
+
+/// The bound on the embedded Gauss rule's error that every variance is integrated to,
+/// relative: 10⁻³ (SPEC §7's 0.1 %) on an RMS value even if the Kronrod estimate used were
+/// no better. It is far better — within 10⁻⁴ of a brute-force integral over random designs
+/// and roads (test).
+pub const VARIANCE_TOLERANCE: f64 = 2e-3;
+
+/// Integrands: SA, aw SA, PA, aw PA, RA, aw RA, then TF1..4, TV1..4, SD1..4.
+const K: usize = 18;
+
+/// A random road prepared for one vehicle: the band, the delay, the track width.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PreparedRoad {
+    road: RandomRoad,
+    delay: f64,
+    track: f64,
+}
+
+impl PreparedRoad {
+    /// Checks the road and takes the vehicle's wheelbase and track width.
+    pub fn new(vehicle: &Vehicle, road: &RandomRoad) -> Result<Self, RideError> {
+        road.validate()?;
+        vehicle.validate()?;
+        Ok(Self {
+            road: *road,
+            delay: vehicle.wheelbase() / road.speed,
+            track: vehicle.track_width,
+        })
+    }
+
+    /// The complex amplitudes at the four wheels of a unit harmonic on the right track
+    /// (FR now, RR τ later) and on the left track (FL, RL), at angular frequency ω.
+    pub fn track_inputs(&self, omega: f64) -> [[Complex64; 4]; 2] {
+        let (zero, one) = (Complex64::new(0.0, 0.0), Complex64::new(1.0, 0.0));
+        let delay = Complex64::from_polar(1.0, -omega * self.delay);
+        [[one, zero, delay, zero], [zero, one, zero, delay]]
+    }
+
+    /// The output PSDs at frequency `f` (Hz), unweighted, from the responses to the two
+    /// tracks ([`PreparedRoad::track_inputs`]).
+    pub fn output_psd(&self, h: &[[Complex64; 2]; RIDE_OUTPUTS], f: f64) -> [f64; RIDE_OUTPUTS] {
+        let gt = self.road.temporal_psd(f);
+        let gamma = self.road.spectrum.coherence.at(f / self.road.speed, self.track);
+        let mut out = [0.0; RIDE_OUTPUTS];
+        for (o, [hr, hl]) in out.iter_mut().zip(h) {
+            *o = gt * (hr.norm_sqr() + hl.norm_sqr() + 2.0 * gamma * (hr * hl.conj()).re);
+        }
+        out
+    }
+
+    /// The output PSDs of a car's response at frequency `f` (Hz).
+    #[inline(always)]
+    pub fn response_psd(&self, frf: &FullCarResponse, f: f64) -> [f64; RIDE_OUTPUTS] {
+        let omega = 2.0 * std::f64::consts::PI * f;
+        self.output_psd(&frf.combined(omega, &self.track_inputs(omega)), f)
+    }
+
+    /// [`PreparedRoad::response_psd`] at `L` frequencies at once.
+    #[inline(always)]
+    pub fn response_psd_lanes<const L: usize>(
+        &self,
+        frf: &FullCarResponse,
+        f: &[f64; L],
+    ) -> [[f64; RIDE_OUTPUTS]; L] {
+        let omega = f.map(|f| 2.0 * std::f64::consts::PI * f);
+        let mut delay = Lanes::ZERO;
+        for l in 0..L {
+            let (s, c) = (-omega[l] * self.delay).sin_cos();
+            delay.re[l] = c;
+            delay.im[l] = s;
+        }
+        let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
+        let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
+        let h = frf.combined_lanes(&omega, &inputs);
+        let mut out = [[0.0; RIDE_OUTPUTS]; L];
+        for l in 0..L {
+            let gt = self.road.temporal_psd(f[l]);
+            let gamma = self.road.spectrum.coherence.at(f[l] / self.road.speed, self.track);
+            for (o, [hr, hl]) in h.iter().enumerate() {
+                let (r2, l2, x) = (hr.norm_sqr()[l], hl.norm_sqr()[l], hr.dot_conj_re(hl)[l]);
+                out[l][o] = gt * (r2 + l2 + 2.0 * gamma * x);
+            }
+        }
+        out
+    }
+}
+
+/// Undamped natural frequencies (Hz) with their modal damping ratios `φᵀCφ/(2ω)` of the
+/// mass-normalised modes of a mechanism of `N` coordinates: where its response peaks, and
+/// how sharply.
+pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, RideError> {
+    if mech.dof() != N {
+        return Err(RideError::InvalidModel(format!("{} coordinates, expected {N}", mech.dof())));
+    }
+    let (mut k, mut c) = ([[0.0; N]; N], [[0.0; N]; N]);
+    mech.assemble_into(k.as_flattened_mut(), |s| s.stiffness, |t| t.stiffness);
+    mech.assemble_into(c.as_flattened_mut(), |s| s.damping, |t| t.damping);
+    let s: Vec<f64> = mech.coordinates.iter().map(|x| 1.0 / x.inertia.sqrt()).collect();
+    let kt = DMatrix::<f64>::from_fn(N, N, |i, j| k[j][i] * s[i] * s[j]);
+    let ct = DMatrix::<f64>::from_fn(N, N, |i, j| c[j][i] * s[i] * s[j]);
+    let eig = SymmetricEigen::new(kt);
+    let mut out = Vec::with_capacity(N);
+    for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
+        if lambda.is_nan() || lambda <= 0.0 {
+            return Err(RideError::InvalidModel(
+                "the stiffness matrix is not positive definite".into(),
+            ));
+        }
+        let v = eig.eigenvectors.column(m);
+        let w = lambda.sqrt();
+        let zeta = (v.transpose() * &ct * v)[(0, 0)] / (2.0 * w);
+        out.push((w / (2.0 * std::f64::consts::PI), zeta));
+    }
+    Ok(out)
+}
+
+/// `∫ psd(f) df` over `band` (Hz) for a vector of one-sided PSDs, in `ln f` from panels
+/// that bracket the `resonances`, to a relative error bound `tol` on every component.
+/// `psd` is given the 15 frequencies of a panel at once.
+#[inline(always)]
+pub fn band_integral<const K: usize>(
+    band: (f64, f64),
+    resonances: &[(f64, f64)],
+    tol: f64,
+    mut psd: impl FnMut(&[f64; 15]) -> [[f64; K]; 15],
+) -> Integral<K> {
+    let breaks = breakpoints(band, resonances);
+    // d f = f d(ln f).
+    let integrand = |u: &[f64; 15]| {
+        let f = u.map(f64::exp);
+        let mut y = psd(&f);
+        for (yi, fi) in y.iter_mut().zip(f) {
+            for v in yi.iter_mut() {
+                *v *= fi;
+            }
+        }
+        y
+    };
+    integrate(integrand, &breaks, tol, 1e-12, 400)
+}
+
+/// The starting panels in `ln f`: the band's ends and each resonance inside it (points
+/// closer than a quarter of the narrowest peak's width merged), no panel wider than a
+/// factor 3 in frequency. A peak then sits at a panel's edge, sampled densely by the
+/// Kronrod nodes of both neighbours, and the adaptive halving resolves it.
+fn breakpoints(band: (f64, f64), resonances: &[(f64, f64)]) -> Vec<f64> {
+    let (lo, hi) = (band.0.ln(), band.1.ln());
+    let mut b = vec![lo, hi];
+    b.extend(resonances.iter().map(|r| r.0.ln()).filter(|x| *x > lo && *x < hi));
+    b.sort_by(f64::total_cmp);
+    let narrowest = resonances.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min);
+    let mut out: Vec<f64> = Vec::with_capacity(b.len() + 8);
+    for x in b {
+        match out.last() {
+            Some(&last) if x - last < 0.25 * narrowest && x < hi => {}
+            Some(&last) => {
+                let pieces = ((x - last) / 3f64.ln()).ceil().max(1.0) as usize;
+                for k in 1..pieces {
+                    out.push(last + (x - last) * k as f64 / pieces as f64);
+                }
+                out.push(x);
+            }
+            None => out.push(x),
+        }
+    }
+    if out.last() != Some(&hi) {
+        out.push(hi);
+    }
+    out
+}
+
+/// The ten stochastic metrics of a design on a random road (SPEC §7).
+///
+/// ```
+/// use ride::spectral::{stochastic, RandomRoad, RoadClass};
+/// use ride::{Design, Vehicle};
+/// let e = stochastic(&Vehicle::default(), &Design::W, &RandomRoad::class(RoadClass::C, 20.0))?;
+/// assert!(e.metrics.aw_SA > 0.1 && e.metrics.aw_SA < 2.0);
+/// assert!(e.relative_error <= 2e-3);
+/// # Ok::<(), ride::RideError>(())
+/// ```
+pub fn stochastic(
+    vehicle: &Vehicle,
+    design: &Design,
+    road: &RandomRoad,
+) -> Result<StochasticEvaluation, RideError> {
+    let prepared = PreparedRoad::new(vehicle, road)?;
+    stochastic_on(&prepared, &FullCar::new(vehicle, design)?)
+}
+
+/// [`stochastic`] on a prepared road (the vehicle it was prepared for).
+pub fn stochastic_on(
+    road: &PreparedRoad,
+    car: &FullCar,
+) -> Result<StochasticEvaluation, RideError> {
+    let frf = car.frequency_response()?;
+    let psd = |f: &[f64; 15]| -> [[f64; K]; 15] {
+        let mut out = [[0.0; K]; 15];
+        for chunk in 0..4 {
+            // Frequencies 4·chunk.. (the last chunk repeats the final one).
+            let idx: [usize; 4] = std::array::from_fn(|l| (4 * chunk + l).min(14));
+            let g = road.response_psd_lanes(&frf, &idx.map(|i| f[i]));
+            for (l, &i) in idx.iter().enumerate() {
+                let (wk, we) = (Weighting::Wk.power(f[i]), Weighting::We.power(f[i]));
+                let y = &mut out[i];
+                let g = &g[l];
+                y[0] = g[0];
+                y[1] = g[0] * wk;
+                y[2] = g[1];
+                y[3] = g[1] * we;
+                y[4] = g[2];
+                y[5] = g[2] * we;
+                y[6..].copy_from_slice(&g[3..]);
+            }
+        }
+        out
+    };
+    let Integral { value, relative_error, evaluations } = band_integral(
+        road.road.frequency_band(),
+        &resonances::<8>(&car.mechanism)?,
+        VARIANCE_TOLERANCE,
+        psd,
+    );
+    if !value.iter().all(|v| v.is_finite() && *v >= 0.0) {
+        return Err(RideError::InvalidModel(
+            "the response spectrum is not finite on the road's band".into(),
+        ));
+    }
+    let rms = |k: usize| value[k].sqrt();
+    let worst = |from: usize| (from..from + 4).map(rms).fold(0.0, f64::max);
+    let (aw_sa, aw_pa, aw_ra) = (rms(1), rms(3), rms(5));
+    let (fp, fr) = AV_FACTORS;
+    let metrics = StochasticMetrics {
+        aw_SA: aw_sa,
+        aw_PA: aw_pa,
+        aw_RA: aw_ra,
+        av: (aw_sa * aw_sa + (fp * aw_pa).powi(2) + (fr * aw_ra).powi(2)).sqrt(),
+        rms_SA: rms(0),
+        rms_PA: rms(2),
+        rms_RA: rms(4),
+        rms_TF: worst(6),
+        rms_TV: worst(10),
+        rms_SD: worst(14),
+    };
+    let mut per_output = [0.0; RIDE_OUTPUTS];
+    per_output[0] = rms(0);
+    per_output[1] = rms(2);
+    per_output[2] = rms(4);
+    for k in 3..RIDE_OUTPUTS {
+        per_output[k] = rms(k + 3);
+    }
+    Ok(StochasticEvaluation { metrics, rms: per_output, relative_error, frequencies: evaluations })
+}
