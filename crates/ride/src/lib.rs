@@ -38,7 +38,7 @@ pub use metrics::{
 };
 pub use models::{FullCarHistory, FullCarSimulator};
 pub use outputs::{RideOutput, Wheel};
-pub use road::{Road, RoadProfile};
+pub use road::{AnyRoad, Road, RoadProfile};
 pub use sim::{History, SimOptions, Simulator};
 pub use vehicle::{
     Design, DesignBounds, Limits, Range, Vehicle, DESIGN_UNITS, DESIGN_VARIABLES, LIMITS,

@@ -1,8 +1,8 @@
 //! suspopt designs passive car suspensions: the paper's study and custom Pareto studies on
 //! the 8-DOF ride model, their typed output directory, tables, figures and report.
 //!
-//! The data flows one way: [`config`] → the ride model (`ride`) → [`problem`] and
-//! [`objectives`] → the optimizer (`moea`) in a [`study`] → [`paper`] and [`optimize`] runs →
+//! The data flows one way: [`config`] and its [`roads`] and [`scenarios`] → the ride model
+//! (`ride`) measured per scenario ([`measure`]) → [`problem`] and [`objectives`] → the optimizer (`moea`) in a [`study`] → [`paper`] and [`optimize`] runs →
 //! the [`studydir`] files → the [`report`]. The [`cli`] sits on top; `main` only parses,
 //! dispatches and maps errors to exit codes.
 //!
@@ -18,6 +18,7 @@ pub mod cli;
 pub mod config;
 pub mod designs;
 pub mod error;
+pub mod measure;
 pub mod objectives;
 pub mod optimize;
 pub mod output;
@@ -25,6 +26,7 @@ pub mod paper;
 pub mod problem;
 pub mod report;
 pub mod roads;
+pub mod scenarios;
 pub mod study;
 pub mod studydir;
 

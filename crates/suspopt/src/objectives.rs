@@ -1,9 +1,17 @@
-//! What a study minimises and constrains: the six ride metrics and the weighted sums SNC,
-//! SNS (SPEC §5 step 4), parsed once from their codes (`SA`, `SNC`, `SD<=0.2`) into types.
+//! What a study minimises and constrains, parsed once from its codes into types.
+//!
+//! A code names a quantity — one of the six peak metrics (`SA` … `SD`, SPEC §3), one of
+//! the ten stochastic metrics of SPEC §7 (`aw_SA` … `rms_SD`), or a weighted sum `SNC`,
+//! `SNS` (SPEC §5 step 4) — and, after an `@`, where it is taken: `SA@laden` in one
+//! scenario, `SA@max` / `SA@mean` over all of them (the mean weighted by each scenario's
+//! `weight`), or `aw_SA@iso8608:C` on a road of its own (any `--road` spelling: the
+//! study's vehicle on that road). A bare code is taken in the study's only scenario.
+//! Constraints are `CODE<=VALUE` or `CODE>=VALUE`.
 
 use std::fmt;
 use std::str::FromStr;
 
+use ride::spectral::StochasticMetric;
 use ride::{Metric, RideMetrics};
 use serde::{Deserialize, Serialize};
 
@@ -39,53 +47,157 @@ impl Weighting {
     }
 }
 
-/// One objective of a study; in files and flags by its code.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(try_from = "String", into = "String")]
-pub enum Objective {
-    /// A ride metric.
-    Metric(Metric),
-    /// The weighted comfort sum SNC.
+/// What is measured of a design in one scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Quantity {
+    /// A peak metric on a road of a given shape.
+    Peak(Metric),
+    /// A stochastic metric on a random road.
+    Stochastic(StochasticMetric),
+    /// The weighted comfort sum SNC of the peak metrics.
     Snc,
-    /// The weighted safety sum SNS.
+    /// The weighted safety sum SNS of the peak metrics.
     Sns,
 }
 
-impl Objective {
+impl Quantity {
     /// Every code, for messages.
-    pub const CODES: &'static str = "SA PA RA TF TV SD SNC SNS";
+    pub const CODES: &'static str = "SA PA RA TF TV SD SNC SNS (peak, on a step, bumps or profile road), aw_SA aw_PA aw_RA av rms_SA rms_PA rms_RA rms_TF rms_TV rms_SD (on a random road)";
 
-    /// The code used in files and flags.
+    /// Its code.
     pub fn code(self) -> &'static str {
         match self {
-            Objective::Metric(m) => m.code(),
-            Objective::Snc => "SNC",
-            Objective::Sns => "SNS",
+            Quantity::Peak(m) => m.code(),
+            Quantity::Stochastic(m) => m.code(),
+            Quantity::Snc => "SNC",
+            Quantity::Sns => "SNS",
+        }
+    }
+
+    /// Its unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::Peak(m) => m.unit(),
+            Quantity::Stochastic(m) => m.unit(),
+            Quantity::Snc | Quantity::Sns => "–",
+        }
+    }
+
+    /// A readable name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Peak(m) => m.name(),
+            Quantity::Stochastic(m) => m.name(),
+            Quantity::Snc => "normalised comfort sum",
+            Quantity::Sns => "normalised safety sum",
         }
     }
 
     /// Whether it needs the scales s_q (SNC, SNS).
     pub fn is_weighted(self) -> bool {
-        matches!(self, Objective::Snc | Objective::Sns)
+        matches!(self, Quantity::Snc | Quantity::Sns)
     }
 
-    /// The value for a design's metrics; a weighted sum without a weighting is NaN (the
-    /// optimizer refuses NaN, and studies check for the weighting before they start).
-    pub fn value(self, m: &RideMetrics, w: Option<&Weighting>) -> f64 {
+    /// Whether it is measured on a random road (else on a road of a given shape).
+    pub fn is_stochastic(self) -> bool {
+        matches!(self, Quantity::Stochastic(_))
+    }
+
+    /// Whether it is a comfort quantity (else safety).
+    pub fn is_comfort(self) -> bool {
         match self {
-            Objective::Metric(q) => m.get(q),
-            Objective::Snc => w.map_or(f64::NAN, |w| w.snc(m)),
-            Objective::Sns => w.map_or(f64::NAN, |w| w.sns(m)),
+            Quantity::Peak(m) => m.is_comfort(),
+            Quantity::Stochastic(m) => m.is_comfort(),
+            Quantity::Snc => true,
+            Quantity::Sns => false,
+        }
+    }
+}
+
+impl FromStr for Quantity {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        let t = s.trim();
+        if let Some(m) = StochasticMetric::from_code(t) {
+            return Ok(Quantity::Stochastic(m));
+        }
+        match t.to_ascii_uppercase().as_str() {
+            "SNC" => Ok(Quantity::Snc),
+            "SNS" => Ok(Quantity::Sns),
+            _ => Metric::from_code(t).map(Quantity::Peak).ok_or_else(|| {
+                Error::input(format!("unknown metric {t:?}: expected one of {}", Self::CODES))
+            }),
+        }
+    }
+}
+
+/// Where a quantity is taken.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum At {
+    /// The study's only scenario (a bare code).
+    Only,
+    /// A named scenario, or a road spelling for a scenario of its own.
+    Named(String),
+    /// The largest value over the scenarios.
+    Max,
+    /// The mean over the scenarios, weighted by their weights.
+    Mean,
+}
+
+/// One objective (or constrained or reported value) of a study; in files and flags by its
+/// code, e.g. `SA`, `SA@laden`, `TF@max`, `aw_SA@iso8608:C`.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
+pub struct Objective {
+    /// What.
+    pub quantity: Quantity,
+    /// Where.
+    pub at: At,
+}
+
+impl Objective {
+    /// A bare quantity, taken in the only scenario.
+    pub fn only(quantity: Quantity) -> Self {
+        Self { quantity, at: At::Only }
+    }
+
+    /// A peak metric in the only scenario.
+    pub fn metric(m: Metric) -> Self {
+        Self::only(Quantity::Peak(m))
+    }
+
+    /// The quantity in scenario `name`.
+    pub fn in_scenario(quantity: Quantity, name: &str) -> Self {
+        Self { quantity, at: At::Named(name.to_string()) }
+    }
+
+    /// The code used in files and flags.
+    pub fn code(&self) -> String {
+        let q = self.quantity.code();
+        match &self.at {
+            At::Only => q.to_string(),
+            At::Named(n) => format!("{q}@{n}"),
+            At::Max => format!("{q}@max"),
+            At::Mean => format!("{q}@mean"),
+        }
+    }
+
+    /// Whether it needs the scales s_q (SNC, SNS).
+    pub fn is_weighted(&self) -> bool {
+        self.quantity.is_weighted()
+    }
+
+    /// The peak metric it is, if it is a bare peak metric (the paper's objectives).
+    pub fn as_metric(&self) -> Option<Metric> {
+        match (self.quantity, &self.at) {
+            (Quantity::Peak(m), At::Only) => Some(m),
+            _ => None,
         }
     }
 
     /// An axis label: code, name and unit.
-    pub fn label(self) -> String {
-        match self {
-            Objective::Metric(m) => format!("{}: {} [{}]", m.code(), m.name(), m.unit()),
-            Objective::Snc => "SNC: normalised comfort sum [–]".into(),
-            Objective::Sns => "SNS: normalised safety sum [–]".into(),
-        }
+    pub fn label(&self) -> String {
+        format!("{}: {} [{}]", self.code(), self.quantity.name(), self.quantity.unit())
     }
 }
 
@@ -93,13 +205,30 @@ impl FromStr for Objective {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self, Error> {
         let t = s.trim();
-        match t.to_ascii_uppercase().as_str() {
-            "SNC" => Ok(Objective::Snc),
-            "SNS" => Ok(Objective::Sns),
-            _ => Metric::from_code(t).map(Objective::Metric).ok_or_else(|| {
-                Error::input(format!("unknown objective {t:?}: expected one of {}", Self::CODES))
-            }),
+        let (q, at) = match t.split_once('@') {
+            None => (t, At::Only),
+            Some((q, w)) => {
+                let w = w.trim();
+                let at = match w {
+                    "max" => At::Max,
+                    "mean" => At::Mean,
+                    "" => {
+                        return Err(Error::input(format!(
+                            "{t:?}: nothing after '@' (expected a scenario name, max, mean or a road such as iso8608:C)"
+                        )))
+                    }
+                    name => At::Named(name.to_string()),
+                };
+                (q, at)
+            }
+        };
+        if q.trim().is_empty() {
+            return Err(Error::input(format!(
+                "{t:?}: no metric (expected one of {})",
+                Quantity::CODES
+            )));
         }
+        Ok(Self { quantity: q.parse()?, at })
     }
 }
 
@@ -112,26 +241,25 @@ impl TryFrom<String> for Objective {
 
 impl From<Objective> for String {
     fn from(o: Objective) -> String {
-        o.code().to_string()
+        o.code()
     }
 }
 
 impl fmt::Display for Objective {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.code())
+        f.write_str(&self.code())
     }
 }
 
-/// An inequality constraint `objective <= bound` or `objective >= bound`, written
-/// `SD<=0.2`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// An inequality constraint `value <= bound` or `value >= bound`, written `SD<=0.2`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "String", into = "String")]
 pub struct Constraint {
     /// What is constrained.
     pub objective: Objective,
     /// True for `<=`, false for `>=`.
     pub at_most: bool,
-    /// The bound, in the objective's unit.
+    /// The bound, in the quantity's unit.
     pub bound: f64,
 }
 
@@ -161,7 +289,7 @@ impl FromStr for Constraint {
         if lhs.trim().is_empty() {
             return Err(Error::input(format!(
                 "constraint {s:?}: no metric before the comparison (expected one of {})",
-                Objective::CODES
+                Quantity::CODES
             )));
         }
         let objective: Objective =
@@ -201,16 +329,42 @@ mod tests {
 
     #[test]
     fn codes_round_trip() {
-        for code in ["SA", "PA", "RA", "TF", "TV", "SD", "SNC", "SNS"] {
+        for code in [
+            "SA",
+            "PA",
+            "RA",
+            "TF",
+            "TV",
+            "SD",
+            "SNC",
+            "SNS",
+            "aw_SA",
+            "rms_TF",
+            "av",
+            "SA@laden",
+            "TF@max",
+            "SD@mean",
+            "aw_SA@iso8608:C",
+            "SNC@driver",
+        ] {
             let o: Objective = code.parse().unwrap();
             assert_eq!(o.to_string(), code);
         }
         let c: Constraint = " SD <= 0.2".parse().unwrap();
         assert_eq!(c.to_string(), "SD<=0.2");
         assert_eq!(c.g(0.25), 0.25 - 0.2);
-        let e = "<=0.2".parse::<Constraint>().unwrap_err().to_string();
-        assert!(e.contains("no metric"), "{e}");
-        assert!("SD<0.2".parse::<Constraint>().is_err());
+        let c: Constraint = "rms_SD@c<=0.02".parse().unwrap();
+        assert_eq!(c.objective.at, At::Named("c".into()));
+        for (bad, says) in [("<=0.2", "no metric"), ("SD<0.2", "expected METRIC<=VALUE")] {
+            let e = bad.parse::<Constraint>().unwrap_err().to_string();
+            assert!(e.contains(says), "{bad}: {e}");
+        }
+        for (bad, says) in
+            [("SA@", "nothing after"), ("@max", "no metric"), ("XX", "unknown metric")]
+        {
+            let e = bad.parse::<Objective>().unwrap_err().to_string();
+            assert!(e.contains(says), "{bad}: {e}");
+        }
     }
 
     #[test]
@@ -222,6 +376,5 @@ mod tests {
         let m = RideMetrics::from_array([2.0, 2.0, 2.0, 3.0, 4.0, 5.0]);
         assert_eq!(w.snc(&m), 1.0 + 0.5 + 0.5);
         assert_eq!(w.sns(&m), 3.0 + 2.0 + 5.0);
-        assert!(Objective::Snc.value(&m, None).is_nan());
     }
 }

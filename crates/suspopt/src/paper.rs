@@ -8,22 +8,29 @@ use ride::{Metric, RideMetrics};
 
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::objectives::{Objective, Weighting};
+use crate::objectives::{Objective, Quantity, Weighting};
 use crate::problem::SuspensionProblem;
 use crate::roads::describe;
-use crate::study::setup::{study_name, study_run, study_summary, w_metrics, RunOptions};
+use crate::scenarios::{self, Scenario};
+use crate::study::setup::{
+    measured_columns, run_summary, study_name, study_run, RunExtras, RunOptions,
+};
 use crate::study::{choose_points, files, responses, StudyResult, StudyRun};
-use crate::studydir::summary::{ResponsePoint, RunKind, WallTime};
-use crate::studydir::{StudyDir, Summary, SUMMARY_FORMAT};
+use crate::studydir::summary::{ResponsePoint, RunKind};
+use crate::studydir::{StudyDir, Summary};
 
 /// Each metric's minimum over the fronts of the studies that minimise it (SPEC §5 step 3).
 fn scales(results: &[StudyResult]) -> Result<RideMetrics> {
     let mut s = RideMetrics::splat(f64::NAN);
     for m in Metric::ALL {
+        let o = Objective::metric(m);
         let best = results
             .iter()
-            .filter(|r| r.objectives.contains(&Objective::Metric(m)))
-            .flat_map(|r| r.front.iter().map(move |p| p.metrics.get(m)))
+            .filter(|r| r.objectives.contains(&o))
+            .flat_map(|r| {
+                let k = r.columns.iter().position(|c| *c == o);
+                r.front.iter().filter_map(move |p| k.map(|k| p.values[k]))
+            })
             .fold(f64::INFINITY, f64::min);
         if !(best.is_finite() && best > 0.0) {
             return Err(Error::Failed(format!(
@@ -36,12 +43,29 @@ fn scales(results: &[StudyResult]) -> Result<RideMetrics> {
     Ok(s)
 }
 
+/// The one scenario of the paper's study: the configuration's vehicle on its road, which
+/// must be a road of a given shape (the paper's metrics are peaks).
+fn paper_scenario(config: &Config) -> Result<Vec<Scenario>> {
+    if !config.scenarios.is_empty() {
+        return Err(Error::input(
+            "scenario: reproduce runs the paper's study on the one [road]; [[scenario]] tables are for optimize",
+        ));
+    }
+    if config.road().random().is_some() {
+        return Err(Error::input(format!(
+            "road: reproduce runs the paper's study of peak metrics; {} is a random road (use optimize with aw_SA, rms_TF, … on it)",
+            describe(config.road())
+        )));
+    }
+    scenarios::resolve(&[], &config.vehicle, config.road(), &[], &config.base)
+}
+
 /// The paper's double-objective studies, checked and set up before anything is written.
 pub fn plan(config: &Config, dir: &StudyDir, opts: RunOptions) -> Result<Vec<StudyRun>> {
     config.validate_paper_study()?;
     let mut runs = Vec::new();
     for (k, pair) in config.study.pairs.iter().enumerate() {
-        let objectives: Vec<Objective> = pair.iter().map(|&m| Objective::Metric(m)).collect();
+        let objectives: Vec<Objective> = pair.iter().map(|&m| Objective::metric(m)).collect();
         let name = study_name(&objectives);
         runs.push(study_run(
             config,
@@ -64,9 +88,8 @@ fn problem(
     weighting: Option<Weighting>,
 ) -> Result<SuspensionProblem> {
     SuspensionProblem::new(
-        config.vehicle,
+        paper_scenario(config)?,
         config.bounds,
-        config.road().clone(),
         objectives,
         Vec::new(),
         weighting,
@@ -87,52 +110,49 @@ pub fn reproduce(
     let mut results: Vec<StudyResult> = Vec::new();
     for run in runs {
         let r = run.run()?;
-        files::write_study(dir, &r, None)?;
+        files::write_study(dir, &r)?;
         results.push(r);
     }
     let weighting = Weighting { scales: scales(&results)?, weights: config.study.weights };
-    let weighted = problem(config, vec![Objective::Snc, Objective::Sns], Some(weighting))?;
+    let weighted = problem(
+        config,
+        vec![Objective::only(Quantity::Snc), Objective::only(Quantity::Sns)],
+        Some(weighting),
+    )?;
+    let results_problem = weighted.clone();
     let run = study_run(config, dir, WEIGHTED_STUDY.into(), weighted, weighted_index, opts)?;
     let r = run.run()?;
-    files::write_study(dir, &r, Some(&weighting))?;
+    files::write_study(dir, &r)?;
     results.push(r);
 
-    let w = w_metrics(config)?;
-    let points = choose_points(&results);
-    files::write_points(dir, &config.vehicle, &points)?;
+    let weighted_problem = &results_problem;
+    let measured = measured_columns(weighted_problem);
+    let points = choose_points(&results, measured);
+    let columns = weighted_problem.columns()[..measured].to_vec();
+    files::write_points(dir, &config.vehicle, &points, &columns)?;
     let first = &results[0];
     let z1 = points
         .iter()
         .find(|p| p.study == first.name && p.label.is_tradeoff())
         .ok_or_else(|| Error::Failed("the first study has no trade-off point".into()))?;
-    let bumps =
-        responses::write(dir, &config.vehicle, config.road(), &z1.label.to_string(), &z1.design)?;
-    let summary = Summary {
-        format_version: SUMMARY_FORMAT,
-        suspopt: env!("CARGO_PKG_VERSION").into(),
-        command: RunKind::Reproduce,
-        seed: config.study.seed,
-        population: config.study.population,
-        generations: config.study.generations,
-        variation_scheme: config.study.scheme,
-        knee_method: config.study.knee,
-        road: describe(config.road()),
-        constraints: Vec::new(),
-        scales: Some(weighting.scales),
-        weights: config.study.weights,
-        studies: results.iter().map(study_summary).collect(),
-        w,
-        response_point: Some(ResponsePoint {
-            study: first.name.clone(),
-            point: z1.label.to_string(),
-        }),
-        bump_roads: Some(bumps),
-        wall_time_s: WallTime {
-            total: start.elapsed().as_secs_f64(),
-            per_study: results.iter().map(|r| (r.name.clone(), r.wall_time)).collect(),
+    let road = config.road().time().expect("the paper's road is checked to be a shape");
+    let bumps = responses::write(dir, &config.vehicle, road, &z1.label.to_string(), &z1.design)?;
+    let summary = run_summary(
+        config,
+        weighted_problem,
+        &results,
+        RunExtras {
+            command: RunKind::Reproduce,
+            constraints: Vec::new(),
+            scales: Some(weighting.scales),
+            response_point: Some(ResponsePoint {
+                study: first.name.clone(),
+                point: z1.label.to_string(),
+            }),
+            bump_roads: Some(bumps),
+            start,
         },
-        config: config.clone(),
-    };
+    )?;
     summary.write(&dir.summary())?;
     crate::report::write(dir)?;
     Ok(summary)

@@ -1,43 +1,46 @@
 //! The suspension design problem for the optimizer: six variables within the bounds, the
-//! study's objectives and constraints, each design simulated exactly on the study's road.
+//! study's objectives and constraints, each design measured in every scenario.
+//!
+//! The optimizer sees the user's constraints and one more, last: `g = 1` when the design
+//! could not be measured in some scenario (it does not decay, or needs too many steps),
+//! else 0 — such a design is infeasible, never a crash; its objectives are 0 (they rank
+//! after every feasible design under constraint-domination).
 
 use moea::{Evaluation, Problem};
-use ride::{evaluate, Design, DesignBounds, RideError, RideMetrics, Road, SimOptions, Vehicle};
+use ride::{Design, DesignBounds, RideError};
 
 use crate::error::{Error, Result};
-use crate::objectives::{Constraint, Objective, Weighting};
+use crate::measure::{Failure, Scenarios, Values};
+use crate::objectives::{Constraint, Objective, Quantity, Weighting};
+use crate::scenarios::Scenario;
 
 /// The problem a study solves.
 #[derive(Debug, Clone)]
 pub struct SuspensionProblem {
-    vehicle: Vehicle,
     bounds: DesignBounds,
-    road: Road,
+    scenarios: Scenarios,
     objectives: Vec<Objective>,
     constraints: Vec<Constraint>,
     weighting: Option<Weighting>,
 }
 
 impl SuspensionProblem {
-    /// Checks that every objective and constraint can be computed (SNC and SNS need a
-    /// weighting), that objectives are not repeated, and that the vehicle, bounds and road
-    /// are valid.
+    /// Checks that every objective and constraint can be measured in the scenarios (SNC and
+    /// SNS need a weighting whose weights are not all zero), that objectives are not
+    /// repeated, and that the bounds are valid.
     pub fn new(
-        vehicle: Vehicle,
+        scenarios: Vec<Scenario>,
         bounds: DesignBounds,
-        road: Road,
         objectives: Vec<Objective>,
         constraints: Vec<Constraint>,
         weighting: Option<Weighting>,
     ) -> Result<Self> {
-        vehicle.validate()?;
         bounds.validate()?;
-        road.validate(vehicle.tyre_damping)?;
         if objectives.len() < 2 {
             return Err(Error::input(format!(
                 "objectives: {} given, expected two or more of {}",
                 objectives.len(),
-                Objective::CODES
+                Quantity::CODES
             )));
         }
         for (i, o) in objectives.iter().enumerate() {
@@ -45,43 +48,59 @@ impl SuspensionProblem {
                 return Err(Error::input(format!("objectives: {o} is repeated")));
             }
         }
-        let weighted = objectives.iter().chain(constraints.iter().map(|c| &c.objective));
-        if weighting.is_none() && weighted.into_iter().any(|o| o.is_weighted()) {
+        let used: Vec<&Objective> =
+            objectives.iter().chain(constraints.iter().map(|c| &c.objective)).collect();
+        if weighting.is_none() && used.iter().any(|o| o.is_weighted()) {
             return Err(Error::input(
                 "SNC and SNS need scales: give [optimize] scales = { SA = …, PA = …, RA = …, TF = …, TV = …, SD = … } in --config (reproduce writes them to summary.json)",
             ));
         }
         if let Some(w) = &weighting {
-            let used: Vec<Objective> = objectives
-                .iter()
-                .chain(constraints.iter().map(|c| &c.objective))
-                .copied()
-                .collect();
             for (sum, comfort, group) in
-                [(Objective::Snc, true, "SA, PA, RA"), (Objective::Sns, false, "TF, TV, SD")]
+                [(Quantity::Snc, true, "SA, PA, RA"), (Quantity::Sns, false, "TF, TV, SD")]
             {
                 let zero = ride::Metric::ALL
                     .iter()
                     .filter(|m| m.is_comfort() == comfort)
                     .all(|&m| w.weights.get(m) == 0.0);
-                if used.contains(&sum) && zero {
+                if used.iter().any(|o| o.quantity == sum) && zero {
                     return Err(Error::input(format!(
-                        "study.weights: {group} are all 0, so {sum} would be 0 for every design: give one a weight > 0"
+                        "study.weights: {group} are all 0, so {} would be 0 for every design: give one a weight > 0",
+                        sum.code()
                     )));
                 }
             }
         }
-        Ok(Self { vehicle, bounds, road, objectives, constraints, weighting })
+        let scenarios = Scenarios::new(scenarios)?;
+        scenarios.check(&used)?;
+        Ok(Self { bounds, scenarios, objectives, constraints, weighting })
     }
 
-    /// The six metrics of a design (the same function as `suspopt evaluate`).
-    pub fn metrics(&self, design: &Design) -> Result<RideMetrics, RideError> {
-        Ok(evaluate(&self.vehicle, design, &self.road, SimOptions::default())?.metrics)
+    /// The measurements of a design in every scenario.
+    pub fn measure(&self, design: &Design) -> std::result::Result<Vec<Values>, Failure> {
+        self.scenarios.measure(design)
     }
 
-    /// The objective values of a design's metrics.
-    pub fn objective_values(&self, m: &RideMetrics) -> Vec<f64> {
-        self.objectives.iter().map(|o| o.value(m, self.weighting.as_ref())).collect()
+    /// The value of `o` in measurements `m`.
+    pub fn value(&self, o: &Objective, m: &[Values]) -> f64 {
+        self.scenarios.value(o, m, self.weighting.as_ref())
+    }
+
+    /// The objective values of measurements.
+    pub fn objective_values(&self, m: &[Values]) -> Vec<f64> {
+        self.objectives.iter().map(|o| self.value(o, m)).collect()
+    }
+
+    /// The columns of this study's files: every metric of every scenario, then any
+    /// objective or constrained value that is not one of them (aggregates, SNC, SNS).
+    pub fn columns(&self) -> Vec<Objective> {
+        let mut cols = self.scenarios.columns();
+        for o in self.objectives.iter().chain(self.constraints.iter().map(|c| &c.objective)) {
+            if !cols.contains(o) {
+                cols.push(o.clone());
+            }
+        }
+        cols
     }
 
     /// The objectives, in order.
@@ -99,14 +118,9 @@ impl SuspensionProblem {
         self.weighting.as_ref()
     }
 
-    /// The vehicle.
-    pub fn vehicle(&self) -> &Vehicle {
-        &self.vehicle
-    }
-
-    /// The road.
-    pub fn road(&self) -> &Road {
-        &self.road
+    /// The scenarios.
+    pub fn scenarios(&self) -> &[Scenario] {
+        self.scenarios.list()
     }
 
     /// The bounds.
@@ -127,15 +141,23 @@ impl Problem for SuspensionProblem {
     }
 
     fn constraints(&self) -> usize {
-        self.constraints.len()
+        self.constraints.len() + 1
     }
 
-    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, RideError> {
-        let m = self.metrics(&Design::try_from(x)?)?;
-        let w = self.weighting.as_ref();
-        Ok(Evaluation {
-            f: self.objective_values(&m),
-            g: self.constraints.iter().map(|c| c.g(c.objective.value(&m, w))).collect(),
-        })
+    fn evaluate(&self, x: &[f64]) -> std::result::Result<Evaluation, RideError> {
+        let design = Design::try_from(x)?;
+        match self.measure(&design) {
+            Ok(m) => {
+                let mut g: Vec<f64> =
+                    self.constraints.iter().map(|c| c.g(self.value(&c.objective, &m))).collect();
+                g.push(0.0);
+                Ok(Evaluation { f: self.objective_values(&m), g })
+            }
+            Err(_) => {
+                let mut g = vec![0.0; self.constraints.len()];
+                g.push(1.0);
+                Ok(Evaluation { f: vec![0.0; self.objectives.len()], g })
+            }
+        }
     }
 }

@@ -16,7 +16,7 @@ pub use frf::FrequencyResponse;
 pub use spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
 pub use stochastic::{
     stochastic, stochastic_on, FullCarResponse, PreparedRoad, StochasticEvaluation,
-    StochasticMetrics, STOCHASTIC_CODES, STOCHASTIC_UNITS,
+    StochasticMetric, StochasticMetrics, STOCHASTIC_CODES, STOCHASTIC_UNITS,
 };
 pub use weighting::Weighting;
 

@@ -53,6 +53,59 @@ pub const STOCHASTIC_CODES: [&str; 10] =
 pub const STOCHASTIC_UNITS: [&str; 10] =
     ["m/s²", "rad/s²", "rad/s²", "m/s²", "m/s²", "rad/s²", "rad/s²", "N", "m/s", "m"];
 
+/// One of the ten stochastic metrics of SPEC §7, by its code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct StochasticMetric(u8);
+
+impl StochasticMetric {
+    /// All ten, in the order of [`STOCHASTIC_CODES`].
+    pub const ALL: [StochasticMetric; 10] = {
+        let mut out = [StochasticMetric(0); 10];
+        let mut k = 0;
+        while k < 10 {
+            out[k] = StochasticMetric(k as u8);
+            k += 1;
+        }
+        out
+    };
+
+    /// Its code, e.g. `aw_SA`.
+    pub fn code(self) -> &'static str {
+        STOCHASTIC_CODES[self.0 as usize]
+    }
+
+    /// Its unit.
+    pub fn unit(self) -> &'static str {
+        STOCHASTIC_UNITS[self.0 as usize]
+    }
+
+    /// The metric of a code (exactly as written, e.g. `rms_TF`).
+    pub fn from_code(code: &str) -> Option<Self> {
+        STOCHASTIC_CODES.iter().position(|c| *c == code).map(|k| Self(k as u8))
+    }
+
+    /// A readable name.
+    pub fn name(self) -> &'static str {
+        [
+            "Wk-weighted RMS seat acceleration",
+            "We-weighted RMS pitch acceleration",
+            "We-weighted RMS roll acceleration",
+            "ISO 2631 comfort total",
+            "RMS seat acceleration",
+            "RMS pitch acceleration",
+            "RMS roll acceleration",
+            "RMS dynamic tyre force, worst wheel",
+            "RMS wheel velocity, worst wheel",
+            "RMS suspension deflection, worst wheel",
+        ][self.0 as usize]
+    }
+
+    /// Whether it belongs to ride comfort (the accelerations and `av`).
+    pub fn is_comfort(self) -> bool {
+        self.0 < 7
+    }
+}
+
 /// ISO 2631-1 factors of pitch (ry) and roll (rx) acceleration in the comfort total `av`.
 pub const AV_FACTORS: (f64, f64) = (0.40, 0.63);
 
@@ -96,9 +149,25 @@ impl StochasticMetrics {
         ]
     }
 
-    /// The value of a code of [`STOCHASTIC_CODES`].
-    pub fn get(&self, code: &str) -> Option<f64> {
-        STOCHASTIC_CODES.iter().position(|c| *c == code).map(|k| self.to_array()[k])
+    /// The value of one metric.
+    pub fn get(&self, m: StochasticMetric) -> f64 {
+        self.to_array()[m.0 as usize]
+    }
+
+    /// The metrics from values in the order of [`STOCHASTIC_CODES`].
+    pub fn from_array(v: [f64; 10]) -> Self {
+        Self {
+            aw_SA: v[0],
+            aw_PA: v[1],
+            aw_RA: v[2],
+            av: v[3],
+            rms_SA: v[4],
+            rms_PA: v[5],
+            rms_RA: v[6],
+            rms_TF: v[7],
+            rms_TV: v[8],
+            rms_SD: v[9],
+        }
     }
 }
 

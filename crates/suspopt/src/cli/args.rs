@@ -146,13 +146,24 @@ pub struct DesignArgs {
 /// The road to drive.
 #[derive(Debug, Args)]
 pub struct RoadArgs {
-    /// `step`, `bumps-low`, `bumps-high` (the paper's roads) or a CSV profile FILE
-    /// (distance m, height m); default: the config's road.
+    /// `step`, `bumps-low`, `bumps-high` (the paper's roads), `iso8608:C` (a random road of
+    /// ISO 8608 class A–H, or `iso8608:256e-6` for G_d(n0) in m³) or a CSV profile FILE
+    /// (`distance,height` or `distance,left,right`, m); default: the config's road.
     #[arg(long, value_name = "ROAD")]
     pub road: Option<String>,
     /// Speed, m/s (default: the config's, 20 m/s).
     #[arg(long, value_name = "m/s", allow_negative_numbers = true)]
     pub speed: Option<f64>,
+    /// Coherence of a random road's two tracks: isotropic (default), independent or
+    /// identical.
+    #[arg(long, value_name = "KIND")]
+    pub coherence: Option<String>,
+    /// Band of a random road, cycles/m: NMIN,NMAX (default 0.01,10).
+    #[arg(long, value_name = "NMIN,NMAX", allow_negative_numbers = true)]
+    pub band: Option<String>,
+    /// Waviness w of a random road (default 2).
+    #[arg(long, value_name = "W", allow_negative_numbers = true)]
+    pub waviness: Option<f64>,
 }
 
 /// Output formats of tables.

@@ -1,12 +1,13 @@
 //! Turning arguments into checked inputs: the configuration, one design, the road, the
 //! study settings with their overrides, the thread pool.
 
-use ride::{Design, Road, DESIGN_VARIABLES};
+use ride::spectral::{Coherence, RandomRoad};
+use ride::{AnyRoad, Design, DESIGN_VARIABLES};
 
 use crate::cli::args::{ConfigFile, DesignArgs, RoadArgs, StudyArgs};
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::roads;
+use crate::roads::{self, SpectrumFlags};
 
 /// The configuration file, or the built-in default.
 pub fn load_config(c: &ConfigFile) -> Result<Config> {
@@ -48,20 +49,66 @@ pub fn single_design(a: &DesignArgs) -> Result<(String, Design)> {
     Ok(("custom".into(), d))
 }
 
-/// The road from `--road`/`--speed` or the config, checked against the vehicle.
-pub fn road(a: &RoadArgs, config: &Config) -> Result<Road> {
-    let speed = a.speed.unwrap_or(config.road().speed);
-    let road = match a.road.as_deref() {
-        None => Road { speed, ..config.road().clone() },
-        Some(spec) => roads::from_flag(spec, speed)?,
-    };
+/// The spectrum flags `--coherence`, `--band`, `--waviness`, checked.
+pub fn spectrum_flags(a: &RoadArgs) -> Result<SpectrumFlags> {
+    let coherence = a
+        .coherence
+        .as_deref()
+        .map(|c| {
+            Coherence::from_name(c).ok_or_else(|| {
+                Error::input(format!(
+                    "--coherence {c:?}: expected isotropic, independent or identical"
+                ))
+            })
+        })
+        .transpose()?;
+    let band = a
+        .band
+        .as_deref()
+        .map(|b| {
+            let parts: Vec<&str> = b.split(',').map(str::trim).collect();
+            let nums: Vec<Option<f64>> = parts.iter().map(|p| p.parse().ok()).collect();
+            match nums[..] {
+                [Some(lo), Some(hi)] => Ok((lo, hi)),
+                _ => Err(Error::input(format!(
+                    "--band {b:?}: expected NMIN,NMAX in cycles/m, e.g. 0.01,10"
+                ))),
+            }
+        })
+        .transpose()?;
+    Ok(SpectrumFlags { coherence, band, waviness: a.waviness })
+}
+
+/// The road from `--road`/`--speed` (and the spectrum flags) or the config, checked
+/// against the vehicle.
+pub fn road(a: &RoadArgs, config: &Config) -> Result<AnyRoad> {
+    let speed = a.speed.unwrap_or(config.road().speed());
+    let flags = spectrum_flags(a)?;
+    let road =
+        match a.road.as_deref() {
+            None => match config.road() {
+                AnyRoad::Random(r) => {
+                    AnyRoad::Random(RandomRoad { speed, spectrum: flags.apply(r.spectrum) })
+                }
+                time if !flags.any() => time.at_speed(speed),
+                _ => return Err(Error::input(
+                    "--coherence, --band and --waviness apply to random roads (--road iso8608:…)",
+                )),
+            },
+            Some(spec) => roads::from_flag(spec, speed, &flags)?,
+        };
     road.validate(config.vehicle.tyre_damping)?;
     Ok(road)
 }
 
 /// The config with `--road`/`--speed` applied to its study road.
 pub fn with_road(mut config: Config, a: &RoadArgs) -> Result<Config> {
-    if a.road.is_some() || a.speed.is_some() {
+    if a.road.is_some()
+        || a.speed.is_some()
+        || a.coherence.is_some()
+        || a.band.is_some()
+        || a.waviness.is_some()
+    {
         config.road.road = road(a, &config)?;
         config.road.file = None;
     }

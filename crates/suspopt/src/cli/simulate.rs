@@ -11,13 +11,19 @@ use crate::cli::args::SimulateArgs;
 use crate::cli::inputs::{load_config, road, single_design};
 use crate::error::{Error, Result};
 use crate::output::{shown, write_atomic};
-use crate::roads::describe;
+use crate::roads::{describe, describe_time};
 use crate::studydir::series::time_decimals;
 
 /// Runs the command.
 pub fn run(a: &SimulateArgs) -> Result<()> {
     let config = load_config(&a.config)?;
-    let road = road(&a.road, &config)?;
+    let any = road(&a.road, &config)?;
+    let Some(road) = any.time().cloned() else {
+        return Err(Error::input(format!(
+            "--road: {} has a spectrum, not one time history: write a realisation with suspopt road --out road.csv and simulate on road.csv",
+            describe(&any)
+        )));
+    };
     let (name, design) = single_design(&a.design)?;
     if !(a.sample.is_finite() && a.sample > 0.0) {
         return Err(Error::input(format!("--sample {}: expected a step > 0 s", shown(a.sample))));
@@ -32,7 +38,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     }
     let text = history_csv(&config.vehicle, &design, &road, a.sample, a.duration)?;
     write_atomic(&a.out, text.as_bytes())?;
-    eprintln!("wrote {} ({name} on {})", a.out.display(), describe(&road));
+    eprintln!("wrote {} ({name} on {})", a.out.display(), describe_time(&road));
     Ok(())
 }
 
@@ -44,7 +50,7 @@ fn history_csv(
     sample: f64,
     duration: Option<f64>,
 ) -> Result<String> {
-    let model = |e| Error::user_design(format!("simulating on {}", describe(road)), e);
+    let model = |e| Error::user_design(format!("simulating on {}", describe_time(road)), e);
     let sim = ride::simulator(vehicle, design, SimOptions::default())?;
     let input = road.input(vehicle);
     let (duration, given) = match duration {
@@ -66,7 +72,7 @@ fn history_csv(
         "# suspopt {} simulate: design {}; road {}; sample {sample} s",
         env!("CARGO_PKG_VERSION"),
         variables.join(", "),
-        describe(road),
+        describe_time(road),
     );
     let mut header = vec!["time".to_string()];
     header.extend(COORDINATE_NAMES.iter().map(|s| s.to_string()));

@@ -104,7 +104,8 @@ pub fn optimize(a: &OptimizeArgs) -> Result<()> {
             .objectives
             .as_ref()
             .map(|list| list.split(',').map(str::parse).collect::<Result<Vec<Objective>>>())
-            .transpose()?,
+            .transpose()
+            .map_err(|e| Error::input(format!("--objectives: {e}")))?,
         constraints: if a.constraint.is_empty() {
             None
         } else {

@@ -11,7 +11,7 @@ mod settings;
 
 use std::path::Path;
 
-use ride::{DesignBounds, Metric, Road, Vehicle, DESIGN_VARIABLES};
+use ride::{AnyRoad, DesignBounds, Metric, Vehicle, DESIGN_VARIABLES};
 use serde::{Deserialize, Deserializer, Serialize};
 
 pub use defaults::{DEFAULT_CONFIG, DEFAULT_STUDY};
@@ -26,6 +26,7 @@ use crate::output::{read_limited, shown};
 /// Largest configuration file read, bytes (a profile of 40 000 inline points is about 1 MB).
 pub const MAX_CONFIG_BYTES: u64 = 16 << 20;
 use crate::roads::RoadConfig;
+use crate::scenarios::ScenarioConfig;
 
 /// Vehicle, bounds and road of a run, and the settings of studies.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -40,6 +41,11 @@ pub struct Config {
     pub study: StudySettings,
     /// Objectives and constraints of `optimize`.
     pub optimize: OptimizeSettings,
+    /// The `[[scenario]]` tables (none: the vehicle on the road is the one scenario).
+    pub scenarios: Vec<ScenarioConfig>,
+    /// The directory the configuration was read from (scenario roads' files are relative
+    /// to it).
+    pub base: std::path::PathBuf,
 }
 
 /// Bounds by variable; a bound not given keeps the paper's (Table 2).
@@ -89,6 +95,7 @@ struct Sections {
     road: toml::Table,
     study: StudySettings,
     optimize: OptimizeSettings,
+    scenario: Vec<ScenarioConfig>,
 }
 
 impl Default for Sections {
@@ -100,6 +107,7 @@ impl Default for Sections {
             road: toml::Table::new(),
             study: c.study,
             optimize: c.optimize,
+            scenario: Vec::new(),
         }
     }
 }
@@ -112,6 +120,8 @@ struct Written<'a> {
     road: toml::Table,
     study: &'a StudySettings,
     optimize: &'a OptimizeSettings,
+    #[serde(skip_serializing_if = "<[ScenarioConfig]>::is_empty")]
+    scenario: &'a [ScenarioConfig],
 }
 
 impl Serialize for Config {
@@ -122,6 +132,7 @@ impl Serialize for Config {
             road: self.road.to_table(),
             study: &self.study,
             optimize: &self.optimize,
+            scenario: &self.scenarios,
         }
         .serialize(s)
     }
@@ -131,14 +142,16 @@ impl<'de> Deserialize<'de> for Config {
     /// From an already parsed document (a `summary.json`): profile points are inline.
     fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
         let s = Sections::deserialize(d)?;
-        let road =
-            RoadConfig::from_table(s.road, Path::new(".")).map_err(serde::de::Error::custom)?;
+        let road = RoadConfig::from_table(s.road, Path::new("."), "road")
+            .map_err(serde::de::Error::custom)?;
         Ok(Config {
             vehicle: s.vehicle,
             bounds: s.bounds,
             road,
             study: s.study,
             optimize: s.optimize,
+            scenarios: s.scenario,
+            base: Default::default(),
         })
     }
 }
@@ -210,7 +223,7 @@ impl Config {
             let msg = inner.message().replace('\n', "; ");
             Error::input(format!("{}{key}{msg}", at.unwrap_or_default()))
         })?;
-        let road = RoadConfig::from_table(s.road, base).map_err(|e| match e {
+        let road = RoadConfig::from_table(s.road, base, "road").map_err(|e| match e {
             Error::Input(m) => Error::input(with_line_of_road_key(text, m)),
             e => e,
         })?;
@@ -220,13 +233,16 @@ impl Config {
             road,
             study: s.study,
             optimize: s.optimize,
+            scenarios: s.scenario,
+            // The current directory is the empty base (as in the default configuration).
+            base: if base == Path::new(".") { Default::default() } else { base.to_path_buf() },
         };
         c.validate()?;
         Ok(c)
     }
 
     /// The study road.
-    pub fn road(&self) -> &Road {
+    pub fn road(&self) -> &AnyRoad {
         &self.road.road
     }
 
@@ -355,7 +371,7 @@ mod tests {
     fn a_config_reads_back_from_its_toml_and_json() {
         let mut c = Config::default();
         c.study.seed = 7;
-        c.road.road = Road::paper_bumps_high();
+        c.road.road = AnyRoad::Time(ride::Road::paper_bumps_high());
         assert_eq!(Config::parse(&c.to_toml()).unwrap(), c);
         let json = serde_json::to_string(&c).unwrap();
         assert_eq!(serde_json::from_str::<Config>(&json).unwrap(), c);
@@ -387,9 +403,9 @@ mod tests {
             "[optimize]\nobjectives = [\"SA\", \"SD\"]\nconstraints = [\"TF<=40000\"]\n",
         )
         .unwrap();
-        assert_eq!(c.optimize.objectives[1], Objective::Metric(Metric::SuspensionDeflection));
+        assert_eq!(c.optimize.objectives[1], Objective::metric(Metric::SuspensionDeflection));
         assert_eq!(c.optimize.constraints[0].bound, 40000.0);
         let e = Config::parse("[optimize]\nobjectives = [\"XX\"]\n").unwrap_err().to_string();
-        assert!(e.contains("optimize.objectives") && e.contains("unknown objective \"XX\""), "{e}");
+        assert!(e.contains("optimize.objectives") && e.contains("unknown metric \"XX\""), "{e}");
     }
 }

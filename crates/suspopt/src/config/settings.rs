@@ -145,8 +145,8 @@ impl Default for OptimizeSettings {
     fn default() -> Self {
         Self {
             objectives: vec![
-                Objective::Metric(Metric::SeatAcceleration),
-                Objective::Metric(Metric::TyreForce),
+                Objective::metric(Metric::SeatAcceleration),
+                Objective::metric(Metric::TyreForce),
             ],
             constraints: Vec::new(),
             scales: None,

@@ -3,14 +3,15 @@
 //! 18) and the convergence of every study.
 
 use moea::dominance::dominates;
-use ride::RideMetrics;
 
 use crate::error::{Error, Result};
+use crate::measure::column_value;
 use crate::objectives::{Objective, Weighting};
 use crate::output::sig;
 use crate::report::plots::{self, Line, MarkKind, Marked, W_COLOUR, Z_COLOUR};
 use crate::report::Study;
 use crate::studydir::summary::BumpRoads;
+use crate::studydir::Summary;
 use crate::studydir::{Point, PointLabel, Series};
 
 /// One figure: its file under `figures/`, its SVG and its caption.
@@ -34,13 +35,13 @@ fn numbered(paper: bool, n: usize) -> String {
 
 /// How a chosen point is marked on its front: X and Y (or the best of the first and the
 /// second objective) and Z.
-fn mark_kind(label: PointLabel, objectives: &[Objective]) -> Option<MarkKind> {
+fn mark_kind(label: &PointLabel, objectives: &[Objective]) -> Option<MarkKind> {
     match label {
         PointLabel::X(_) => Some(MarkKind::X),
         PointLabel::Y(_) => Some(MarkKind::Y),
         PointLabel::Z(_) => Some(MarkKind::Z),
-        PointLabel::Best(o) if objectives.first() == Some(&o) => Some(MarkKind::X),
-        PointLabel::Best(o) if objectives.get(1) == Some(&o) => Some(MarkKind::Y),
+        PointLabel::Best(o) if objectives.first() == Some(o) => Some(MarkKind::X),
+        PointLabel::Best(o) if objectives.get(1) == Some(o) => Some(MarkKind::Y),
         PointLabel::Best(_) => None,
     }
 }
@@ -49,34 +50,35 @@ fn mark_kind(label: PointLabel, objectives: &[Objective]) -> Option<MarkKind> {
 pub fn fronts(
     studies: &[Study],
     points: &[Point],
-    w: &RideMetrics,
+    summary: &Summary,
     weighting: Option<&Weighting>,
     paper: bool,
 ) -> Result<Vec<Figure>> {
     let mut out = Vec::new();
+    let columns = &summary.columns;
     for (k, st) in studies.iter().enumerate() {
-        let (a, b) = (st.objectives[0], st.objectives[1]);
+        let (a, b) = (&st.objectives[0], &st.objectives[1]);
         let (ca, cb) = (st.front.column(a), st.front.column(b));
         let (Some(ca), Some(cb)) = (ca, cb) else {
             return Err(Error::Failed(format!("front {} lacks its objectives", st.name)));
         };
         let pts: Vec<(f64, f64)> =
             st.front.rows.iter().map(|r| (r.values[ca], r.values[cb])).collect();
-        let value = |o: Objective, m: &RideMetrics| o.value(m, weighting);
+        let value = |o: &Objective, v: &[f64]| column_value(o, columns, v, weighting);
         let mut marks = Vec::new();
         for p in points.iter().filter(|p| p.study == st.name) {
-            if let Some(kind) = mark_kind(p.label, &st.objectives) {
+            if let Some(kind) = mark_kind(&p.label, &st.objectives) {
                 marks.push(Marked { label: p.label.to_string(), at: (p.f[0], p.f[1]), kind });
             }
         }
         let weighted = a.is_weighted() || b.is_weighted();
         if weighted {
             for p in points.iter().filter(|p| p.study != st.name) {
-                let at = (value(a, &p.metrics), value(b, &p.metrics));
+                let at = (value(a, &p.values), value(b, &p.values));
                 marks.push(Marked { label: p.label.to_string(), at, kind: MarkKind::Other });
             }
         }
-        let wat = (value(a, w), value(b, w));
+        let wat = (value(a, &summary.w), value(b, &summary.w));
         let w_shown = wat.0.is_finite() && wat.1.is_finite();
         if w_shown {
             marks.push(Marked { label: "W".into(), at: wat, kind: MarkKind::W });

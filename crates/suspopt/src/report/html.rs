@@ -5,6 +5,8 @@ use std::fmt::Write as _;
 use ride::modal::FULL_CAR_MODE_LABELS;
 use ride::Metric;
 
+use crate::measure::peak_metrics;
+use crate::objectives::Objective;
 use crate::output::{html_escape as esc, sig};
 use crate::report::figures::Figure;
 use crate::report::tables::{self, Cells};
@@ -21,20 +23,25 @@ pub struct Tables {
 
 impl Tables {
     pub fn new(s: &Summary, points: &[Point], paper: bool) -> Self {
-        let reproduce = s.command == RunKind::Reproduce;
-        let t4 = reproduce.then(|| {
+        // The paper's tables need the six peak metrics of the study road (a reproduce run
+        // always has them).
+        let w = (s.command == RunKind::Reproduce).then(|| peak_metrics(&s.columns, &s.w)).flatten();
+        let t4 = w.map(|w| {
             let title = if paper {
                 "Table 4: the reference design W on the paper's step road".to_string()
             } else {
                 format!("Table 4: the reference design W on the study road ({})", s.road)
             };
-            (title, tables::table4(&s.w, paper))
+            (title, tables::table4(&w, paper))
         });
+        let sa = Objective::metric(Metric::SeatAcceleration);
+        let with_sa: Vec<(&Point, f64)> =
+            points.iter().filter_map(|p| p.value(&s.columns, &sa).map(|v| (p, v))).collect();
         Self {
             paper,
-            t3: tables::table3(points),
+            t3: tables::table3(points, &s.columns),
             t4,
-            t5: reproduce.then(|| tables::table5(&s.w, points)),
+            t5: w.map(|w| tables::table5(&w, &with_sa)),
         }
     }
 

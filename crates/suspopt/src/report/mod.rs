@@ -60,14 +60,14 @@ pub fn write(dir: &StudyDir) -> Result<()> {
         .collect::<Result<Vec<_>>>()?;
     let names: Vec<(String, Vec<Objective>)> =
         summary.studies.iter().map(|s| (s.study.clone(), s.objectives.clone())).collect();
-    let points = studydir::points::read(&dir.points(), &names)?;
+    let points = studydir::points::read(&dir.points(), &names, &summary.columns)?;
     let mut designs: Vec<String> =
         points.iter().map(|p| format!("{} {}", p.study, p.label)).collect();
     designs.push("W".into());
     let modes = studydir::modes::read(&dir.modes(), &designs)?;
     let paper = is_paper_study(&summary);
     let weighting = summary.scales.map(|scales| Weighting { scales, weights: summary.weights });
-    let mut figs = figures::fronts(&studies, &points, &summary.w, weighting.as_ref(), paper)?;
+    let mut figs = figures::fronts(&studies, &points, &summary, weighting.as_ref(), paper)?;
     if let Some(rp) = &summary.response_point {
         let label = rp.point.as_str();
         let names = study_road_columns(label);

@@ -3,6 +3,7 @@
 
 use ride::{Metric, RideMetrics, DESIGN_UNITS, DESIGN_VARIABLES, PAPER_TABLE_4};
 
+use crate::objectives::Objective;
 use crate::output::{html_escape, sig};
 use crate::studydir::Point;
 
@@ -54,20 +55,21 @@ fn metric_headers() -> impl Iterator<Item = String> {
     Metric::ALL.into_iter().map(|m| format!("{} [{}]", m.code(), m.unit()))
 }
 
-/// Table 3: F1..Fm, the design (whole N/m and N·s/m) and the six metrics of every point.
-pub fn table3(points: &[Point]) -> Cells {
+/// Table 3: F1..Fm, the design (whole N/m and N·s/m) and the measured `columns` of every
+/// point.
+pub fn table3(points: &[Point], columns: &[Objective]) -> Cells {
     let m = points.iter().map(|p| p.f.len()).max().unwrap_or(2);
     let mut header: Vec<String> = vec!["study".into(), "point".into()];
     header.extend((1..=m).map(|k| format!("F{k}")));
     header.extend(DESIGN_VARIABLES.iter().zip(DESIGN_UNITS).map(|(n, u)| format!("{n} [{u}]")));
-    header.extend(metric_headers());
+    header.extend(columns.iter().map(|c| format!("{} [{}]", c.code(), c.quantity.unit())));
     let rows = points
         .iter()
         .map(|p| {
             let mut r = vec![p.study.clone(), p.label.to_string()];
             r.extend((0..m).map(|k| p.f.get(k).map_or(String::new(), |&v| sig(v, 5))));
             r.extend(p.design.to_array().iter().map(|v| format!("{v:.0}")));
-            r.extend(p.metrics.to_array().iter().map(|&v| sig(v, 5)));
+            r.extend(p.values.iter().map(|&v| sig(v, 5)));
             r
         })
         .collect();
@@ -100,15 +102,15 @@ pub fn table4(w: &RideMetrics, compare: bool) -> Cells {
     Cells { header, rows }
 }
 
-/// Table 5: the maximum seat acceleration of W and of every trade-off point, and the
-/// improvement.
-pub fn table5(w: &RideMetrics, points: &[Point]) -> Cells {
+/// Table 5: the maximum seat acceleration of W and of every trade-off point (with its
+/// `sa`), and the improvement.
+pub fn table5(w: &RideMetrics, points: &[(&Point, f64)]) -> Cells {
     let mut rows = vec![vec!["W".to_string(), sig(w.SA, 5), String::new()]];
-    for p in points.iter().filter(|p| p.label.is_tradeoff()) {
+    for (p, sa) in points.iter().filter(|p| p.0.label.is_tradeoff()) {
         rows.push(vec![
             p.label.to_string(),
-            sig(p.metrics.SA, 5),
-            format!("{:.1} %", 100.0 * (w.SA - p.metrics.SA) / w.SA),
+            sig(*sa, 5),
+            format!("{:.1} %", 100.0 * (w.SA - sa) / w.SA),
         ]);
     }
     let header =

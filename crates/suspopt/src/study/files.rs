@@ -3,10 +3,10 @@
 
 use ride::modal::{modes, FULL_CAR_MODE_LABELS};
 use ride::models::FullCar;
-use ride::{Design, Metric, Vehicle};
+use ride::{Design, Vehicle};
 
 use crate::error::{Error, Result};
-use crate::objectives::{Objective, Weighting};
+use crate::objectives::Objective;
 use crate::study::run::StudyResult;
 use crate::studydir::{self, DesignModes, Front, FrontRow, Point, StudyDir};
 
@@ -15,20 +15,12 @@ pub fn provenance(r: &StudyResult) -> String {
     format!("suspopt {}, study {}, seed {}", env!("CARGO_PKG_VERSION"), r.name, r.seed)
 }
 
-/// `fronts/<name>.csv` (the six metrics, then any weighted objective) and
-/// `history/<name>.csv`.
-pub fn write_study(dir: &StudyDir, r: &StudyResult, weighting: Option<&Weighting>) -> Result<()> {
-    let mut columns: Vec<Objective> = Metric::ALL.into_iter().map(Objective::Metric).collect();
-    columns.extend(r.objectives.iter().copied().filter(|o| o.is_weighted()));
-    let rows = r
-        .front
-        .iter()
-        .map(|p| FrontRow {
-            design: p.design,
-            values: columns.iter().map(|o| o.value(&p.metrics, weighting)).collect(),
-        })
-        .collect();
-    Front { columns, rows }.write(&dir.front(&r.name))?;
+/// `fronts/<name>.csv` (the study's columns: every metric of every scenario, then the
+/// objectives that are not among them) and `history/<name>.csv`.
+pub fn write_study(dir: &StudyDir, r: &StudyResult) -> Result<()> {
+    let rows =
+        r.front.iter().map(|p| FrontRow { design: p.design, values: p.values.clone() }).collect();
+    Front { columns: r.columns.clone(), rows }.write(&dir.front(&r.name))?;
     studydir::history::write(
         &dir.history(&r.name),
         &provenance(r),
@@ -38,9 +30,15 @@ pub fn write_study(dir: &StudyDir, r: &StudyResult, weighting: Option<&Weighting
     )
 }
 
-/// `points.csv` and `modes.csv` (the modes of every point and of W).
-pub fn write_points(dir: &StudyDir, vehicle: &Vehicle, points: &[Point]) -> Result<()> {
-    studydir::points::write(&dir.points(), points)?;
+/// `points.csv` (with the run's measured `columns`) and `modes.csv` (the modes of every
+/// point and of W, on the configuration's vehicle).
+pub fn write_points(
+    dir: &StudyDir,
+    vehicle: &Vehicle,
+    points: &[Point],
+    columns: &[Objective],
+) -> Result<()> {
+    studydir::points::write(&dir.points(), points, columns)?;
     let mut designs: Vec<(String, Design)> =
         points.iter().map(|p| (format!("{} {}", p.study, p.label), p.design)).collect();
     designs.push(("W".into(), Design::W));

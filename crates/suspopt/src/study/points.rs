@@ -6,8 +6,10 @@ use crate::studydir::points::labels;
 use crate::studydir::Point;
 
 /// The chosen points of every study, in study order, labelled by
-/// [`labels`](crate::studydir::points::labels): the extremes of each objective, then the knee.
-pub fn choose_points(results: &[StudyResult]) -> Vec<Point> {
+/// [`labels`](crate::studydir::points::labels): the extremes of each objective, then the
+/// knee; with the values of the first `measured` columns (those every study of the run
+/// shares: the metrics of its scenarios).
+pub fn choose_points(results: &[StudyResult], measured: usize) -> Vec<Point> {
     let objectives: Vec<_> = results.iter().map(|r| r.objectives.clone()).collect();
     let mut rows = Vec::new();
     for (r, names) in results.iter().zip(labels(&objectives)) {
@@ -19,7 +21,7 @@ pub fn choose_points(results: &[StudyResult]) -> Vec<Point> {
                 label,
                 f: p.f.clone(),
                 design: p.design,
-                metrics: p.metrics,
+                values: p.values[..measured.min(p.values.len())].to_vec(),
             });
         }
     }

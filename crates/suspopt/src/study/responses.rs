@@ -5,7 +5,7 @@
 use ride::{Design, FullCarHistory, Metric, RideOutput, Road, SimOptions, Vehicle};
 
 use crate::error::{Error, Result};
-use crate::roads::describe;
+use crate::roads::describe_time as describe;
 use crate::studydir::series::STUDY_ROAD;
 use crate::studydir::summary::{BumpPeak, BumpRoads};
 use crate::studydir::{Series, StudyDir};

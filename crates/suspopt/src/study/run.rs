@@ -10,23 +10,25 @@ use moea::indicators::hypervolume;
 use moea::{Algorithm, Nsga2, State};
 use rand::SeedableRng;
 use rayon::prelude::*;
-use ride::{Design, RideMetrics};
+use ride::Design;
 
 use crate::config::{Knee, Scheme};
 use crate::error::{Error, Result};
+use crate::measure::Values;
 use crate::objectives::Objective;
 use crate::problem::SuspensionProblem;
 use crate::study::progress::{Bar, Progress};
 use crate::studydir::checkpoint::Checkpoint;
 use crate::studydir::HistoryRow;
 
-/// A design of a front with its six metrics and objective values.
+/// A design of a front with its measured values and objective values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrontPoint {
     /// The design variables.
     pub design: Design,
-    /// The six metrics (re-evaluated, the same function as `suspopt evaluate`).
-    pub metrics: RideMetrics,
+    /// The values of the study's columns ([`StudyResult::columns`]), re-measured by the
+    /// same functions as `suspopt evaluate`.
+    pub values: Vec<f64>,
     /// The study's objective values.
     pub f: Vec<f64>,
 }
@@ -38,6 +40,9 @@ pub struct StudyResult {
     pub name: String,
     /// Objectives in order.
     pub objectives: Vec<Objective>,
+    /// The columns of its front file: every metric of every scenario, then the objectives
+    /// that are not among them.
+    pub columns: Vec<Objective>,
     /// Seed of this study.
     pub seed: u64,
     /// Every non-dominated feasible design of the final population, sorted by the
@@ -54,6 +59,9 @@ pub struct StudyResult {
     pub knee: usize,
     /// Evaluations used.
     pub evaluations: usize,
+    /// Designs of the final population that could not be measured in some scenario, and
+    /// the reason for the first of them.
+    pub unmeasured: (usize, Option<String>),
     /// Wall time of this process's part of the study, s.
     pub wall_time: f64,
 }
@@ -136,15 +144,13 @@ impl StudyRun {
                 let rng = rand_chacha::ChaCha8Rng::seed_from_u64(self.seed);
                 let alg = Nsga2::new(&self.problem, self.population, self.scheme.variation(), rng)
                     .map_err(optimizer)?;
+                // Over the measurable designs (all of them if none is).
+                let pop = alg.state().population();
+                let measured: Vec<&moea::Individual> =
+                    pop.iter().filter(|i| i.g.last() == Some(&0.0)).collect();
+                let pool = if measured.is_empty() { pop.iter().collect() } else { measured };
                 let reference: Vec<f64> = (0..m)
-                    .map(|k| {
-                        1.1 * alg
-                            .state()
-                            .population()
-                            .iter()
-                            .map(|i| i.f[k])
-                            .fold(f64::NEG_INFINITY, f64::max)
-                    })
+                    .map(|k| 1.1 * pool.iter().map(|i| i.f[k]).fold(f64::NEG_INFINITY, f64::max))
                     .collect();
                 let first = record(alg.state(), &reference);
                 (alg, vec![first], reference)
@@ -171,9 +177,12 @@ impl StudyRun {
                 self.name
             )));
         };
+        let unmeasured = self.unmeasured(s);
         Ok(StudyResult {
             name: self.name.clone(),
             objectives: self.problem.objectives().to_vec(),
+            columns: self.problem.columns(),
+            unmeasured,
             seed: self.seed,
             extremes: extremes(&objs),
             knee: z,
@@ -207,9 +216,8 @@ impl StudyRun {
         let p = &self.problem;
         serde_json::json!({
             "suspopt": env!("CARGO_PKG_VERSION"),
-            "vehicle": p.vehicle(),
+            "scenarios": p.scenarios(),
             "bounds": p.design_bounds(),
-            "road": p.road(),
             "objectives": p.objectives(),
             "constraints": p.constraints(),
             "weighting": p.weighting(),
@@ -219,8 +227,20 @@ impl StudyRun {
         })
     }
 
-    /// The feasible first front of the final population, duplicates removed, re-evaluated
-    /// for all six metrics, sorted by the objectives.
+    /// The designs of the final population that could not be measured, and the reason of
+    /// the first (re-measured, so that the reason is in the output).
+    fn unmeasured(&self, state: &State) -> (usize, Option<String>) {
+        let failed: Vec<&moea::Individual> =
+            state.population().iter().filter(|i| i.g.last() != Some(&0.0)).collect();
+        let reason = failed.first().and_then(|i| {
+            let d = Design::try_from(i.x.as_slice()).ok()?;
+            self.problem.measure(&d).err().map(|f| format!("design {:?}: {f}", d.to_array()))
+        });
+        (failed.len(), reason)
+    }
+
+    /// The feasible first front of the final population, duplicates removed, re-measured
+    /// for every column, sorted by the objectives.
     fn final_front(&self, state: &State) -> Result<Vec<FrontPoint>> {
         let mut xs: Vec<Vec<f64>> =
             state.front().iter().filter(|i| i.cv <= 0.0).map(|i| i.x.clone()).collect();
@@ -231,18 +251,18 @@ impl StudyRun {
             .map(|x| Design::try_from(x.as_slice()))
             .collect::<Result<_, _>>()
             .map_err(|e| Error::model(self.context(), e))?;
-        let metrics: Vec<RideMetrics> = designs
-            .par_iter()
-            .map(|d| self.problem.metrics(d))
-            .collect::<Result<_, _>>()
-            .map_err(|e| Error::model(self.context(), e))?;
+        let measured: Vec<Vec<Values>> =
+            designs.par_iter().map(|d| self.problem.measure(d)).collect::<Result<_, _>>().map_err(
+                |f| Error::model(format!("{}, {}", self.context(), f.scenario), f.error),
+            )?;
+        let columns = self.problem.columns();
         let mut front: Vec<FrontPoint> = designs
             .into_iter()
-            .zip(metrics)
+            .zip(measured)
             .map(|(design, m)| FrontPoint {
                 design,
                 f: self.problem.objective_values(&m),
-                metrics: m,
+                values: columns.iter().map(|c| self.problem.value(c, &m)).collect(),
             })
             .collect();
         front.sort_by(|a, b| lexicographic(&a.f, &b.f));
@@ -250,17 +270,19 @@ impl StudyRun {
     }
 }
 
-/// One generation's record: hypervolume of the feasible first front, best objectives.
+/// One generation's record: hypervolume of the feasible first front, best objectives of
+/// the feasible designs (NaN while there are none).
 fn record(s: &State, reference: &[f64]) -> HistoryRow {
     let front: Vec<Vec<f64>> =
         s.front().iter().filter(|i| i.cv <= 0.0).map(|i| i.f.clone()).collect();
     let m = reference.len();
+    let feasible: Vec<&moea::Individual> = s.population().iter().filter(|i| i.cv <= 0.0).collect();
     HistoryRow {
         generation: s.generation(),
         evaluations: s.evaluations(),
         hypervolume: hypervolume(&front, reference),
         best: (0..m)
-            .map(|k| s.population().iter().map(|i| i.f[k]).fold(f64::INFINITY, f64::min))
+            .map(|k| feasible.iter().map(|i| i.f[k]).fold(f64::INFINITY, f64::min).min(f64::MAX))
             .collect(),
     }
 }

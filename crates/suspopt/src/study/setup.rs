@@ -1,7 +1,7 @@
 //! Setting a run's studies up: their names, seeds, budgets and checkpoint files, and what
 //! `summary.json` records of each.
 
-use ride::{Design, RideMetrics, SimOptions};
+use ride::Design;
 
 use crate::config::Config;
 use crate::error::{Error, Result};
@@ -10,8 +10,11 @@ use crate::problem::SuspensionProblem;
 use crate::roads::describe;
 use crate::study::progress::Progress;
 use crate::study::run::{StudyResult, StudyRun};
-use crate::studydir::summary::StudySummary;
+use crate::studydir::summary::{
+    BumpRoads, ResponsePoint, RunKind, ScenarioSummary, StudySummary, WallTime,
+};
 use crate::studydir::StudyDir;
+use crate::studydir::{Summary, SUMMARY_FORMAT};
 
 /// How a run goes: where to, whether it resumes, how it reports progress.
 #[derive(Debug, Clone, Copy)]
@@ -69,12 +72,90 @@ pub fn study_summary(r: &StudyResult) -> StudySummary {
         front_size: r.front.len(),
         reference_point: r.reference.clone(),
         final_hypervolume: last.map_or(0.0, |h| h.hypervolume),
+        unmeasured: r.unmeasured.0,
+        unmeasured_reason: r.unmeasured.1.clone(),
     }
 }
 
-/// W's six metrics on the study road.
-pub fn w_metrics(config: &Config) -> Result<RideMetrics> {
-    ride::evaluate(&config.vehicle, &Design::W, config.road(), SimOptions::default())
-        .map(|e| e.metrics)
-        .map_err(|e| Error::model(format!("design W on {}", describe(config.road())), e))
+/// W's values of the first `measured` columns of a problem (its scenarios' metrics).
+pub fn w_values(problem: &SuspensionProblem, measured: usize) -> Result<Vec<f64>> {
+    let m = problem
+        .measure(&Design::W)
+        .map_err(|f| Error::model(format!("design W, {}", f.scenario), f.error))?;
+    Ok(problem.columns()[..measured].iter().map(|c| problem.value(c, &m)).collect())
+}
+
+/// What a run adds to its studies in `summary.json`.
+pub struct RunExtras {
+    /// The command.
+    pub command: RunKind,
+    /// Constraints of every study.
+    pub constraints: Vec<crate::objectives::Constraint>,
+    /// Scales of the weighted sums, if any study uses them.
+    pub scales: Option<ride::RideMetrics>,
+    /// The design compared with W in `responses/`.
+    pub response_point: Option<ResponsePoint>,
+    /// Peak seat accelerations on the bump roads.
+    pub bump_roads: Option<BumpRoads>,
+    /// When the run started.
+    pub start: std::time::Instant,
+}
+
+/// The `summary.json` of a run: its settings, scenarios, studies, W's measured values.
+pub fn run_summary(
+    config: &Config,
+    problem: &SuspensionProblem,
+    results: &[StudyResult],
+    extras: RunExtras,
+) -> Result<Summary> {
+    let measured = measured_columns(problem);
+    let columns = problem.columns()[..measured].to_vec();
+    Ok(Summary {
+        format_version: SUMMARY_FORMAT,
+        suspopt: env!("CARGO_PKG_VERSION").into(),
+        command: extras.command,
+        seed: config.study.seed,
+        population: config.study.population,
+        generations: config.study.generations,
+        variation_scheme: config.study.scheme,
+        knee_method: config.study.knee,
+        road: describe(config.road()),
+        scenarios: problem
+            .scenarios()
+            .iter()
+            .map(|s| ScenarioSummary {
+                name: s.name.clone(),
+                road: describe(&s.road),
+                weight: s.weight,
+                vehicle: s.vehicle,
+            })
+            .collect(),
+        constraints: extras.constraints,
+        scales: extras.scales,
+        weights: config.study.weights,
+        studies: results.iter().map(study_summary).collect(),
+        w: w_values(problem, measured)?,
+        columns,
+        response_point: extras.response_point,
+        bump_roads: extras.bump_roads,
+        wall_time_s: WallTime {
+            total: extras.start.elapsed().as_secs_f64(),
+            per_study: results.iter().map(|r| (r.name.clone(), r.wall_time)).collect(),
+        },
+        config: config.clone(),
+    })
+}
+
+/// How many columns a scenario contributes: its road's metrics.
+fn problem_columns_of(s: &crate::scenarios::Scenario) -> usize {
+    match s.road {
+        ride::AnyRoad::Time(_) => ride::Metric::ALL.len(),
+        ride::AnyRoad::Random(_) => ride::spectral::StochasticMetric::ALL.len(),
+    }
+}
+
+/// The number of measured columns of a problem (its scenarios' metrics), which every study
+/// of a run shares and `points.csv` carries.
+pub fn measured_columns(problem: &SuspensionProblem) -> usize {
+    problem.scenarios().iter().map(problem_columns_of).sum()
 }

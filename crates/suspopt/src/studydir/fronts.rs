@@ -37,8 +37,8 @@ impl Front {
     }
 
     /// The column of objective `o`, if the front carries it.
-    pub fn column(&self, o: Objective) -> Option<usize> {
-        self.columns.iter().position(|c| *c == o)
+    pub fn column(&self, o: &Objective) -> Option<usize> {
+        self.columns.iter().position(|c| c == o)
     }
 
     /// The CSV text: the header, then one row a design, full precision.

@@ -4,7 +4,7 @@ use std::fmt;
 use std::path::Path;
 use std::str::FromStr;
 
-use ride::{Design, Metric, RideMetrics, DESIGN_VARIABLES};
+use ride::{Design, DESIGN_VARIABLES};
 
 use crate::error::{Error, Result};
 use crate::objectives::Objective;
@@ -12,7 +12,7 @@ use crate::output::{exact, write_atomic};
 use crate::studydir::csvfile::CsvFile;
 
 /// Which point of a front a design is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub enum PointLabel {
     /// Best first objective of a two-objective study, with the study's number in a
     /// multi-study run (X1 … X6) or none (X).
@@ -27,7 +27,7 @@ pub enum PointLabel {
 
 impl PointLabel {
     /// Whether this is a trade-off point (the rows of Table 5).
-    pub fn is_tradeoff(self) -> bool {
+    pub fn is_tradeoff(&self) -> bool {
         matches!(self, PointLabel::Z(_))
     }
 }
@@ -80,7 +80,7 @@ pub fn labels(studies: &[Vec<Objective>]) -> Vec<Vec<PointLabel>> {
             let mut l: Vec<PointLabel> = if objectives.len() == 2 {
                 vec![PointLabel::X(n), PointLabel::Y(n)]
             } else {
-                objectives.iter().map(|&o| PointLabel::Best(o)).collect()
+                objectives.iter().map(|o| PointLabel::Best(o.clone())).collect()
             };
             l.push(PointLabel::Z(n));
             l
@@ -99,28 +99,36 @@ pub struct Point {
     pub f: Vec<f64>,
     /// The design.
     pub design: Design,
-    /// Its six metrics.
-    pub metrics: RideMetrics,
+    /// Its values of the run's measured columns (the metrics of its scenarios).
+    pub values: Vec<f64>,
 }
 
-fn header(m: usize) -> Vec<String> {
+impl Point {
+    /// Its value of column `o` among the run's `columns`.
+    pub fn value(&self, columns: &[Objective], o: &Objective) -> Option<f64> {
+        columns.iter().position(|c| c == o).and_then(|k| self.values.get(k).copied())
+    }
+}
+
+fn header(m: usize, columns: &[Objective]) -> Vec<String> {
     let mut h = vec!["study".to_string(), "point".to_string()];
     h.extend((1..=m).map(|k| format!("F{k}")));
     h.extend(DESIGN_VARIABLES.iter().map(|s| s.to_string()));
-    h.extend(Metric::ALL.iter().map(|m| m.code().to_string()));
+    h.extend(columns.iter().map(|c| c.code()));
     h
 }
 
-/// Writes `points.csv`: study, point, F1..Fm, the design and the six metrics, full precision.
-pub fn write(path: &Path, points: &[Point]) -> Result<()> {
+/// Writes `points.csv`: study, point, F1..Fm, the design and the run's measured `columns`,
+/// full precision.
+pub fn write(path: &Path, points: &[Point], columns: &[Objective]) -> Result<()> {
     let m = points.iter().map(|p| p.f.len()).max().unwrap_or(2);
-    let mut csv = header(m).join(",");
+    let mut csv = header(m, columns).join(",");
     csv.push('\n');
     for p in points {
         let mut cells = vec![p.study.clone(), p.label.to_string()];
         cells.extend((0..m).map(|k| p.f.get(k).map_or(String::new(), |v| exact(*v))));
         cells.extend(p.design.to_array().iter().map(|v| exact(*v)));
-        cells.extend(p.metrics.to_array().iter().map(|v| exact(*v)));
+        cells.extend(p.values.iter().map(|v| exact(*v)));
         csv.push_str(&cells.join(","));
         csv.push('\n');
     }
@@ -128,15 +136,19 @@ pub fn write(path: &Path, points: &[Point]) -> Result<()> {
 }
 
 /// Reads `points.csv` back: exactly the points of [`labels`] for `studies` (name and
-/// objectives), in order.
-pub fn read(path: &Path, studies: &[(String, Vec<Objective>)]) -> Result<Vec<Point>> {
+/// objectives), in order, with the run's measured `columns`.
+pub fn read(
+    path: &Path,
+    studies: &[(String, Vec<Objective>)],
+    columns: &[Objective],
+) -> Result<Vec<Point>> {
     let file = CsvFile::read(path)?;
     let m = file
         .header()
         .iter()
         .filter(|h| h.strip_prefix('F').is_some_and(|k| k.parse::<usize>().is_ok()))
         .count();
-    file.expect_header(&header(m))?;
+    file.expect_header(&header(m, columns))?;
     let objectives: Vec<Vec<Objective>> = studies.iter().map(|s| s.1.clone()).collect();
     let expected: Vec<(&str, PointLabel)> = studies
         .iter()
@@ -163,11 +175,9 @@ pub fn read(path: &Path, studies: &[(String, Vec<Objective>)]) -> Result<Vec<Poi
         let m = studies.iter().find(|s| s.0 == study).map_or(0, |s| s.1.len());
         let study = study.to_string();
         let f = (0..m).map(|k| row.number(2 + k)).collect::<Result<Vec<f64>>>()?;
-        let mut metrics = RideMetrics::splat(0.0);
-        for q in Metric::ALL {
-            metrics.set(q, row.number_of(q.code())?);
-        }
-        out.push(Point { study, label, f, design: row.design()?, metrics });
+        let values =
+            columns.iter().map(|c| row.number_of(&c.code())).collect::<Result<Vec<f64>>>()?;
+        out.push(Point { study, label, f, design: row.design()?, values });
     }
     Ok(out)
 }

@@ -16,7 +16,7 @@ use crate::output::{read_limited, write_atomic};
 pub const MAX_SUMMARY_BYTES: u64 = 64 << 20;
 
 /// The version of the `summary.json` format this program writes and reads.
-pub const SUMMARY_FORMAT: u32 = 2;
+pub const SUMMARY_FORMAT: u32 = 3;
 
 /// Which command made the directory.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -48,6 +48,26 @@ pub struct StudySummary {
     pub reference_point: Vec<f64>,
     /// Hypervolume of the final front.
     pub final_hypervolume: f64,
+    /// Designs of the final population that could not be measured in some scenario.
+    #[serde(default)]
+    pub unmeasured: usize,
+    /// Why the first of them could not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unmeasured_reason: Option<String>,
+}
+
+/// One scenario of the run, described.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioSummary {
+    /// Its name.
+    pub name: String,
+    /// Its road, described.
+    pub road: String,
+    /// Its weight in `@mean`.
+    pub weight: f64,
+    /// Its vehicle.
+    pub vehicle: ride::Vehicle,
 }
 
 /// The peak seat acceleration of the response point and of W on one bump road.
@@ -116,6 +136,8 @@ pub struct Summary {
     pub knee_method: Knee,
     /// The study road, described.
     pub road: String,
+    /// The scenarios every study of the run is measured in.
+    pub scenarios: Vec<ScenarioSummary>,
     /// Constraints of every study.
     pub constraints: Vec<Constraint>,
     /// Scales s_q of the weighted sums, if any study uses them.
@@ -124,9 +146,12 @@ pub struct Summary {
     pub weights: RideMetrics,
     /// The studies, in run order.
     pub studies: Vec<StudySummary>,
-    /// W's metrics on the study road.
+    /// The columns every study of the run measures (the metrics of its scenarios), in the
+    /// order of `points.csv`.
+    pub columns: Vec<Objective>,
+    /// W's values of those columns.
     #[serde(rename = "W")]
-    pub w: RideMetrics,
+    pub w: Vec<f64>,
     /// The design compared with W in `responses/`, if the run wrote responses.
     pub response_point: Option<ResponsePoint>,
     /// Peak seat accelerations on the bump roads (`reproduce`).
@@ -138,6 +163,11 @@ pub struct Summary {
 }
 
 impl Summary {
+    /// W's value of a column, if the run measured it.
+    pub fn w_value(&self, o: &Objective) -> Option<f64> {
+        self.columns.iter().position(|c| c == o).map(|k| self.w[k])
+    }
+
     /// Writes `summary.json` (pretty JSON).
     pub fn write(&self, path: &Path) -> Result<()> {
         let text = serde_json::to_string_pretty(self)
@@ -175,6 +205,12 @@ impl Summary {
         })?;
         if s.studies.is_empty() {
             return Err(damaged("field studies: no studies".into()));
+        }
+        if s.w.len() != s.columns.len() || s.w.iter().any(|v| !v.is_finite()) {
+            return Err(damaged(format!(
+                "field W: {} finite values expected, one per column",
+                s.columns.len()
+            )));
         }
         for st in &s.studies {
             if st.objectives.len() < 2

@@ -1,0 +1,282 @@
+//! Measuring a design in every scenario of a study, and reading objectives, constraints and
+//! file columns off the measurements.
+//!
+//! A scenario on a road of a given shape gives the six peak metrics (exact simulation,
+//! SPEC §3); one on a random road gives the ten stochastic metrics (SPEC §7). A design
+//! that fails in a scenario (it does not decay, or needs too many steps) is a
+//! [`Failure`] naming the scenario and the reason.
+
+use ride::models::FullCar;
+use ride::spectral::{stochastic_on, PreparedRoad, StochasticMetric, StochasticMetrics};
+use ride::{AnyRoad, Design, Metric, RideError, RideMetrics, SimOptions};
+
+use crate::error::{Error, Result};
+use crate::objectives::{At, Objective, Quantity, Weighting};
+use crate::roads::describe;
+use crate::scenarios::Scenario;
+
+/// What one scenario measured of a design.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Values {
+    /// The six peak metrics.
+    Peak(RideMetrics),
+    /// The ten stochastic metrics.
+    Stochastic(StochasticMetrics),
+}
+
+/// A design that could not be measured in a scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// The scenario.
+    pub scenario: String,
+    /// The model's reason.
+    pub error: RideError,
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "scenario {}: {}", self.scenario, self.error)
+    }
+}
+
+/// Where an objective's value comes from, resolved against the scenarios.
+#[derive(Debug, Clone, PartialEq)]
+enum Source {
+    One(usize),
+    Max(Vec<usize>),
+    Mean(Vec<(usize, f64)>),
+}
+
+/// The scenarios of a study, prepared for measuring designs.
+#[derive(Debug, Clone)]
+pub struct Scenarios {
+    scenarios: Vec<Scenario>,
+    prepared: Vec<Option<PreparedRoad>>,
+}
+
+impl Scenarios {
+    /// Prepares the scenarios (random roads for their vehicles).
+    pub fn new(scenarios: Vec<Scenario>) -> Result<Self> {
+        let prepared = scenarios
+            .iter()
+            .map(|s| match &s.road {
+                AnyRoad::Random(r) => PreparedRoad::new(&s.vehicle, r)
+                    .map(Some)
+                    .map_err(|e| Error::input(format!("scenario {}: {e}", s.name))),
+                AnyRoad::Time(_) => Ok(None),
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Self { scenarios, prepared })
+    }
+
+    /// The scenarios.
+    pub fn list(&self) -> &[Scenario] {
+        &self.scenarios
+    }
+
+    /// Whether the study has just its own scenario (bare codes, plain columns).
+    pub fn is_single(&self) -> bool {
+        self.scenarios.len() == 1 && !self.scenarios[0].declared
+    }
+
+    /// Measures a design in every scenario, in order.
+    pub fn measure(&self, design: &Design) -> std::result::Result<Vec<Values>, Failure> {
+        self.scenarios
+            .iter()
+            .zip(&self.prepared)
+            .map(|(s, prepared)| {
+                let fail = |error| Failure { scenario: s.name.clone(), error };
+                match (&s.road, prepared) {
+                    (AnyRoad::Time(road), _) => {
+                        ride::evaluate(&s.vehicle, design, road, SimOptions::default())
+                            .map(|e| Values::Peak(e.metrics))
+                            .map_err(fail)
+                    }
+                    (AnyRoad::Random(_), Some(p)) => FullCar::new(&s.vehicle, design)
+                        .and_then(|car| stochastic_on(p, &car))
+                        .map(|e| Values::Stochastic(e.metrics))
+                        .map_err(fail),
+                    (AnyRoad::Random(_), None) => unreachable!("random roads are prepared"),
+                }
+            })
+            .collect()
+    }
+
+    /// The columns a study's files carry: every metric of every scenario (peak or
+    /// stochastic, by its road), plain codes for a study's own single scenario.
+    pub fn columns(&self) -> Vec<Objective> {
+        let mut out = Vec::new();
+        for s in &self.scenarios {
+            let quantities: Vec<Quantity> = match s.road {
+                AnyRoad::Time(_) => Metric::ALL.into_iter().map(Quantity::Peak).collect(),
+                AnyRoad::Random(_) => {
+                    StochasticMetric::ALL.into_iter().map(Quantity::Stochastic).collect()
+                }
+            };
+            for q in quantities {
+                out.push(if self.is_single() {
+                    Objective::only(q)
+                } else {
+                    Objective::in_scenario(q, &s.name)
+                });
+            }
+        }
+        out
+    }
+
+    /// Where `o` is taken, checked: the scenario exists and measures its quantity, and an
+    /// aggregate has scenarios to run over.
+    fn source(&self, o: &Objective) -> Result<Source> {
+        let index = |name: &str| self.scenarios.iter().position(|s| s.name == name);
+        let measures = |i: usize| {
+            let stochastic = matches!(self.scenarios[i].road, AnyRoad::Random(_));
+            stochastic == o.quantity.is_stochastic()
+        };
+        let declared: Vec<usize> = (0..self.scenarios.len())
+            .filter(|&i| self.scenarios[i].declared || self.is_single())
+            .collect();
+        let check = |i: usize| -> Result<usize> {
+            if measures(i) {
+                return Ok(i);
+            }
+            let s = &self.scenarios[i];
+            Err(Error::input(format!(
+                "{o}: scenario {} is on {}, which has no {}: {}",
+                s.name,
+                describe(&s.road),
+                o.quantity.code(),
+                if o.quantity.is_stochastic() {
+                    "stochastic metrics need a random road (iso8608:…)"
+                } else {
+                    "peak metrics need a step, bumps or profile road"
+                }
+            )))
+        };
+        match &o.at {
+            At::Only if self.is_single() => Ok(Source::One(check(0)?)),
+            At::Only => Err(Error::input(format!(
+                "{o}: the study has several scenarios: say where, e.g. {q}@{}, {q}@max or {q}@mean",
+                self.scenarios[0].name,
+                q = o.quantity.code()
+            ))),
+            At::Named(n) => Ok(Source::One(check(
+                index(n).ok_or_else(|| Error::input(format!("{o}: no scenario named {n:?}")))?,
+            )?)),
+            At::Max | At::Mean => {
+                if declared.is_empty() {
+                    return Err(Error::input(format!("{o}: no scenarios to aggregate over")));
+                }
+                let ids = declared.iter().map(|&i| check(i)).collect::<Result<Vec<_>>>()?;
+                Ok(if o.at == At::Max {
+                    Source::Max(ids)
+                } else {
+                    Source::Mean(ids.into_iter().map(|i| (i, self.scenarios[i].weight)).collect())
+                })
+            }
+        }
+    }
+
+    /// Checks that every objective, constraint and column can be read off the scenarios.
+    pub fn check(&self, codes: &[&Objective]) -> Result<()> {
+        codes.iter().try_for_each(|o| self.source(o).map(|_| ()))
+    }
+
+    /// The value of `o` in measurements `m` (checked with [`Scenarios::check`] before).
+    pub fn value(&self, o: &Objective, m: &[Values], w: Option<&Weighting>) -> f64 {
+        let one = |i: usize| quantity_value(o.quantity, &m[i], w);
+        match self.source(o) {
+            Ok(Source::One(i)) => one(i),
+            Ok(Source::Max(ids)) => ids.into_iter().map(one).fold(f64::NEG_INFINITY, f64::max),
+            Ok(Source::Mean(ids)) => {
+                let total: f64 = ids.iter().map(|p| p.1).sum();
+                ids.into_iter().map(|(i, wt)| wt * one(i)).sum::<f64>() / total
+            }
+            Err(_) => f64::NAN,
+        }
+    }
+}
+
+/// The value of `o` in a row of values of `columns` (a file's row): the column itself, or
+/// for a bare SNC/SNS the weighted sum of the row's bare peak metrics; NaN if neither.
+pub fn column_value(
+    o: &Objective,
+    columns: &[Objective],
+    values: &[f64],
+    w: Option<&Weighting>,
+) -> f64 {
+    if let Some(k) = columns.iter().position(|c| c == o) {
+        return values.get(k).copied().unwrap_or(f64::NAN);
+    }
+    match (o.quantity, &o.at, peak_metrics(columns, values)) {
+        (Quantity::Snc | Quantity::Sns, At::Only, Some(m)) => {
+            quantity_value(o.quantity, &Values::Peak(m), w)
+        }
+        _ => f64::NAN,
+    }
+}
+
+/// The six bare peak metrics of a row of values of `columns`, if it has them all.
+pub fn peak_metrics(columns: &[Objective], values: &[f64]) -> Option<RideMetrics> {
+    let mut m = RideMetrics::splat(f64::NAN);
+    for q in Metric::ALL {
+        let k = columns.iter().position(|c| *c == Objective::metric(q))?;
+        m.set(q, *values.get(k)?);
+    }
+    Some(m)
+}
+
+/// A quantity of one scenario's values; NaN where it does not apply (or a weighted sum
+/// without a weighting: the optimizer refuses NaN, and studies check before they start).
+fn quantity_value(q: Quantity, v: &Values, w: Option<&Weighting>) -> f64 {
+    match (q, v) {
+        (Quantity::Peak(m), Values::Peak(r)) => r.get(m),
+        (Quantity::Snc, Values::Peak(r)) => w.map_or(f64::NAN, |w| w.snc(r)),
+        (Quantity::Sns, Values::Peak(r)) => w.map_or(f64::NAN, |w| w.sns(r)),
+        (Quantity::Stochastic(m), Values::Stochastic(s)) => s.get(m),
+        _ => f64::NAN,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ride::spectral::{RandomRoad, RoadClass};
+    use ride::{Road, Vehicle};
+
+    fn scenario(name: &str, road: AnyRoad, weight: f64) -> Scenario {
+        Scenario { name: name.into(), vehicle: Vehicle::default(), road, weight, declared: true }
+    }
+
+    #[test]
+    fn aggregates_take_the_max_and_the_weighted_mean_of_the_scenarios() {
+        let slow = AnyRoad::Time(Road { speed: 10.0, ..Road::paper_step() });
+        let s = Scenarios::new(vec![
+            scenario("fast", AnyRoad::Time(Road::paper_step()), 1.0),
+            scenario("slow", slow, 3.0),
+            scenario("rough", AnyRoad::Random(RandomRoad::class(RoadClass::C, 20.0)), 1.0),
+        ])
+        .unwrap();
+        let m = s.measure(&Design::W).unwrap();
+        let (a, b) = match (m[0], m[1]) {
+            (Values::Peak(a), Values::Peak(b)) => (a.SD, b.SD),
+            _ => panic!("peak metrics expected"),
+        };
+        let sd_max: Objective = "SD@max".parse().unwrap();
+        // @max over scenarios that measure SD: "rough" is random, so the check refuses it.
+        assert!(s.check(&[&sd_max]).unwrap_err().to_string().contains("rough"));
+        let two = Scenarios::new(s.list()[..2].to_vec()).unwrap();
+        let m2 = two.measure(&Design::W).unwrap();
+        assert_eq!(two.value(&sd_max, &m2, None), a.max(b));
+        let mean: Objective = "SD@mean".parse().unwrap();
+        assert!((two.value(&mean, &m2, None) - (a + 3.0 * b) / 4.0).abs() < 1e-15);
+        let aw: Objective = "aw_SA@rough".parse().unwrap();
+        assert!(s.check(&[&aw]).is_ok());
+        assert!(s.value(&aw, &m, None) > 0.0);
+        let bare: Objective = "SA".parse().unwrap();
+        assert!(s.check(&[&bare]).unwrap_err().to_string().contains("SA@fast"));
+        let cols: Vec<String> = s.columns().iter().map(|c| c.code()).collect();
+        assert_eq!(cols[0], "SA@fast");
+        assert_eq!(cols[12], "aw_SA@rough");
+        assert_eq!(cols.len(), 6 + 6 + 10);
+    }
+}

@@ -1,0 +1,171 @@
+//! Scenarios: the load cases, speeds and roads a design is judged in.
+//!
+//! ```toml
+//! [[scenario]]
+//! name = "driver"                       # required, unique, [A-Za-z0-9_-]
+//! road = "step"                         # a --road spelling; default: the [road] section
+//! speed = 20.0                          # m/s; default: the [road] section's
+//! vehicle = { sprung_mass = 2160.0 }    # overrides of [vehicle] keys
+//! weight = 1.0                          # in METRIC@mean; default 1
+//! ```
+//!
+//! Without `[[scenario]]` a study has one scenario, the configuration's vehicle on its road.
+//! A code `METRIC@ROAD` whose ROAD is a `--road` spelling and no scenario's name adds a
+//! scenario of its own: the study's vehicle on that road, at the study road's speed.
+
+use std::path::Path;
+
+use ride::{AnyRoad, Vehicle};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::objectives::{At, Objective};
+use crate::roads::{from_flag, is_road_spelling, SpectrumFlags};
+
+/// Most scenarios a study may have.
+pub const MAX_SCENARIOS: usize = 64;
+
+/// A `[[scenario]]` table as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioConfig {
+    /// Its name, `[A-Za-z0-9_-]`.
+    pub name: String,
+    /// A `--road` spelling.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub road: Option<String>,
+    /// Speed, m/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed: Option<f64>,
+    /// Overrides of vehicle keys.
+    #[serde(default, skip_serializing_if = "toml::Table::is_empty")]
+    pub vehicle: toml::Table,
+    /// Weight in `@mean` (> 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub weight: Option<f64>,
+}
+
+/// A scenario resolved: a vehicle on a road, with its weight.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Scenario {
+    /// Its name.
+    pub name: String,
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// The road at its speed.
+    pub road: AnyRoad,
+    /// Weight in `@mean`.
+    pub weight: f64,
+    /// Whether it was declared with `[[scenario]]` (else the study's own scenario, or one
+    /// a `METRIC@ROAD` code added); only declared ones enter `@max` and `@mean`.
+    pub declared: bool,
+}
+
+/// The base vehicle with a scenario's overrides; unknown keys are refused.
+fn vehicle_with(base: &Vehicle, overrides: &toml::Table, at: &str) -> Result<Vehicle> {
+    let mut table = toml::Table::try_from(base)
+        .map_err(|e| Error::Failed(format!("the vehicle as TOML: {e}")))?;
+    for (k, v) in overrides {
+        if !table.contains_key(k) {
+            let keys: Vec<&String> = table.keys().collect();
+            return Err(Error::input(format!(
+                "{at}.vehicle.{k}: unknown vehicle key (expected one of {})",
+                keys.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+            )));
+        }
+        table.insert(k.clone(), v.clone());
+    }
+    let v: Vehicle = toml::Value::Table(table)
+        .try_into()
+        .map_err(|e: toml::de::Error| Error::input(format!("{at}.vehicle: {}", e.message())))?;
+    v.validate().map_err(|e| Error::input(format!("{at}.vehicle: {e}")))?;
+    Ok(v)
+}
+
+/// The scenarios of a study: the declared ones (or the study's own), then one per road
+/// spelling that `codes` name with `@` and no scenario has as its name.
+pub fn resolve(
+    declared: &[ScenarioConfig],
+    vehicle: &Vehicle,
+    road: &AnyRoad,
+    codes: &[&Objective],
+    base: &Path,
+) -> Result<Vec<Scenario>> {
+    if declared.len() > MAX_SCENARIOS {
+        return Err(Error::input(format!(
+            "scenario: {} given, at most {MAX_SCENARIOS}",
+            declared.len()
+        )));
+    }
+    let mut out: Vec<Scenario> = Vec::new();
+    for (k, s) in declared.iter().enumerate() {
+        let at = format!("scenario[{k}] ({:?})", s.name);
+        if s.name.is_empty()
+            || !s.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+            || matches!(s.name.as_str(), "max" | "mean")
+        {
+            return Err(Error::input(format!(
+                "{at}.name: expected letters, digits, _ or - (and not max or mean)"
+            )));
+        }
+        if out.iter().any(|o| o.name == s.name) {
+            return Err(Error::input(format!("{at}.name: {:?} is used twice", s.name)));
+        }
+        let weight = s.weight.unwrap_or(1.0);
+        if !(weight.is_finite() && weight > 0.0) {
+            return Err(Error::input(format!("{at}.weight = {weight}: expected a number > 0")));
+        }
+        let speed = s.speed.unwrap_or(road.speed());
+        let road = match &s.road {
+            None => road.at_speed(speed),
+            Some(spec) => {
+                let path = Path::new(spec);
+                let spec = if path.is_relative() && base.join(path).is_file() {
+                    base.join(path).to_string_lossy().into_owned()
+                } else {
+                    spec.clone()
+                };
+                from_flag(&spec, speed, &SpectrumFlags::default())
+                    .map_err(|e| Error::input(format!("{at}.road: {e}")))?
+            }
+        };
+        let vehicle = vehicle_with(vehicle, &s.vehicle, &at)?;
+        road.validate(vehicle.tyre_damping).map_err(|e| Error::input(format!("{at}: {e}")))?;
+        out.push(Scenario { name: s.name.clone(), vehicle, road, weight, declared: true });
+    }
+    if out.is_empty() {
+        out.push(Scenario {
+            name: "study".into(),
+            vehicle: *vehicle,
+            road: road.clone(),
+            weight: 1.0,
+            declared: false,
+        });
+    }
+    for o in codes {
+        if let At::Named(name) = &o.at {
+            if out.iter().any(|s| &s.name == name) {
+                continue;
+            }
+            if !is_road_spelling(name) {
+                let names: Vec<&str> =
+                    out.iter().filter(|s| s.declared).map(|s| s.name.as_str()).collect();
+                return Err(Error::input(format!(
+                    "{o}: no scenario named {name:?} (scenarios: {}; or a road such as step, bumps-low, iso8608:C)",
+                    if names.is_empty() { "none declared".to_string() } else { names.join(", ") }
+                )));
+            }
+            let r = from_flag(name, road.speed(), &SpectrumFlags::default())
+                .map_err(|e| Error::input(format!("{o}: {e}")))?;
+            r.validate(vehicle.tyre_damping).map_err(|e| Error::input(format!("{o}: {e}")))?;
+            out.push(Scenario {
+                name: name.clone(),
+                vehicle: *vehicle,
+                road: r,
+                weight: 1.0,
+                declared: false,
+            });
+        }
+    }
+    Ok(out)
+}
