@@ -21,6 +21,7 @@
 // Index loops read best in the numerical kernels.
 #![allow(clippy::needless_range_loop)]
 
+pub mod comfort;
 pub mod elements;
 pub mod error;
 pub mod metrics;

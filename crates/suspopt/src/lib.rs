@@ -27,6 +27,7 @@ pub mod problem;
 pub mod report;
 pub mod roads;
 pub mod scenarios;
+pub mod spectra;
 pub mod study;
 pub mod studydir;
 

@@ -7,6 +7,7 @@ use crate::config::Config;
 use crate::error::Result;
 use crate::objectives::{Constraint, Objective, Weighting};
 use crate::problem::SuspensionProblem;
+use crate::roads::describe;
 use crate::scenarios;
 use crate::study::setup::{
     measured_columns, run_summary, study_name, study_run, RunExtras, RunOptions,
@@ -65,6 +66,14 @@ pub fn optimize(config: &Config, run: StudyRun, dir: &StudyDir) -> Result<Summar
     let measured = measured_columns(&problem);
     let points = choose_points(std::slice::from_ref(&r), measured);
     files::write_points(dir, &config.vehicle, &points, &problem.columns()[..measured])?;
+    let random_road = match problem.scenarios().iter().find_map(|s| Some((s, s.road.random()?))) {
+        Some((s, road)) => {
+            let designs: Vec<(String, ride::Design)> =
+                points.iter().map(|p| (p.label.to_string().replace(' ', "_"), p.design)).collect();
+            Some(crate::study::spectra::write(dir, &s.vehicle, road, &describe(&s.road), &designs)?)
+        }
+        None => None,
+    };
     let summary = run_summary(
         config,
         &problem,
@@ -75,6 +84,7 @@ pub fn optimize(config: &Config, run: StudyRun, dir: &StudyDir) -> Result<Summar
             scales: problem.weighting().map(|w| w.scales),
             response_point: None,
             bump_roads: None,
+            random_road,
             start,
         },
     )?;

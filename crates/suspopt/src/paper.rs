@@ -150,6 +150,7 @@ pub fn reproduce(
                 point: z1.label.to_string(),
             }),
             bump_roads: Some(bumps),
+            random_road: None,
             start,
         },
     )?;

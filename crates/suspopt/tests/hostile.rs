@@ -7,6 +7,8 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 
 mod common;
+#[path = "hostile/random.rs"]
+mod random;
 use common::{bin, run_ok, snapshot};
 
 /// One bad input: the arguments, the files to create first (name, content), and a fragment
@@ -591,8 +593,10 @@ fn file_cases() -> Vec<Case> {
 #[test]
 fn every_bad_flag_value_and_file_is_refused_in_one_line_with_nothing_written() {
     let t = tempfile::tempdir().unwrap();
-    let cases: Vec<Case> =
-        [config_cases(), flag_cases(), file_cases()].into_iter().flatten().collect();
+    let cases: Vec<Case> = [config_cases(), flag_cases(), file_cases(), random::random_cases()]
+        .into_iter()
+        .flatten()
+        .collect();
     let n = cases.len();
     assert!(n >= 300, "only {n} cases");
     let failures = run_all(cases, t.path());

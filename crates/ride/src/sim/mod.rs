@@ -39,6 +39,7 @@ mod peaks;
 pub mod scan;
 pub mod segments;
 pub mod system;
+pub mod weighted;
 
 pub use history::{History, MAX_SAMPLES};
 pub use scan::Peak;

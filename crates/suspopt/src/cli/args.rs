@@ -25,6 +25,11 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Print the natural frequencies, damping ratios and mode labels of a design.
     Modes(ModesArgs),
+    /// Write a seeded synthetic ISO 8608 road (two tracks) as a profile CSV.
+    Road(RoadCommandArgs),
+    /// Write the frequency response of every ride output to every wheel (and, on a random
+    /// road, the output PSDs) as CSV.
+    Frf(FrfArgs),
     /// Run the paper's whole study: five Pareto fronts, the weighted-sum front, tables,
     /// responses and a summary.
     Reproduce(ReproduceArgs),
@@ -195,6 +200,10 @@ pub struct EvaluateArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    /// Also the time-domain comfort of the run (ISO 2631-1 §6): aw_SA VDV_SA MTVV_SA CF_SA
+    /// of the Wk-weighted seat acceleration (roads of a given shape only).
+    #[arg(long)]
+    pub comfort: bool,
     /// Worker threads, 1 to 256 (default: one per core); results do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -221,6 +230,74 @@ pub struct SimulateArgs {
     /// Simulated duration, s (default: until every metric is final, plus 1 s).
     #[arg(long, allow_negative_numbers = true)]
     pub duration: Option<f64>,
+    /// Add the Wk-weighted seat acceleration `SA_Wk` (ISO 2631-1), the filter's state
+    /// appended to the car's: exact at every sample.
+    #[arg(long)]
+    pub comfort: bool,
+}
+
+/// `suspopt road`.
+#[derive(Debug, Args)]
+pub struct RoadCommandArgs {
+    /// ISO 8608 class A–H (default C unless --gd0 is given).
+    #[arg(long, value_name = "A-H", conflicts_with = "gd0")]
+    pub class: Option<String>,
+    /// G_d(n0) in m³ instead of a class, e.g. 256e-6.
+    #[arg(long, value_name = "m^3", allow_negative_numbers = true)]
+    pub gd0: Option<f64>,
+    /// Waviness w (default 2).
+    #[arg(long, value_name = "W", allow_negative_numbers = true)]
+    pub waviness: Option<f64>,
+    /// Band, cycles/m: NMIN,NMAX (default 0.01,10).
+    #[arg(long, value_name = "NMIN,NMAX", allow_negative_numbers = true)]
+    pub band: Option<String>,
+    /// Coherence of the two tracks: isotropic (default), independent or identical.
+    #[arg(long, value_name = "KIND")]
+    pub coherence: Option<String>,
+    /// Length of the profile, m.
+    #[arg(long, default_value_t = 1000.0, allow_negative_numbers = true)]
+    pub length: f64,
+    /// Distance between points, m (at most 1/(2 NMAX)).
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
+    pub spacing: f64,
+    /// Seed of the phases, 0 to 2^53 - 1.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Sinusoids per decade of spatial frequency, 1 to 100 000.
+    #[arg(long, default_value_t = 500)]
+    pub per_decade: usize,
+    #[command(flatten)]
+    /// The configuration file (its track width sets the isotropic coherence).
+    pub config: ConfigFile,
+    /// Output CSV file (`distance,left,right`, m).
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+}
+
+/// `suspopt frf`.
+#[derive(Debug, Args)]
+pub struct FrfArgs {
+    #[command(flatten)]
+    /// The design.
+    pub design: DesignArgs,
+    #[command(flatten)]
+    /// The road: a random one adds the output PSDs.
+    pub road: RoadArgs,
+    #[command(flatten)]
+    /// The configuration file.
+    pub config: ConfigFile,
+    /// Lowest frequency, Hz.
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    pub fmin: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
+    pub fmax: f64,
+    /// Frequencies, evenly spaced in log f.
+    #[arg(long, default_value_t = 301)]
+    pub points: usize,
+    /// Output CSV file.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
 }
 
 /// `suspopt modes`.

@@ -3,8 +3,10 @@
 
 pub mod args;
 pub mod evaluate;
+pub mod frf;
 pub mod inputs;
 pub mod modes;
+pub mod road;
 pub mod simulate;
 pub mod study;
 
@@ -22,6 +24,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Evaluate(a) => evaluate::run(&a),
         Command::Simulate(a) => simulate::run(&a),
         Command::Modes(a) => modes::run(&a),
+        Command::Road(a) => road::run(&a),
+        Command::Frf(a) => frf::run(&a),
         Command::Reproduce(a) => study::reproduce(&a),
         Command::Optimize(a) => study::optimize(&a),
         Command::Report(a) => report(&StudyDir::new(a.dir)),
@@ -64,7 +68,7 @@ fn report(dir: &StudyDir) -> Result<()> {
 pub fn one_line(e: &clap::Error) -> String {
     use clap::error::ErrorKind;
     if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
-        return "a command is required: one of evaluate, simulate, modes, reproduce, optimize, report, config (suspopt --help lists them)".into();
+        return "a command is required: one of evaluate, simulate, modes, road, frf, reproduce, optimize, report, config (suspopt --help lists them)".into();
     }
     let text = e.render().to_string();
     let mut parts = Vec::new();

@@ -1,4 +1,5 @@
-//! `suspopt simulate`: the time history of one design on one road as CSV.
+//! `suspopt simulate`: the time history of one design on one road as CSV, with the
+//! Wk-weighted seat acceleration if asked (`--comfort`).
 
 use std::fmt::Write as _;
 
@@ -36,7 +37,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
             )));
         }
     }
-    let text = history_csv(&config.vehicle, &design, &road, a.sample, a.duration)?;
+    let text = history_csv(&config.vehicle, &design, &road, a.sample, a.duration, a.comfort)?;
     write_atomic(&a.out, text.as_bytes())?;
     eprintln!("wrote {} ({name} on {})", a.out.display(), describe_time(&road));
     Ok(())
@@ -49,6 +50,7 @@ fn history_csv(
     road: &Road,
     sample: f64,
     duration: Option<f64>,
+    comfort: bool,
 ) -> Result<String> {
     let model = |e| Error::user_design(format!("simulating on {}", describe_time(road)), e);
     let sim = ride::simulator(vehicle, design, SimOptions::default())?;
@@ -64,6 +66,17 @@ fn history_csv(
     FullCarSimulator::samples(sample, duration)
         .map_err(|e| Error::input(format!("--sample {} with {given}: {e}", shown(sample))))?;
     let h = sim.history(&input, sample, duration).map_err(model)?;
+    let weighted = if comfort {
+        let mut w = Vec::with_capacity(h.time.len());
+        let filter = ride::spectral::Weighting::Wk.state_space();
+        sim.weighted_run(&input, RideOutput::SeatAcc.index(), &filter, sample, duration, |s| {
+            w.push(s.weighted)
+        })
+        .map_err(model)?;
+        Some(w)
+    } else {
+        None
+    };
     let mut out = String::new();
     let variables: Vec<String> =
         DESIGN_VARIABLES.iter().zip(design.to_array()).map(|(n, v)| format!("{n} = {v}")).collect();
@@ -78,6 +91,9 @@ fn history_csv(
     header.extend(COORDINATE_NAMES.iter().map(|s| s.to_string()));
     header.extend(Wheel::ALL.iter().map(|w| format!("r{}", w.number())));
     header.extend(RideOutput::ALL.iter().map(|o| o.code()));
+    if weighted.is_some() {
+        header.push("SA_Wk".into());
+    }
     out.push_str(&header.join(","));
     out.push('\n');
     let decimals = time_decimals(sample);
@@ -86,6 +102,9 @@ fn history_csv(
         row.extend(h.states[k][..COORDINATE_NAMES.len()].iter().map(|v| format!("{v:e}")));
         row.extend(h.road[k].iter().map(|v| format!("{v:e}")));
         row.extend(h.outputs[k].iter().map(|v| format!("{v:e}")));
+        if let Some(w) = &weighted {
+            row.push(format!("{:e}", w[k]));
+        }
         out.push_str(&row.join(","));
         out.push('\n');
     }

@@ -8,9 +8,11 @@ use crate::error::{Error, Result};
 use crate::measure::column_value;
 use crate::objectives::{Objective, Weighting};
 use crate::output::sig;
-use crate::report::plots::{self, Line, MarkKind, Marked, W_COLOUR, Z_COLOUR};
+use crate::report::plots::{self, Line, MarkKind, Marked, W_COLOUR, X_COLOUR, Y_COLOUR, Z_COLOUR};
+use crate::report::spectrum_plots::{self, ComfortMark};
 use crate::report::Study;
-use crate::studydir::summary::BumpRoads;
+use crate::spectra::comfort_reaction;
+use crate::studydir::summary::{BumpRoads, RandomRoadResponses};
 use crate::studydir::Summary;
 use crate::studydir::{Point, PointLabel, Series};
 
@@ -208,4 +210,103 @@ pub fn convergence(studies: &[Study]) -> Result<Figure> {
         )?,
         caption: "Hypervolume of each study's feasible first front per generation, divided by its final value (each study's reference point is in history/<study>.csv). Flat lines at 1: converged.".into(),
     })
+}
+
+/// The colour of a design named in the spectra: W red, X green, Y orange, Z blue, others
+/// from the palette.
+fn design_colour(name: &str, k: usize) -> plotters::style::RGBColor {
+    match name.chars().next() {
+        _ if name == "W" => W_COLOUR,
+        Some('X') => X_COLOUR,
+        Some('Y') => Y_COLOUR,
+        Some('Z') => Z_COLOUR,
+        _ => plots::palette(k + 4),
+    }
+}
+
+/// A random-road study's chosen points against W: seat transmissibility, Wk-weighted seat
+/// PSD, and their `aw_SA` and `av` over the ISO 2631-1 comfort bands.
+pub fn random_road(spectra: &Series, rr: &RandomRoadResponses) -> Result<Vec<Figure>> {
+    let column = |name: &str| {
+        spectra
+            .points(name)
+            .ok_or_else(|| Error::Failed(format!("responses/spectra.csv lacks {name}")))
+    };
+    let mut t = Vec::new();
+    let mut p = Vec::new();
+    for n in &rr.designs {
+        t.push(column(&format!("{n}_T"))?);
+        p.push(column(&format!("{n}_wpsd"))?);
+    }
+    fn lines<'a>(rr: &RandomRoadResponses, data: &'a [Vec<(f64, f64)>]) -> Vec<Line<'a>> {
+        rr.designs
+            .iter()
+            .zip(data)
+            .enumerate()
+            .map(|(k, (n, d))| Line {
+                name: n.replace('_', " "),
+                points: d,
+                colour: design_colour(n, k),
+            })
+            .collect()
+    }
+    let aw: Vec<String> = rr
+        .designs
+        .iter()
+        .zip(&rr.aw_sa)
+        .map(|(n, v)| format!("{} {}", n.replace('_', " "), sig(*v, 4)))
+        .collect();
+    let mut out = vec![
+        Figure {
+            file: "seat-transmissibility.svg".into(),
+            svg: spectrum_plots::log_lines(
+                "Seat heave transmissibility",
+                "frequency [Hz]",
+                "|z̈p / z̈road|",
+                &lines(rr, &t),
+                true,
+            )?,
+            caption: "Seat heave transmissibility |z̈p/z̈_road| of the chosen points and W, all four wheels moving together (log–log).".into(),
+        },
+        Figure {
+            file: "weighted-seat-psd.svg".into(),
+            svg: spectrum_plots::log_lines(
+                "Wk-weighted seat acceleration PSD",
+                "frequency [Hz]",
+                "PSD [(m/s²)²/Hz]",
+                &lines(rr, &p),
+                true,
+            )?,
+            caption: format!(
+                "Wk-weighted seat-acceleration PSD on {} (log–log); its integral over the band is aw_SA²: {} m/s².",
+                rr.road,
+                aw.join(", ")
+            ),
+        },
+    ];
+    let marks: Vec<ComfortMark> = rr
+        .designs
+        .iter()
+        .enumerate()
+        .map(|(k, n)| ComfortMark {
+            name: n.replace('_', " "),
+            aw: rr.aw_sa[k],
+            av: rr.av[k],
+            colour: design_colour(n, k),
+        })
+        .collect();
+    let reactions: Vec<String> = marks
+        .iter()
+        .map(|m| format!("{}: av {} m/s², {}", m.name, sig(m.av, 3), comfort_reaction(m.av)))
+        .collect();
+    out.push(Figure {
+        file: "comfort-bands.svg".into(),
+        svg: spectrum_plots::comfort_bands("Comfort on the study's random road (ISO 2631-1)", &marks)?,
+        caption: format!(
+            "aw_SA and av of the chosen points and W on {} against the reaction bands of ISO 2631-1 Annex C (they overlap as in the standard). {}.",
+            rr.road,
+            reactions.join("; ")
+        ),
+    });
+    Ok(out)
 }

@@ -19,6 +19,7 @@ pub struct Tables {
     t3: Cells,
     t4: Option<(String, Cells)>,
     t5: Option<Cells>,
+    t6: Option<Cells>,
 }
 
 impl Tables {
@@ -42,6 +43,11 @@ impl Tables {
             t3: tables::table3(points, &s.columns),
             t4,
             t5: w.map(|w| tables::table5(&w, &with_sa)),
+            t6: s
+                .response_point
+                .as_ref()
+                .zip(s.bump_roads.as_ref())
+                .and_then(|(rp, b)| tables::comfort_table(rp.point.as_str(), b)),
         }
     }
 
@@ -80,9 +86,15 @@ impl Tables {
                 ),
             ));
         }
+        if let Some(t6) = &self.t6 {
+            out.push((6, format!("# {T6_TITLE}\n\n{T6_NOTE}\n\n{}{footer}", t6.markdown())));
+        }
         out
     }
 }
+
+const T6_TITLE: &str = "Table 6: time-domain comfort on the paper's bump roads (ISO 2631-1)";
+const T6_NOTE: &str = "The Wk-weighted seat acceleration, exact at 1 ms (0.2 ms on the 50 Hz road) samples, from rest until 3 s after the last bump: its RMS aw_SA, vibration dose value VDV_SA, maximum 1 s running RMS MTVV_SA and crest factor CF_SA. A crest factor above 9 is where ISO 2631-1 says the RMS understates a shock and VDV should be used.";
 
 fn section(h: &mut String, id: &str, title: &str, note: &str, cells: &Cells) {
     let _ =
@@ -124,6 +136,9 @@ pub fn page(s: &Summary, tables: &Tables, figures: &[Figure], modes: &[DesignMod
             "",
             t5,
         );
+    }
+    if let Some(t6) = &tables.t6 {
+        section(&mut h, "table6", T6_TITLE, &format!("<p>{}</p>", esc(T6_NOTE)), t6);
     }
     h.push_str("<section id=\"figures\"><h2>Figures</h2>\n");
     for f in figures {

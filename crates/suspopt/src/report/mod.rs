@@ -8,6 +8,7 @@
 mod figures;
 mod html;
 pub mod plots;
+mod spectrum_plots;
 pub mod tables;
 
 use ride::Vehicle;
@@ -80,6 +81,13 @@ pub fn write(dir: &StudyDir) -> Result<()> {
             let high = Series::read(&dir.response("bumps-high"), &["r1", &sa, "W_SA"])?;
             figs.extend(figures::bump_roads(&low, &high, bumps, label, paper)?);
         }
+    }
+    if let Some(rr) = &summary.random_road {
+        let names = crate::study::spectra::spectra_columns(&rr.designs);
+        let columns: Vec<&str> = names.iter().map(String::as_str).collect();
+        let spectra =
+            Series::read_axis(&dir.response(crate::study::spectra::SPECTRA), "f_hz", &columns)?;
+        figs.extend(figures::random_road(&spectra, rr)?);
     }
     figs.push(figures::convergence(&studies)?);
     let tables = html::Tables::new(&summary, &points, paper);

@@ -28,7 +28,7 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(140, 86, 75),
 ];
 
-const SIZE: (u32, u32) = (720, 480);
+pub(crate) const SIZE: (u32, u32) = (720, 480);
 
 /// Marks sharing one label: (label, pixel position, data position).
 type LabelGroup = (String, (i32, i32), (f64, f64));
@@ -60,7 +60,7 @@ pub enum MarkKind {
 
 /// The axis range of `values` with a margin: finite values only, and a valid range (start
 /// below end, both finite) whatever they are — none, one, all equal or extreme.
-fn range(values: impl Iterator<Item = f64> + Clone) -> std::ops::Range<f64> {
+pub(crate) fn range(values: impl Iterator<Item = f64> + Clone) -> std::ops::Range<f64> {
     let finite = values.filter(|v| v.is_finite());
     let lo = finite.clone().fold(f64::INFINITY, f64::min);
     let hi = finite.fold(f64::NEG_INFINITY, f64::max);
@@ -90,7 +90,7 @@ fn ticks(span: f64) -> impl Fn(&f64) -> String {
     move |v: &f64| format!("{v:.decimals$}")
 }
 
-fn err(e: impl std::fmt::Display) -> Error {
+pub(crate) fn err(e: impl std::fmt::Display) -> Error {
     Error::Failed(format!("drawing a figure: {e}"))
 }
 
@@ -132,7 +132,7 @@ fn axes<'a, 'b>(
 }
 
 /// The legend box, upper right.
-fn legend<'a, DB: DrawingBackend + 'a>(
+pub(crate) fn legend<'a, DB: DrawingBackend + 'a>(
     chart: &mut ChartContext<
         'a,
         DB,

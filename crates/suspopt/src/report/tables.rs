@@ -1,10 +1,12 @@
-//! The paper's Tables 3–5 as cells, rendered as Markdown (`table3.md` …) or as HTML (the
+//! The paper's Tables 3–5 (and Table 6, time-domain comfort on the bump roads) as cells, rendered as Markdown (`table3.md` …) or as HTML (the
 //! report) from the same content.
 
+use ride::comfort::{COMFORT_CODES, COMFORT_UNITS};
 use ride::{Metric, RideMetrics, DESIGN_UNITS, DESIGN_VARIABLES, PAPER_TABLE_4};
 
 use crate::objectives::Objective;
 use crate::output::{html_escape, sig};
+use crate::studydir::summary::BumpRoads;
 use crate::studydir::Point;
 
 /// A table of text cells; the first column is a row label.
@@ -116,6 +118,22 @@ pub fn table5(w: &RideMetrics, points: &[(&Point, f64)]) -> Cells {
     let header =
         ["point", "max |z̈p| [m/s²]", "improvement over W"].iter().map(|s| s.to_string()).collect();
     Cells { header, rows }
+}
+
+/// Table 6: the time-domain comfort (ISO 2631-1 §6) of the response point and W on the
+/// paper's bump roads, if the summary has it.
+pub fn comfort_table(label: &str, bumps: &BumpRoads) -> Option<Cells> {
+    let mut rows = Vec::new();
+    for (road, b) in [("bumps-low (1 Hz)", &bumps.low), ("bumps-high (50 Hz)", &bumps.high)] {
+        for (who, c) in [(label, b.point_comfort?), ("W", b.w_comfort?)] {
+            let mut r = vec![road.to_string(), who.to_string()];
+            r.extend(c.iter().map(|v| sig(*v, 4)));
+            rows.push(r);
+        }
+    }
+    let mut header = vec!["road".to_string(), "point".to_string()];
+    header.extend(COMFORT_CODES.iter().zip(COMFORT_UNITS).map(|(c, u)| format!("{c} [{u}]")));
+    Some(Cells { header, rows })
 }
 
 #[cfg(test)]

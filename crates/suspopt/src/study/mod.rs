@@ -8,6 +8,7 @@ pub mod progress;
 pub mod responses;
 pub mod run;
 pub mod setup;
+pub mod spectra;
 
 pub use points::choose_points;
 pub use progress::Progress;

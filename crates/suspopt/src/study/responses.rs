@@ -1,6 +1,7 @@
 //! The time responses of a chosen design against W: on the study road (the paper's
 //! Figs. 9–14, wheel quantities summed as Σ_i |·|) and on the paper's two bump roads
-//! (Figs. 16, 18), with their exact peak seat accelerations.
+//! (Figs. 16, 18), with their exact peak seat accelerations and time-domain comfort
+//! (ISO 2631-1 VDV, MTVV: shocks are what they are for).
 
 use ride::{Design, FullCarHistory, Metric, RideOutput, Road, SimOptions, Vehicle};
 
@@ -59,7 +60,11 @@ pub fn write(
     ] {
         let mut s = Series { time: Vec::new(), columns: Vec::new() };
         let mut sa = Vec::new();
+        let mut comfort = Vec::new();
         for (who, d) in &designs {
+            let c = ride::comfort::seat_comfort(vehicle, d, &road, sample)
+                .map_err(|e| Error::model(format!("comfort on {}", describe(&road)), e))?;
+            comfort.push(c.to_array());
             let (h, peak) = history(vehicle, d, &road, sample, duration)?;
             if s.columns.is_empty() {
                 let front_right = ride::Wheel::FrontRight.index();
@@ -82,6 +87,8 @@ pub fn write(
             point_sa: sa[0],
             w_sa: sa[1],
             improvement_percent: 100.0 * (sa[1] - sa[0]) / sa[1],
+            point_comfort: Some(comfort[0]),
+            w_comfort: Some(comfort[1]),
         });
     }
     Ok(BumpRoads { low: peaks[0], high: peaks[1] })

@@ -97,6 +97,8 @@ pub struct RunExtras {
     pub response_point: Option<ResponsePoint>,
     /// Peak seat accelerations on the bump roads.
     pub bump_roads: Option<BumpRoads>,
+    /// The spectra of the chosen points on a random road.
+    pub random_road: Option<crate::studydir::summary::RandomRoadResponses>,
     /// When the run started.
     pub start: std::time::Instant,
 }
@@ -138,6 +140,7 @@ pub fn run_summary(
         columns,
         response_point: extras.response_point,
         bump_roads: extras.bump_roads,
+        random_road: extras.random_road,
         wall_time_s: WallTime {
             total: extras.start.elapsed().as_secs_f64(),
             per_study: results.iter().map(|r| (r.name.clone(), r.wall_time)).collect(),

@@ -10,7 +10,7 @@
 //! | `history/<study>.csv` | [`HistoryRow`] |
 //! | `responses/*.csv` | [`Series`] |
 //! | `modes.csv` | [`DesignModes`] |
-//! | `table3.md` … `table5.md`, `report.html`, `figures/*.svg` | written by the report |
+//! | `table3.md` … `table6.md`, `report.html`, `figures/*.svg` | written by the report |
 //! | `checkpoints/<study>.json` | [`checkpoint::Checkpoint`], for `--resume` |
 //! | `.suspopt-study`, `.suspopt-lock` | [`Marker`] (command and state), [`DirLock`] |
 

@@ -19,10 +19,10 @@ pub fn study_road_columns(label: &str) -> Vec<String> {
         .collect()
 }
 
-/// Sampled signals on one time grid.
+/// Sampled signals on one grid: of time, or (`responses/spectra.csv`) of frequency.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
-    /// Sample times, s, increasing.
+    /// Sample times, s (frequencies, Hz, in a spectra file), increasing.
     pub time: Vec<f64>,
     /// Named signals, each as long as `time`.
     pub columns: Vec<(String, Vec<f64>)>,
@@ -38,15 +38,30 @@ impl Series {
     /// Writes the file: the provenance line, the header and the rows (time with the
     /// decimals its sample step needs, signals in full precision).
     pub fn write(&self, path: &Path, provenance: &str) -> Result<()> {
-        let mut text = format!("# {provenance}\ntime");
+        let step = self.time.get(1).zip(self.time.first()).map_or(1.0, |(b, a)| b - a);
+        self.write_axis(path, provenance, "time", Some(time_decimals(step)))
+    }
+
+    /// Writes the file with `axis` as the first column's name (the spectra's `f_hz`),
+    /// written with `decimals` or in full precision.
+    pub fn write_axis(
+        &self,
+        path: &Path,
+        provenance: &str,
+        axis: &str,
+        decimals: Option<usize>,
+    ) -> Result<()> {
+        let mut text = format!("# {provenance}\n{axis}");
         for (name, _) in &self.columns {
             let _ = write!(text, ",{name}");
         }
         text.push('\n');
-        let step = self.time.get(1).zip(self.time.first()).map_or(1.0, |(b, a)| b - a);
-        let decimals = time_decimals(step);
         for (k, t) in self.time.iter().enumerate() {
-            let _ = write!(text, "{t:.decimals$}");
+            match decimals {
+                Some(decimals) => write!(text, "{t:.decimals$}"),
+                None => write!(text, "{t:e}"),
+            }
+            .expect("writing to a String");
             for (_, v) in &self.columns {
                 let _ = write!(text, ",{:e}", v[k]);
             }
@@ -57,8 +72,13 @@ impl Series {
 
     /// Reads a series whose header is exactly `time` then `columns`; time must increase.
     pub fn read(path: &Path, columns: &[&str]) -> Result<Self> {
+        Self::read_axis(path, "time", columns)
+    }
+
+    /// Reads a series whose header is exactly `axis` then `columns`; the axis must increase.
+    pub fn read_axis(path: &Path, axis: &str, columns: &[&str]) -> Result<Self> {
         let file = CsvFile::read(path)?;
-        let mut header = vec!["time".to_string()];
+        let mut header = vec![axis.to_string()];
         header.extend(columns.iter().map(|c| c.to_string()));
         file.expect_header(&header)?;
         let t = 0;
@@ -73,7 +93,7 @@ impl Series {
         for row in file.rows() {
             let now = row.number(t)?;
             if time.last().is_some_and(|&last| now <= last) {
-                return Err(row.damaged(format!("time {now} does not increase")));
+                return Err(row.damaged(format!("{axis} {now} does not increase")));
             }
             time.push(now);
             for (name, v) in &mut columns {

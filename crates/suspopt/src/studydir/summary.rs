@@ -80,6 +80,27 @@ pub struct BumpPeak {
     pub w_sa: f64,
     /// 100 (W − point)/W.
     pub improvement_percent: f64,
+    /// The response point's time-domain comfort `aw_SA VDV_SA MTVV_SA CF_SA` on this road
+    /// ([`ride::comfort`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub point_comfort: Option<[f64; 4]>,
+    /// W's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub w_comfort: Option<[f64; 4]>,
+}
+
+/// The chosen points and W on a random-road study's road (`responses/spectra.csv`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RandomRoadResponses {
+    /// The road, described.
+    pub road: String,
+    /// The designs of the spectra, W last.
+    pub designs: Vec<String>,
+    /// Their stochastic `aw_SA`, m/s².
+    pub aw_sa: Vec<f64>,
+    /// Their stochastic `av`, m/s².
+    pub av: Vec<f64>,
 }
 
 /// The paper's two bump roads (SPEC §2).
@@ -156,6 +177,9 @@ pub struct Summary {
     pub response_point: Option<ResponsePoint>,
     /// Peak seat accelerations on the bump roads (`reproduce`).
     pub bump_roads: Option<BumpRoads>,
+    /// The spectra of the chosen points on a random-road study's road.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub random_road: Option<RandomRoadResponses>,
     /// Wall times.
     pub wall_time_s: WallTime,
     /// The whole configuration of the run.

@@ -1,0 +1,49 @@
+//! `suspopt frf`: the frequency response of every ride output to a unit input at each
+//! wheel on a log grid, and on a random road each output's PSD (weighted where SPEC §7
+//! weights it). Columns: [`crate::spectra::frf_columns`].
+
+use std::fmt::Write as _;
+
+use crate::cli::args::FrfArgs;
+use crate::cli::inputs::{load_config, road, single_design};
+use crate::error::Result;
+use crate::output::{exact, write_atomic};
+use crate::roads::describe;
+use crate::spectra::{frf_columns, frf_table, log_grid};
+
+/// Runs the command.
+pub fn run(a: &FrfArgs) -> Result<()> {
+    let config = load_config(&a.config)?;
+    let (name, design) = single_design(&a.design)?;
+    let random =
+        if a.road.road.is_some() || a.road.speed.is_some() || config.road().random().is_some() {
+            let r = road(&a.road, &config)?;
+            r.random().copied().map(|rr| (rr, describe(&r)))
+        } else {
+            None
+        };
+    let grid = log_grid(a.fmin, a.fmax, a.points)?;
+    let rows = frf_table(&config.vehicle, &design, random.as_ref().map(|r| &r.0), &grid)?;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "# suspopt {} frf: design {name} ({}); {}; magnitude per unit input at one wheel (m, or rad, or N per m of road), phase in degrees; PSDs one-sided per Hz",
+        env!("CARGO_PKG_VERSION"),
+        ride::DESIGN_VARIABLES
+            .iter()
+            .zip(design.to_array())
+            .map(|(n, v)| format!("{n} = {v}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        random.as_ref().map_or("no road PSD (give --road iso8608:…)".to_string(), |r| format!("road {}", r.1)),
+    );
+    out.push_str(&frf_columns(random.is_some()).join(","));
+    out.push('\n');
+    for row in rows {
+        out.push_str(&row.iter().map(|v| exact(*v)).collect::<Vec<_>>().join(","));
+        out.push('\n');
+    }
+    write_atomic(&a.out, out.as_bytes())?;
+    eprintln!("wrote {} ({} frequencies, {name})", a.out.display(), grid.len());
+    Ok(())
+}

@@ -1,0 +1,190 @@
+//! SVG figures of frequency-domain responses (plotters): lines on logarithmic axes, and
+//! comfort values against the ISO 2631-1 Annex C reaction bands.
+
+use plotters::prelude::*;
+
+use crate::error::Result;
+use crate::output::sig;
+use crate::report::plots::{err, legend, range, Line, SIZE};
+use crate::spectra::COMFORT_BANDS;
+
+/// Tick labels of a log10 axis: the value 10^v, in powers of ten far from 1.
+fn decades(v: &f64) -> String {
+    if (-2.0..=3.0).contains(v) {
+        sig(10f64.powf(*v), 2)
+    } else {
+        format!("{:.1e}", 10f64.powf(*v))
+    }
+}
+
+/// Lines on a log-x axis (and log-y if `log_y`); non-positive values are left out of a
+/// log axis.
+pub fn log_lines(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Line<'_>],
+    log_y: bool,
+) -> Result<String> {
+    let map = |p: &(f64, f64)| -> Option<(f64, f64)> {
+        let y = if log_y { (p.1 > 0.0).then(|| p.1.log10())? } else { p.1 };
+        (p.0 > 0.0).then(|| (p.0.log10(), y))
+    };
+    let data: Vec<Vec<(f64, f64)>> =
+        series.iter().map(|s| s.points.iter().filter_map(map).collect()).collect();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let xr = range(data.iter().flatten().map(|p| p.0));
+        let yr = range(data.iter().flatten().map(|p| p.1));
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(80)
+            .build_cartesian_2d(xr, yr)
+            .map_err(err)?;
+        let linear = |v: &f64| sig(*v, 3);
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc(x_label)
+            .y_desc(y_label)
+            .x_label_formatter(&decades)
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 16));
+        if log_y {
+            mesh.y_label_formatter(&decades);
+        } else {
+            mesh.y_label_formatter(&linear);
+        }
+        mesh.draw().map_err(err)?;
+        for (s, points) in series.iter().zip(&data) {
+            let c = s.colour;
+            chart
+                .draw_series(LineSeries::new(points.iter().copied(), c.stroke_width(2)))
+                .map_err(err)?
+                .label(s.name.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                });
+        }
+        legend(&mut chart)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
+/// One design's comfort values for [`comfort_bands`].
+pub struct ComfortMark {
+    /// Its name.
+    pub name: String,
+    /// `aw_SA`, m/s².
+    pub aw: f64,
+    /// `av`, m/s².
+    pub av: f64,
+    /// Its colour.
+    pub colour: RGBColor,
+}
+
+/// `aw_SA` (dots) and `av` (triangles) per design over the ISO 2631-1 Annex C reaction
+/// bands (shaded, overlapping as in the standard).
+pub fn comfort_bands(title: &str, marks: &[ComfortMark]) -> Result<String> {
+    let top = marks.iter().map(|m| m.aw.max(m.av)).fold(0.7, f64::max) * 1.15;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let n = marks.len().max(1) as f64;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(80)
+            .build_cartesian_2d(-0.5..n + 1.5, 0.0..top)
+            .map_err(err)?;
+        let names: Vec<String> = marks.iter().map(|m| m.name.clone()).collect();
+        let label = move |v: &f64| {
+            let k = v.round();
+            if (v - k).abs() < 1e-9 && k >= 0.0 {
+                names.get(k as usize).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
+        };
+        chart
+            .configure_mesh()
+            .x_desc("design")
+            .y_desc("m/s²")
+            .x_labels(marks.len() * 2 + 4)
+            .x_label_formatter(&label)
+            .y_label_formatter(&|v: &f64| sig(*v, 2))
+            .disable_x_mesh()
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 16))
+            .draw()
+            .map_err(err)?;
+        let shades = [
+            RGBColor(44, 160, 44),
+            RGBColor(160, 200, 60),
+            RGBColor(230, 200, 40),
+            RGBColor(255, 150, 40),
+            RGBColor(230, 80, 40),
+            RGBColor(180, 30, 30),
+        ];
+        for ((lo, hi, name), c) in COMFORT_BANDS.iter().zip(shades) {
+            if *lo >= top {
+                continue;
+            }
+            let (shown_hi, hi) = (*hi, hi.min(top));
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(-0.5, *lo), (n + 1.5, hi)],
+                    c.mix(0.12).filled(),
+                )))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    format!(
+                        "{name} ({}–{})",
+                        sig(*lo, 3),
+                        if shown_hi.is_finite() { sig(shown_hi, 3) } else { "…".into() }
+                    ),
+                    (n - 0.3, 0.5 * (lo + hi)),
+                    ("sans-serif", 12).into_font().color(&c),
+                )))
+                .map_err(err)?;
+        }
+        for (k, m) in marks.iter().enumerate() {
+            let x = k as f64;
+            let c = m.colour;
+            chart
+                .draw_series(std::iter::once(Circle::new((x, m.aw), 6, c.filled())))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(TriangleMarker::new((x, m.av), 7, c.stroke_width(2))))
+                .map_err(err)?;
+        }
+        chart
+            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+            .map_err(err)?
+            .label("aw_SA (seat, Wk)")
+            .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.filled()));
+        chart
+            .draw_series(std::iter::empty::<TriangleMarker<(f64, f64), i32>>())
+            .map_err(err)?
+            .label("av (seat, pitch, roll)")
+            .legend(|(x, y)| TriangleMarker::new((x + 10, y), 6, BLACK.stroke_width(2)));
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}

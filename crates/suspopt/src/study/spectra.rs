@@ -1,0 +1,64 @@
+//! The frequency-domain responses of a random-road study's chosen points and W: the seat's
+//! heave transmissibility and the Wk-weighted seat-acceleration PSD on the study's first
+//! random road (`responses/spectra.csv`), with each design's stochastic `aw_SA` and `av`
+//! for the summary — so that the report draws them without model work.
+
+use ride::spectral::{stochastic, RandomRoad};
+use ride::{Design, Vehicle};
+
+use crate::error::{Error, Result};
+use crate::spectra::{log_grid, seat_transmissibility, weighted_seat_psd};
+use crate::studydir::summary::RandomRoadResponses;
+use crate::studydir::{Series, StudyDir};
+
+/// File stem of the spectra (`responses/spectra.csv`).
+pub const SPECTRA: &str = "spectra";
+
+/// Frequencies of the spectra: 0.1–100 Hz, 241 points (40 per decade).
+pub fn grid() -> Vec<f64> {
+    log_grid(0.1, 100.0, 121 + 120).expect("a valid grid")
+}
+
+/// The columns of `responses/spectra.csv` after `f_hz`: per design `<name>_T` (seat heave
+/// transmissibility) and `<name>_wpsd` (Wk-weighted seat PSD, (m/s²)²/Hz).
+pub fn spectra_columns(names: &[String]) -> Vec<String> {
+    names.iter().flat_map(|n| [format!("{n}_T"), format!("{n}_wpsd")]).collect()
+}
+
+/// Writes the spectra of `designs` (named; W is added last) on `road`.
+pub fn write(
+    dir: &StudyDir,
+    vehicle: &Vehicle,
+    road: &RandomRoad,
+    road_name: &str,
+    designs: &[(String, Design)],
+) -> Result<RandomRoadResponses> {
+    let mut all = designs.to_vec();
+    all.push(("W".into(), Design::W));
+    let f = grid();
+    let mut series = Series { time: f.clone(), columns: Vec::new() };
+    let (mut aw, mut av) = (Vec::new(), Vec::new());
+    for (name, d) in &all {
+        let model = |e| Error::model(format!("spectra of {name} on {road_name}"), e);
+        series.columns.push((format!("{name}_T"), seat_transmissibility(vehicle, d, &f)?));
+        series.columns.push((format!("{name}_wpsd"), weighted_seat_psd(vehicle, d, road, &f)?));
+        let m = stochastic(vehicle, d, road).map_err(model)?.metrics;
+        aw.push(m.aw_SA);
+        av.push(m.av);
+    }
+    series.write_axis(
+        &dir.response(SPECTRA),
+        &format!(
+            "suspopt {}: seat heave transmissibility |z̈p/z̈_road| (all wheels together) and Wk-weighted seat-acceleration PSD [(m/s²)²/Hz] on {road_name}",
+            env!("CARGO_PKG_VERSION")
+        ),
+        "f_hz",
+        None,
+    )?;
+    Ok(RandomRoadResponses {
+        road: road_name.to_string(),
+        designs: all.into_iter().map(|(n, _)| n).collect(),
+        aw_sa: aw,
+        av,
+    })
+}
