@@ -154,6 +154,9 @@ impl Scenarios {
         };
         match &o.at {
             At::Only if self.is_single() => Ok(Source::One(check(0)?)),
+            // No declared scenarios, only roads named by codes: a plain code is the study's
+            // own road (`SA,aw_SA@iso8608:C` is SA on the study road).
+            At::Only if !self.scenarios.iter().any(|s| s.declared) => Ok(Source::One(check(0)?)),
             At::Only => Err(Error::input(format!(
                 "{o}: the study has several scenarios: say where, e.g. {q}@{}, {q}@max or {q}@mean",
                 self.scenarios[0].name,
