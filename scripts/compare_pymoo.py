@@ -57,6 +57,67 @@ def nsga2_speed(repeats=7):
     print(f"  moea is {m_theirs / m_ours:.1f}x faster")
 
 
+# Deb & Jain's settings (their Table I-III): problem, objectives, partitions, generations.
+NSGA3_CASES = [
+    ("dtlz1", 3, 12, 400),
+    ("dtlz2", 3, 12, 250),
+    ("dtlz2", 5, 6, 350),
+    ("dtlz4", 3, 12, 600),
+]
+
+
+def read_front(path):
+    import numpy as np
+
+    return np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+
+
+def nsga3_igd(seeds=(1, 2, 3, 4, 5)):
+    """Median IGD over five seeds of moea's and pymoo's NSGA-III, against the same analytic
+    front (pymoo's ``pareto_front(ref_dirs)`` on the run's own reference directions)."""
+    import tempfile
+
+    import numpy as np
+    from pymoo.algorithms.moo.nsga3 import NSGA3
+    from pymoo.indicators.igd import IGD
+    from pymoo.optimize import minimize
+    from pymoo.problems import get_problem
+    from pymoo.util.ref_dirs import get_reference_directions
+
+    build_solve()
+    print(f"NSGA-III, median IGD over seeds {list(seeds)} (pymoo {__import__('pymoo').__version__})")
+    print("| problem | M | variables | directions | population | generations | moea IGD (median) | pymoo IGD (median) | moea / pymoo |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    tmp = Path(tempfile.mkdtemp())
+    for name, m, p, gens in NSGA3_CASES:
+        ref_dirs = get_reference_directions("das-dennis", m, n_partitions=p)
+        pop = -(-len(ref_dirs) // 4) * 4
+        # Deb & Jain's k (5 for DTLZ1, 10 otherwise), as moea's problems: pymoo's own
+        # default n_var (7 and 10) would give DTLZ2 with 5 objectives only k = 6.
+        k = 5 if name == "dtlz1" else 10
+        problem = get_problem(name, n_var=m + k - 1, n_obj=m)
+        indicator = IGD(problem.pareto_front(ref_dirs))
+        ours, theirs = [], []
+        for seed in seeds:
+            out = tmp / f"{name}-{m}-{seed}.csv"
+            subprocess.run(
+                [str(SOLVE), "--algorithm", "nsga3", "--problem", name, "--objectives", str(m),
+                 # pymoo counts the initial population as generation 1: the same evaluations.
+                 "--partitions", str(p), "--pop", str(pop), "--generations", str(gens - 1),
+                 "--seed", str(seed), "--out", str(out)],
+                check=True, capture_output=True,
+            )
+            ours.append(indicator(read_front(out)))
+            res = minimize(problem, NSGA3(ref_dirs=ref_dirs, pop_size=pop), ("n_gen", gens),
+                           seed=seed, verbose=False)
+            theirs.append(indicator(res.F))
+        mo, mt = statistics.median(ours), statistics.median(theirs)
+        print(f"| {name.upper()} | {m} | {m + k - 1} | {len(ref_dirs)} | {pop} | {gens} | {mo:.3e} | {mt:.3e} | {mo / mt:.3f} |")
+        sys.stdout.flush()
+        print(f"    moea  {', '.join(f'{v:.3e}' for v in ours)}", file=sys.stderr)
+        print(f"    pymoo {', '.join(f'{v:.3e}' for v in theirs)}", file=sys.stderr)
+
+
 if __name__ == "__main__":
     what = sys.argv[1] if len(sys.argv) > 1 else "nsga2-speed"
-    {"nsga2-speed": nsga2_speed}[what]()
+    {"nsga2-speed": nsga2_speed, "nsga3-igd": nsga3_igd}[what]()

@@ -56,6 +56,51 @@ fn hv_rec(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
     }
 }
 
+/// The hypervolume by Monte Carlo: the box from the points' componentwise minimum to
+/// `reference` sampled at `samples` uniform points of a seeded stream, the dominated
+/// fraction times the box's volume. Deterministic for a seed; relative standard error
+/// `√((1−q)/(q·samples))` for a dominated fraction q (under 1 % at q ≥ 0.1 and 10⁵
+/// samples). For four or more objectives, where the exact methods grow as n^{m−1}.
+///
+/// ```
+/// let pts = vec![vec![0.5, 0.5, 0.5, 0.5]];
+/// let hv = moea::indicators::hypervolume_estimate(&pts, &[1.0; 4], 20_000, 1);
+/// // The box from the point to the reference is all dominated: exactly 0.5⁴.
+/// assert!((hv - 0.0625).abs() < 1e-12);
+/// ```
+pub fn hypervolume_estimate(
+    points: &[Vec<f64>],
+    reference: &[f64],
+    samples: usize,
+    seed: u64,
+) -> f64 {
+    use rand::{Rng, SeedableRng};
+    let inside: Vec<&[f64]> = points
+        .iter()
+        .map(|p| p.as_slice())
+        .filter(|p| p.iter().zip(reference).all(|(a, r)| a < r))
+        .collect();
+    if inside.is_empty() || samples == 0 {
+        return 0.0;
+    }
+    let m = reference.len();
+    let lo: Vec<f64> =
+        (0..m).map(|j| inside.iter().map(|p| p[j]).fold(f64::INFINITY, f64::min)).collect();
+    let volume: f64 = (0..m).map(|j| reference[j] - lo[j]).product();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut x = vec![0.0; m];
+    let mut hits = 0usize;
+    for _ in 0..samples {
+        for j in 0..m {
+            x[j] = lo[j] + rng.gen::<f64>() * (reference[j] - lo[j]);
+        }
+        if inside.iter().any(|p| p.iter().zip(&x).all(|(a, b)| a <= b)) {
+            hits += 1;
+        }
+    }
+    volume * hits as f64 / samples as f64
+}
+
 fn distance(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
 }

@@ -8,10 +8,13 @@
 //! - [`survival`]: NSGA-II's rank-and-crowding survival;
 //! - [`state`]: the population and counters every algorithm shares, and its checkpoints;
 //! - [`nsga2`]: NSGA-II as one [`Algorithm`] step per generation;
+//! - [`reference`]: Das–Dennis and two-layer reference directions;
+//! - [`niching`]: NSGA-III's normalisation, association and niching;
+//! - [`nsga3`]: NSGA-III on the same state, operators and loop;
 //! - [`termination`]: [`run`], termination criteria and why a run stopped;
 //! - [`indicators`]: hypervolume, GD, IGD, IGD+;
 //! - [`decision`]: extremes, knee and utopia-point selection;
-//! - [`problems`]: ZDT1–4, 6 and DTLZ1, 2 with analytic fronts.
+//! - [`problems`]: ZDT1–4, 6 and DTLZ1–4 (any number of objectives) with analytic fronts.
 //!
 //! ```
 //! use moea::{problems::Zdt, run, Algorithm, Nsga2, SbxPm, Termination, Variation};
@@ -29,10 +32,13 @@ pub mod decision;
 pub mod dominance;
 pub mod error;
 pub mod indicators;
+pub mod niching;
 pub mod nsga2;
+pub mod nsga3;
 pub mod operators;
 pub mod problem;
 pub mod problems;
+pub mod reference;
 pub mod state;
 pub mod survival;
 pub mod termination;
@@ -40,6 +46,7 @@ pub mod variation;
 
 pub use error::MoeaError;
 pub use nsga2::{Nsga2, Nsga2State};
+pub use nsga3::{Nsga3, Nsga3State};
 pub use problem::{evaluate_batch, Evaluation, Problem};
 pub use state::{Individual, State};
 pub use termination::{run, Algorithm, Termination, TerminationReason};

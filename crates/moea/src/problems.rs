@@ -126,11 +126,12 @@ impl Problem for Zdt {
 /// A DTLZ problem with `m` objectives and `m + k − 1` variables in [0, 1].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Dtlz {
-    /// 1 (linear front Σf = 1/2) or 2 (spherical front Σf² = 1).
+    /// 1 (linear front Σf = 1/2), 2, 3 or 4 (spherical front Σf² = 1; 3 with DTLZ1's
+    /// multimodal g, 4 with the biased mapping x ↦ x¹⁰⁰).
     pub kind: u8,
     /// Number of objectives m.
     pub objectives: usize,
-    /// Size of the distance part k (standard: 5 for DTLZ1, 10 for DTLZ2).
+    /// Size of the distance part k (standard: 5 for DTLZ1, 10 for DTLZ2–4).
     pub k: usize,
 }
 
@@ -145,6 +146,28 @@ impl Dtlz {
         Self { kind: 2, objectives: m, k: 10 }
     }
 
+    /// DTLZ3 with the standard k = 10: DTLZ2's sphere behind DTLZ1's 3^k − 1 local fronts.
+    pub fn dtlz3(m: usize) -> Self {
+        Self { kind: 3, objectives: m, k: 10 }
+    }
+
+    /// DTLZ4 with the standard k = 10: DTLZ2 with the position variables raised to 100,
+    /// which crowds designs towards the front's edges.
+    pub fn dtlz4(m: usize) -> Self {
+        Self { kind: 4, objectives: m, k: 10 }
+    }
+
+    /// The problem of DTLZ `kind` (1–4) with its standard k.
+    pub fn new(kind: u8, m: usize) -> Option<Self> {
+        match kind {
+            1 => Some(Self::dtlz1(m)),
+            2 => Some(Self::dtlz2(m)),
+            3 => Some(Self::dtlz3(m)),
+            4 => Some(Self::dtlz4(m)),
+            _ => None,
+        }
+    }
+
     /// Exact hypervolume of the analytic front for the reference point (r, …, r), r ≥ 1:
     /// the box minus the simplex Σf < 1/2 (DTLZ1) or the ball octant Σf² < 1 (DTLZ2).
     pub fn front_hypervolume(&self, r: f64) -> f64 {
@@ -157,6 +180,23 @@ impl Dtlz {
             let ball = PI.powf(m as f64 / 2.0) / gamma_half(self.objectives + 2);
             r.powi(m) - ball / 2f64.powi(m)
         }
+    }
+
+    /// The analytic front where it meets the reference directions `w` (on the simplex):
+    /// `w/2` on DTLZ1's plane, `w/|w|` on the sphere — the reference set of IGD, as pymoo
+    /// takes it.
+    pub fn front_on(&self, directions: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        directions
+            .iter()
+            .map(|w| {
+                if self.kind == 1 {
+                    w.iter().map(|v| 0.5 * v).collect()
+                } else {
+                    let n = w.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    w.iter().map(|v| v / n).collect()
+                }
+            })
+            .collect()
     }
 
     /// Points of the analytic front on a grid of `per_axis` values of each angle/weight.
@@ -221,12 +261,15 @@ impl Problem for Dtlz {
         let m = self.objectives;
         let xm = &x[m - 1..];
         let mut f = vec![0.0; m];
-        if self.kind == 1 {
-            let g = 100.0
+        let rastrigin = || {
+            100.0
                 * (xm.len() as f64
                     + xm.iter()
                         .map(|v| (v - 0.5).powi(2) - (20.0 * PI * (v - 0.5)).cos())
-                        .sum::<f64>());
+                        .sum::<f64>())
+        };
+        if self.kind == 1 {
+            let g = rastrigin();
             for (j, fj) in f.iter_mut().enumerate() {
                 let mut v = 0.5 * (1.0 + g);
                 v *= x[..m - 1 - j].iter().product::<f64>();
@@ -236,12 +279,18 @@ impl Problem for Dtlz {
                 *fj = v;
             }
         } else {
-            let g: f64 = xm.iter().map(|v| (v - 0.5).powi(2)).sum();
+            let g: f64 = if self.kind == 3 {
+                rastrigin()
+            } else {
+                xm.iter().map(|v| (v - 0.5).powi(2)).sum()
+            };
+            let position = |t: f64| if self.kind == 4 { t.powi(100) } else { t };
             for (j, fj) in f.iter_mut().enumerate() {
                 let mut v = 1.0 + g;
-                v *= x[..m - 1 - j].iter().map(|t| (t * PI / 2.0).cos()).product::<f64>();
+                v *=
+                    x[..m - 1 - j].iter().map(|&t| (position(t) * PI / 2.0).cos()).product::<f64>();
                 if j > 0 {
-                    v *= (x[m - 1 - j] * PI / 2.0).sin();
+                    v *= (position(x[m - 1 - j]) * PI / 2.0).sin();
                 }
                 *fj = v;
             }
@@ -273,6 +322,28 @@ mod tests {
         assert!((f.iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-14);
         let f = Dtlz::dtlz1(3).evaluate(&[0.3, 0.7, 0.5, 0.5, 0.5, 0.5, 0.5]).unwrap().f;
         assert!((f.iter().sum::<f64>() - 0.5).abs() < 1e-14);
+        // DTLZ3 and DTLZ4 with 5 objectives: on the unit sphere at x_M = 0.5.
+        for p in [Dtlz::dtlz3(5), Dtlz::dtlz4(5)] {
+            let mut x = vec![0.5; 14];
+            x[..4].copy_from_slice(&[0.9, 0.2, 0.6, 0.95]);
+            let f = p.evaluate(&x).unwrap().f;
+            assert_eq!(f.len(), 5);
+            assert!((f.iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-14, "{p:?}");
+            // Off the distance optimum, g > 0 lifts the point off the sphere.
+            x[10] = 0.9;
+            let f = p.evaluate(&x).unwrap().f;
+            assert!(f.iter().map(|v| v * v).sum::<f64>() > 1.0 + 1e-3);
+        }
+        // DTLZ4's bias: x1 = 0.9 maps to 0.9¹⁰⁰ ≈ 2.7e-5, so f_M = sin(π/2·2.7e-5)(1 + g).
+        let mut x = vec![0.5; 12];
+        x[0] = 0.9;
+        x[1] = 0.3;
+        let f = Dtlz::dtlz4(3).evaluate(&x).unwrap().f;
+        assert!((f[2] - (0.9f64.powi(100) * PI / 2.0).sin()).abs() < 1e-15);
+        assert_eq!(Dtlz::new(3, 3), Some(Dtlz::dtlz3(3)));
+        assert_eq!(Dtlz::new(5, 3), None);
+        let ref_front = Dtlz::dtlz2(3).front_on(&[vec![1.0, 0.0, 0.0], vec![0.5, 0.5, 0.0]]);
+        assert!((ref_front[1][0] - 0.5f64.sqrt()).abs() < 1e-15);
     }
 
     #[test]

@@ -182,6 +182,11 @@ impl State {
         self.generation += 1;
     }
 
+    /// The run's random stream.
+    pub(crate) fn rng(&mut self) -> &mut ChaCha8Rng {
+        &mut self.rng
+    }
+
     pub(crate) fn set_population(&mut self, p: Vec<Individual>) {
         self.population = p;
     }

@@ -5,6 +5,7 @@
 //! - [`ArithmeticGaussian`]: parents drawn uniformly at random, arithmetic crossover and
 //!   Gaussian mutation of a few genes, as in the widely used MATLAB NSGA-II code.
 
+use rand::seq::SliceRandom;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -36,6 +37,9 @@ pub struct SbxPm {
     pub eta_c: f64,
     /// Per-variable mutation probability; `None` is 1/n (default).
     pub mutation_probability: Option<f64>,
+    /// Probability that a child is mutated at all (default 1; pymoo's `PM(prob=0.9)` is
+    /// 0.9, which [`SbxPm::nsga3`] takes).
+    pub mutation_individual_probability: f64,
     /// Polynomial-mutation distribution index η_m (default 20).
     pub eta_m: f64,
     /// How parents are picked.
@@ -48,6 +52,7 @@ impl Default for SbxPm {
             crossover_probability: 0.9,
             eta_c: 15.0,
             mutation_probability: None,
+            mutation_individual_probability: 1.0,
             eta_m: 20.0,
             tournament: Tournament::DominanceCrowding,
         }
@@ -56,11 +61,13 @@ impl Default for SbxPm {
 
 impl SbxPm {
     /// The settings of Deb & Jain's NSGA-III as pymoo runs it: every pair crossed with
-    /// η_c = 30, η_m = 20, tournament on violation then at random.
+    /// η_c = 30, a child mutated with probability 0.9 (then each variable with 1/n, η_m =
+    /// 20), tournament on violation then at random.
     pub fn nsga3() -> Self {
         Self {
             crossover_probability: 1.0,
             eta_c: 30.0,
+            mutation_individual_probability: 0.9,
             tournament: Tournament::ViolationRandom,
             ..Self::default()
         }
@@ -122,6 +129,7 @@ impl Variation {
                 if let Some(p) = s.mutation_probability {
                     unit("mutation_probability", p)?;
                 }
+                unit("mutation_individual_probability", s.mutation_individual_probability)?;
                 positive("eta_c", s.eta_c)?;
                 positive("eta_m", s.eta_m)
             }
@@ -184,21 +192,66 @@ fn tournament(kind: Tournament, pop: &[Individual], rng: &mut impl Rng) -> usize
     }
 }
 
+/// The contestants of `count` binary tournaments on random permutations of the population
+/// (pymoo's `TournamentSelection`): every member meets the same number of rivals, give or
+/// take one.
+fn permuted_pairs(count: usize, size: usize, rng: &mut impl Rng) -> Vec<(usize, usize)> {
+    let mut slots = Vec::with_capacity(2 * count + size);
+    while slots.len() < 2 * count {
+        let mut p: Vec<usize> = (0..size).collect();
+        p.shuffle(rng);
+        slots.extend(p);
+    }
+    slots.chunks(2).take(count).map(|c| (c[0], c[1])).collect()
+}
+
+/// The winner of a tournament by violation, then at random.
+fn violation_then_random(pop: &[Individual], a: usize, b: usize, rng: &mut impl Rng) -> usize {
+    let (pa, pb) = (&pop[a], &pop[b]);
+    if (pa.cv > 0.0 || pb.cv > 0.0) && pa.cv != pb.cv {
+        return if pa.cv < pb.cv { a } else { b };
+    }
+    if rng.gen::<bool>() {
+        a
+    } else {
+        b
+    }
+}
+
 fn sbx_pm(s: &SbxPm, state: &mut State) -> Vec<Vec<f64>> {
     let n = state.population_size();
     let (pop, bounds, rng) = state.parts();
     let pm = s.mutation_probability.unwrap_or(1.0 / bounds.len() as f64);
     let mut out = Vec::with_capacity(n);
+    // Violation-then-random tournaments run on permutations, all drawn first (pymoo);
+    // dominance-and-crowding ones pick contestants one at a time (Deb's NSGA-II).
+    let mut drawn = match s.tournament {
+        Tournament::ViolationRandom => {
+            let pairs = permuted_pairs(2 * n.div_ceil(2), pop.len(), rng);
+            let winners: Vec<usize> =
+                pairs.into_iter().map(|(a, b)| violation_then_random(pop, a, b, rng)).collect();
+            Some(winners.into_iter())
+        }
+        Tournament::DominanceCrowding => None,
+    };
     while out.len() < n {
-        let (a, b) = (tournament(s.tournament, pop, rng), tournament(s.tournament, pop, rng));
+        let (a, b) = match drawn.as_mut() {
+            Some(w) => (w.next().expect("enough winners"), w.next().expect("enough winners")),
+            None => (tournament(s.tournament, pop, rng), tournament(s.tournament, pop, rng)),
+        };
         let (p1, p2) = (&pop[a].x, &pop[b].x);
         let (mut c1, mut c2) = if rng.gen::<f64>() < s.crossover_probability {
             sbx(p1, p2, bounds, s.eta_c, rng)
         } else {
             (p1.clone(), p2.clone())
         };
-        polynomial_mutation(&mut c1, bounds, pm, s.eta_m, rng);
-        polynomial_mutation(&mut c2, bounds, pm, s.eta_m, rng);
+        for c in [&mut c1, &mut c2] {
+            // No coin at probability 1: NSGA-II's stream is that of a plain mutation.
+            let p = s.mutation_individual_probability;
+            if p >= 1.0 || rng.gen::<f64>() < p {
+                polynomial_mutation(c, bounds, pm, s.eta_m, rng);
+            }
+        }
         out.push(c1);
         if out.len() < n {
             out.push(c2);

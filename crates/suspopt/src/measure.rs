@@ -132,9 +132,8 @@ impl Scenarios {
             let stochastic = matches!(self.scenarios[i].road, AnyRoad::Random(_));
             stochastic == o.quantity.is_stochastic()
         };
-        let declared: Vec<usize> = (0..self.scenarios.len())
-            .filter(|&i| self.scenarios[i].declared || self.is_single())
-            .collect();
+        let declared: Vec<usize> =
+            (0..self.scenarios.len()).filter(|&i| self.scenarios[i].declared).collect();
         let check = |i: usize| -> Result<usize> {
             if measures(i) {
                 return Ok(i);
@@ -167,7 +166,10 @@ impl Scenarios {
             )?)),
             At::Max | At::Mean => {
                 if declared.is_empty() {
-                    return Err(Error::input(format!("{o}: no scenarios to aggregate over")));
+                    return Err(Error::input(format!(
+                        "{o}: no scenarios to aggregate over: declare them with [[scenario]] tables in the config (or write {} for the study's road)",
+                        o.quantity.code()
+                    )));
                 }
                 let ids = declared.iter().map(|&i| check(i)).collect::<Result<Vec<_>>>()?;
                 Ok(if o.at == At::Max {

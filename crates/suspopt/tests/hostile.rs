@@ -593,10 +593,16 @@ fn file_cases() -> Vec<Case> {
 #[test]
 fn every_bad_flag_value_and_file_is_refused_in_one_line_with_nothing_written() {
     let t = tempfile::tempdir().unwrap();
-    let cases: Vec<Case> = [config_cases(), flag_cases(), file_cases(), random::random_cases()]
-        .into_iter()
-        .flatten()
-        .collect();
+    let cases: Vec<Case> = [
+        config_cases(),
+        flag_cases(),
+        file_cases(),
+        random::random_cases(),
+        random::scenario_cases(),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
     let n = cases.len();
     assert!(n >= 300, "only {n} cases");
     let failures = run_all(cases, t.path());
@@ -642,35 +648,35 @@ fn damaged_checkpoints_and_foreign_runs_are_refused_before_anything_is_written()
     let edits: Vec<(&str, serde_json::Value)> = vec![
         ("generation rewound", {
             let mut w = v.clone();
-            w["state"]["state"]["generation"] = serde_json::json!(3);
+            w["state"]["nsga2"]["state"]["generation"] = serde_json::json!(3);
             w
         }),
         ("population cut to 3", {
             let mut w = v.clone();
-            w["state"]["state"]["population"].as_array_mut().unwrap().truncate(3);
+            w["state"]["nsga2"]["state"]["population"].as_array_mut().unwrap().truncate(3);
             w
         }),
         ("bounds swapped", {
             let mut w = v.clone();
-            let b = w["state"]["state"]["bounds"][0].clone();
-            w["state"]["state"]["bounds"][0] = serde_json::json!([b[1], b[0]]);
+            let b = w["state"]["nsga2"]["state"]["bounds"][0].clone();
+            w["state"]["nsga2"]["state"]["bounds"][0] = serde_json::json!([b[1], b[0]]);
             w
         }),
         ("random stream moved", {
             let mut w = v.clone();
-            let rng = &mut w["state"]["state"]["rng"];
+            let rng = &mut w["state"]["nsga2"]["state"]["rng"];
             let word = rng["word_pos"].as_u64().unwrap_or(0) + 4;
             rng["word_pos"] = serde_json::json!(word);
             w
         }),
         ("population emptied", {
             let mut w = v.clone();
-            w["state"]["state"]["population"] = serde_json::json!([]);
+            w["state"]["nsga2"]["state"]["population"] = serde_json::json!([]);
             w
         }),
         ("a design with 5 values", {
             let mut w = v.clone();
-            w["state"]["state"]["population"][0]["x"].as_array_mut().unwrap().pop();
+            w["state"]["nsga2"]["state"]["population"][0]["x"].as_array_mut().unwrap().pop();
             w
         }),
     ];

@@ -322,11 +322,31 @@ fn optimize_honours_objectives_and_constraints() {
     assert_eq!(ph[..5].join(","), "study,point,F1,F2,F3");
     assert_eq!(
         prow.iter().map(|r| r[1].as_str()).collect::<Vec<_>>(),
-        ["best SA", "best TF", "best SD", "Z"]
+        ["best SA", "best TF", "best SD", "U", "Z"]
     );
+    // U is the front's design nearest the utopia point of the front normalised to [0, 1]
+    // (brute force over the front file: SA, TF, SD are columns 6, 9, 11).
+    let f: Vec<[f64; 3]> =
+        rows.iter().map(|r| [6, 9, 11].map(|c| r[c].parse::<f64>().unwrap())).collect();
+    let lo: Vec<f64> =
+        (0..3).map(|j| f.iter().map(|p| p[j]).fold(f64::INFINITY, f64::min)).collect();
+    let hi: Vec<f64> =
+        (0..3).map(|j| f.iter().map(|p| p[j]).fold(f64::NEG_INFINITY, f64::max)).collect();
+    let dist = |p: &[f64; 3]| -> f64 {
+        (0..3)
+            .map(|j| if hi[j] > lo[j] { ((p[j] - lo[j]) / (hi[j] - lo[j])).powi(2) } else { 0.0 })
+            .sum()
+    };
+    let best = f.iter().map(dist).fold(f64::INFINITY, f64::min);
+    let u: [f64; 3] = [2, 3, 4].map(|c| prow[3][c].parse::<f64>().unwrap());
+    assert!((dist(&u) - best).abs() < 1e-12, "U at {} vs the nearest {best}", dist(&u));
     let v: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(v["constraints"][0], "SD<=0.2");
+    // Three objectives run NSGA-III by default, with the most Das–Dennis directions the
+    // population of 24 holds: 5 partitions, C(7, 2) = 21.
+    assert_eq!(v["studies"][0]["algorithm"], "nsga3");
+    assert_eq!(v["studies"][0]["directions"], 21);
     // SNC without scales is an input error.
     let o = bin()
         .args([

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::config::{Knee, Scheme};
+use crate::config::{AlgorithmChoice, Knee, Scheme};
 
 /// Designs passive car suspensions: simulate the 8-DOF full car, score ride comfort and
 /// safety, find Pareto fronts with NSGA-II.
@@ -69,6 +69,13 @@ pub struct StudyArgs {
     /// How the trade-off point Z is picked.
     #[arg(long, value_enum)]
     pub knee: Option<Knee>,
+    /// The optimizer (auto: NSGA-II for two objectives, NSGA-III for three or more).
+    #[arg(long, value_enum)]
+    pub algorithm: Option<AlgorithmChoice>,
+    /// NSGA-III's Das–Dennis partitions (default: the most reference directions the
+    /// population holds).
+    #[arg(long)]
+    pub partitions: Option<usize>,
     /// Worker threads, 1 to 256 (default: one per core); outputs do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -97,7 +104,8 @@ pub struct ReproduceArgs {
 /// `suspopt optimize`.
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
-    /// Comma-separated objectives: two or more of SA PA RA TF TV SD SNC SNS.
+    /// Comma-separated objectives: two or more of SA PA RA TF TV SD SNC SNS, the ten §7
+    /// codes on a random road, each optionally @SCENARIO, @max, @mean or @ROAD.
     #[arg(long)]
     pub objectives: Option<String>,
     /// A constraint such as 'SD<=0.2' (repeatable).

@@ -134,6 +134,12 @@ pub fn study_config(a: &StudyArgs) -> Result<Config> {
     if let Some(v) = a.knee {
         s.knee = v;
     }
+    if let Some(v) = a.algorithm {
+        s.algorithm = v;
+    }
+    if let Some(v) = a.partitions {
+        s.partitions = Some(v);
+    }
     config.validate()?;
     Ok(config)
 }

@@ -31,12 +31,16 @@ c_seat = { lower = 400.0, upper = 900.0 }         # c_p, N·s/m
 
 [road]
 speed = 20.0                    # v, m/s
-kind = "step"                   # "step", "bumps" or "profile"
+kind = "step"                   # "step", "bumps", "profile" or "iso8608"
 height = 0.05                   # h, m
 ramp_length = 0.0               # m; 0 is an ideal step
 # kind = "bumps": height = 0.05, wavelength = 20.0 (λ, m), count = 2
-# kind = "profile": file = "road.csv" (distance,height; relative to this file)
-#                   or points = [[0.0, 0.0], [1.0, 0.02], ...] (distance m, height m)
+# kind = "profile": file = "road.csv" (distance,height or distance,left,right; relative
+#                   to this file) or points = [[0.0, 0.0], [1.0, 0.02], ...] (m; or
+#                   [s, left, right] for two tracks)
+# kind = "iso8608": class = "C" (A–H) or gd0 = 256e-6 (m³), waviness = 2.0,
+#                   band = [0.01, 10.0] (cycles/m), coherence = "isotropic"
+#                   ("independent", "identical"): a random road (SPEC §7)
 "#;
 
 /// The study sections, appended to [`DEFAULT_CONFIG`] by `config --default-study`.
@@ -47,7 +51,12 @@ seed = 1                        # study k of a run uses seed + k
 population = 200                # N
 generations = 200               # per study
 scheme = "sbx-pm"               # "sbx-pm" (tournament, SBX, polynomial mutation) or "paper"
-knee = "distance"               # Z: "distance" (farthest from the line X–Y) or "utopia"
+knee = "distance"               # Z: "distance" (farthest below the plane through the
+                                # normalised extremes; the line X–Y for two) or "utopia"
+algorithm = "auto"              # "auto" (NSGA-II for 2 objectives, NSGA-III for 3 or
+                                # more), "nsga2" or "nsga3"
+# partitions = 12               # NSGA-III's Das–Dennis partitions (default: the most
+                                # reference directions the population holds)
 # The double-objective studies of `reproduce`: (comfort, safety); together they must
 # minimise each of SA PA RA TF TV SD once, for the scales of the weighted study.
 pairs = [["SA", "TF"], ["SA", "TV"], ["SA", "SD"], ["PA", "TF"], ["RA", "TF"]]
@@ -56,7 +65,31 @@ pairs = [["SA", "TF"], ["SA", "TV"], ["SA", "SD"], ["PA", "TF"], ["RA", "TF"]]
 weights = { SA = 1.0, PA = 1.0, RA = 1.0, TF = 1.0, TV = 1.0, SD = 1.0 }
 
 [optimize]
-objectives = ["SA", "TF"]       # two or more of SA PA RA TF TV SD SNC SNS
-constraints = []                # e.g. ["SD<=0.2", "TF<=40000"]
+objectives = ["SA", "TF"]       # two or more of SA PA RA TF TV SD SNC SNS (peak), or of
+                                # aw_SA aw_PA aw_RA av rms_SA rms_PA rms_RA rms_TF rms_TV
+                                # rms_SD on a random road; each may say where it is taken:
+                                # CODE@SCENARIO, CODE@max, CODE@mean (over the scenarios,
+                                # weighted) or CODE@ROAD (step, bumps-low, iso8608:C, …)
+constraints = []                # e.g. ["SD<=0.2", "TF<=40000", "SD@laden<=0.18"]
 # scales = { SA = 3.9, PA = 1.8, RA = 4.5, TF = 37000.0, TV = 4.3, SD = 0.11 }  # for SNC/SNS
+
+# Load cases, speeds and roads (none: the study runs on [vehicle] and [road] alone). Each
+# [[scenario]] has a unique name ([A-Za-z0-9_-]), and optionally a road (a --road
+# spelling), a speed, vehicle overrides (any [vehicle] key) and a weight for @mean.
+# The robust-design example of the docs — driver alone and laden, in town and faster,
+# objectives SA@max and TF@max:
+# [[scenario]]
+# name = "driver"
+# speed = 20.0
+# [[scenario]]
+# name = "driver-fast"
+# speed = 30.0
+# [[scenario]]
+# name = "laden"
+# vehicle = { sprung_mass = 2460.0, pitch_inertia = 4600.0 }
+# speed = 20.0
+# [[scenario]]
+# name = "laden-fast"
+# vehicle = { sprung_mass = 2460.0, pitch_inertia = 4600.0 }
+# speed = 30.0
 "#;

@@ -16,8 +16,8 @@ use serde::{Deserialize, Deserializer, Serialize};
 
 pub use defaults::{DEFAULT_CONFIG, DEFAULT_STUDY};
 pub use settings::{
-    Knee, OptimizeSettings, Scheme, StudySettings, DEFAULT_GENERATIONS, MAX_GENERATIONS,
-    MAX_POPULATION, MAX_SEED, PAPER_PAIRS,
+    AlgorithmChoice, Knee, OptimizeSettings, Scheme, StudySettings, DEFAULT_GENERATIONS,
+    MAX_GENERATIONS, MAX_POPULATION, MAX_SEED, PAPER_PAIRS,
 };
 
 use crate::error::{Error, Result};

@@ -28,13 +28,48 @@ impl Scheme {
         }
     }
 
-    /// The optimizer's variation with the reference defaults.
-    pub fn variation(self) -> moea::Variation {
+    /// The optimizer's variation with the reference defaults (NSGA-III's SBX settings are
+    /// Deb & Jain's: [`moea::SbxPm::nsga3`]).
+    pub fn variation(self, nsga3: bool) -> moea::Variation {
         match self {
+            Scheme::SbxPm if nsga3 => moea::Variation::SbxPm(moea::SbxPm::nsga3()),
             Scheme::SbxPm => moea::Variation::SbxPm(moea::SbxPm::default()),
             Scheme::Paper => {
                 moea::Variation::ArithmeticGaussian(moea::ArithmeticGaussian::default())
             }
+        }
+    }
+}
+
+/// The optimizer, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum AlgorithmChoice {
+    /// NSGA-II for two objectives, NSGA-III for three or more.
+    #[default]
+    Auto,
+    /// NSGA-II (rank and crowding).
+    Nsga2,
+    /// NSGA-III (reference directions).
+    Nsga3,
+}
+
+impl AlgorithmChoice {
+    /// The algorithm a study of `m` objectives runs.
+    pub fn resolve(self, m: usize) -> AlgorithmChoice {
+        match self {
+            AlgorithmChoice::Auto if m >= 3 => AlgorithmChoice::Nsga3,
+            AlgorithmChoice::Auto => AlgorithmChoice::Nsga2,
+            a => a,
+        }
+    }
+
+    /// The name used in flags and files.
+    pub fn name(self) -> &'static str {
+        match self {
+            AlgorithmChoice::Auto => "auto",
+            AlgorithmChoice::Nsga2 => "nsga2",
+            AlgorithmChoice::Nsga3 => "nsga3",
         }
     }
 }
@@ -81,6 +116,12 @@ pub struct StudySettings {
     pub scheme: Scheme,
     /// How Z is picked.
     pub knee: Knee,
+    /// The optimizer: `auto` (NSGA-II for two objectives, NSGA-III for more), `nsga2`,
+    /// `nsga3`.
+    pub algorithm: AlgorithmChoice,
+    /// NSGA-III's Das–Dennis partitions (default: the most directions the population holds).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub partitions: Option<usize>,
     /// The double-objective studies of `reproduce`: (comfort metric, safety metric).
     #[serde(deserialize_with = "pairs_of_two")]
     pub pairs: Vec<[Metric; 2]>,
@@ -122,6 +163,8 @@ impl Default for StudySettings {
             generations: DEFAULT_GENERATIONS,
             scheme: Scheme::SbxPm,
             knee: Knee::Distance,
+            algorithm: AlgorithmChoice::Auto,
+            partitions: None,
             pairs: PAPER_PAIRS.to_vec(),
             weights: RideMetrics::splat(1.0),
         }

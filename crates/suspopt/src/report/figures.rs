@@ -44,7 +44,7 @@ fn mark_kind(label: &PointLabel, objectives: &[Objective]) -> Option<MarkKind> {
         PointLabel::Z(_) => Some(MarkKind::Z),
         PointLabel::Best(o) if objectives.first() == Some(o) => Some(MarkKind::X),
         PointLabel::Best(o) if objectives.get(1) == Some(o) => Some(MarkKind::Y),
-        PointLabel::Best(_) => None,
+        PointLabel::Best(_) | PointLabel::U(_) => None,
     }
 }
 
@@ -80,7 +80,18 @@ pub fn fronts(
                 marks.push(Marked { label: p.label.to_string(), at, kind: MarkKind::Other });
             }
         }
-        let wat = (value(a, &summary.w), value(b, &summary.w));
+        let mut wat = (value(a, &summary.w), value(b, &summary.w));
+        if !(wat.0.is_finite() && wat.1.is_finite()) {
+            // Aggregates over scenarios (SA@max, …): W's objective values of the study.
+            let w = summary
+                .studies
+                .iter()
+                .find(|s| s.study == st.name)
+                .and_then(|s| s.w_objectives.as_ref());
+            if let Some(w) = w.filter(|w| w.len() >= 2) {
+                wat = (w[0], w[1]);
+            }
+        }
         let w_shown = wat.0.is_finite() && wat.1.is_finite();
         if w_shown {
             marks.push(Marked { label: "W".into(), at: wat, kind: MarkKind::W });

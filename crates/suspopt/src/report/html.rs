@@ -20,6 +20,7 @@ pub struct Tables {
     t4: Option<(String, Cells)>,
     t5: Option<Cells>,
     t6: Option<Cells>,
+    t7: Option<Cells>,
 }
 
 impl Tables {
@@ -48,6 +49,7 @@ impl Tables {
                 .as_ref()
                 .zip(s.bump_roads.as_ref())
                 .and_then(|(rp, b)| tables::comfort_table(rp.point.as_str(), b)),
+            t7: crate::report::scenarios::table(points, s),
         }
     }
 
@@ -89,10 +91,15 @@ impl Tables {
         if let Some(t6) = &self.t6 {
             out.push((6, format!("# {T6_TITLE}\n\n{T6_NOTE}\n\n{}{footer}", t6.markdown())));
         }
+        if let Some(t7) = &self.t7 {
+            out.push((7, format!("# {T7_TITLE}\n\n{T7_NOTE}\n\n{}{footer}", t7.markdown())));
+        }
         out
     }
 }
 
+const T7_TITLE: &str = "Table 7: the objectives in every scenario";
+const T7_NOTE: &str = "Each objective's quantity in each scenario for the chosen points and W: where each design is weakest. @max objectives take the largest of a row's values, @mean their weighted mean.";
 const T6_TITLE: &str = "Table 6: time-domain comfort on the paper's bump roads (ISO 2631-1)";
 const T6_NOTE: &str = "The Wk-weighted seat acceleration, exact at 1 ms (0.2 ms on the 50 Hz road) samples, from rest until 3 s after the last bump: its RMS aw_SA, vibration dose value VDV_SA, maximum 1 s running RMS MTVV_SA and crest factor CF_SA. A crest factor above 9 is where ISO 2631-1 says the RMS understates a shock and VDV should be used.";
 
@@ -139,6 +146,9 @@ pub fn page(s: &Summary, tables: &Tables, figures: &[Figure], modes: &[DesignMod
     }
     if let Some(t6) = &tables.t6 {
         section(&mut h, "table6", T6_TITLE, &format!("<p>{}</p>", esc(T6_NOTE)), t6);
+    }
+    if let Some(t7) = &tables.t7 {
+        section(&mut h, "table7", T7_TITLE, &format!("<p>{}</p>", esc(T7_NOTE)), t7);
     }
     h.push_str("<section id=\"figures\"><h2>Figures</h2>\n");
     for f in figures {

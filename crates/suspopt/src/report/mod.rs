@@ -7,7 +7,9 @@
 
 mod figures;
 mod html;
+mod many;
 pub mod plots;
+mod scenarios;
 mod spectrum_plots;
 pub mod tables;
 
@@ -89,6 +91,8 @@ pub fn write(dir: &StudyDir) -> Result<()> {
             Series::read_axis(&dir.response(crate::study::spectra::SPECTRA), "f_hz", &columns)?;
         figs.extend(figures::random_road(&spectra, rr)?);
     }
+    figs.extend(many::many_objective(&studies, &points, &summary)?);
+    figs.extend(scenarios::figures(&points, &summary)?);
     figs.push(figures::convergence(&studies)?);
     let tables = html::Tables::new(&summary, &points, paper);
     for (n, text) in tables.markdown(&summary) {

@@ -3,6 +3,7 @@
 //! ([`responses`]), and the files a finished study writes ([`files`]).
 
 pub mod files;
+pub mod optimizer;
 pub mod points;
 pub mod progress;
 pub mod responses;

@@ -7,16 +7,17 @@ use std::time::Instant;
 use moea::decision::{extremes, knee};
 use moea::dominance::lexicographic;
 use moea::indicators::hypervolume;
-use moea::{Algorithm, Nsga2, State};
+use moea::{Algorithm, State};
 use rand::SeedableRng;
 use rayon::prelude::*;
 use ride::Design;
 
-use crate::config::{Knee, Scheme};
+use crate::config::{AlgorithmChoice, Knee, Scheme};
 use crate::error::{Error, Result};
 use crate::measure::Values;
 use crate::objectives::Objective;
 use crate::problem::SuspensionProblem;
+use crate::study::optimizer::Optimizer;
 use crate::study::progress::{Bar, Progress};
 use crate::studydir::checkpoint::Checkpoint;
 use crate::studydir::HistoryRow;
@@ -57,6 +58,13 @@ pub struct StudyResult {
     pub extremes: Vec<usize>,
     /// Index in `front` of the trade-off point Z.
     pub knee: usize,
+    /// Index in `front` of the point nearest the normalised utopia point (U), for three or
+    /// more objectives.
+    pub utopia: Option<usize>,
+    /// W's objective values (none if W cannot be measured in some scenario).
+    pub w_objectives: Option<Vec<f64>>,
+    /// The optimizer's name and NSGA-III's number of reference directions.
+    pub algorithm: (&'static str, Option<usize>),
     /// Evaluations used.
     pub evaluations: usize,
     /// Designs of the final population that could not be measured in some scenario, and
@@ -82,6 +90,10 @@ pub struct StudyRun {
     pub scheme: Scheme,
     /// Knee method.
     pub knee: Knee,
+    /// The optimizer.
+    pub algorithm: AlgorithmChoice,
+    /// NSGA-III's partitions, if given.
+    pub partitions: Option<usize>,
     /// Where the checkpoint goes (`None`: none).
     pub checkpoint: Option<PathBuf>,
     /// Continue from the checkpoint if there is one.
@@ -110,7 +122,7 @@ impl StudyRun {
                 path.display()
             )));
         }
-        let generation = c.state.state.generation();
+        let generation = c.state.state().generation();
         if generation > self.generations {
             return Err(Error::input(format!(
                 "--resume: the checkpoint of study {} is at generation {generation}, beyond --generations {}; run without --resume",
@@ -122,7 +134,7 @@ impl StudyRun {
             return Err(Error::damaged(path, "its history does not match its state"));
         }
         c.state
-            .state
+            .state()
             .check_against(&self.problem)
             .map_err(|e| Error::damaged(path, e.to_string()))?;
         Ok(Some(c))
@@ -136,14 +148,21 @@ impl StudyRun {
         let (mut alg, mut history, reference) = match self.checkpoint_to_resume()? {
             Some(c) => {
                 let path = self.checkpoint.as_ref().expect("a checkpoint was read");
-                let alg = Nsga2::resume(&self.problem, c.state)
+                let alg = Optimizer::resume(&self.problem, c.state)
                     .map_err(|e| Error::damaged(path, e.to_string()))?;
                 (alg, c.history, c.reference)
             }
             None => {
                 let rng = rand_chacha::ChaCha8Rng::seed_from_u64(self.seed);
-                let alg = Nsga2::new(&self.problem, self.population, self.scheme.variation(), rng)
-                    .map_err(optimizer)?;
+                let alg = Optimizer::new(
+                    &self.problem,
+                    self.algorithm,
+                    self.population,
+                    self.scheme,
+                    self.partitions,
+                    rng,
+                )?
+                .map_err(optimizer)?;
                 // Over the measurable designs (all of them if none is).
                 let pop = alg.state().population();
                 let measured: Vec<&moea::Individual> =
@@ -178,6 +197,7 @@ impl StudyRun {
             )));
         };
         let unmeasured = self.unmeasured(s);
+        let algorithm = alg.describe();
         Ok(StudyResult {
             name: self.name.clone(),
             objectives: self.problem.objectives().to_vec(),
@@ -186,6 +206,13 @@ impl StudyRun {
             seed: self.seed,
             extremes: extremes(&objs),
             knee: z,
+            utopia: (m >= 3).then(|| knee(&objs, moea::decision::KneeMethod::Utopia)).flatten(),
+            algorithm,
+            w_objectives: self
+                .problem
+                .measure(&Design::W)
+                .ok()
+                .map(|m| self.problem.objective_values(&m)),
             front,
             history,
             reference,
@@ -194,12 +221,7 @@ impl StudyRun {
         })
     }
 
-    fn save(
-        &self,
-        alg: &Nsga2<&SuspensionProblem>,
-        history: &[HistoryRow],
-        reference: &[f64],
-    ) -> Result<()> {
+    fn save(&self, alg: &Optimizer<'_>, history: &[HistoryRow], reference: &[f64]) -> Result<()> {
         let Some(path) = &self.checkpoint else { return Ok(()) };
         Checkpoint {
             settings: self.fingerprint(),
@@ -214,7 +236,7 @@ impl StudyRun {
     /// resumed run may extend).
     fn fingerprint(&self) -> serde_json::Value {
         let p = &self.problem;
-        serde_json::json!({
+        let mut value = serde_json::json!({
             "suspopt": env!("CARGO_PKG_VERSION"),
             "scenarios": p.scenarios(),
             "bounds": p.design_bounds(),
@@ -224,7 +246,14 @@ impl StudyRun {
             "seed": self.seed,
             "population": self.population,
             "scheme": self.scheme,
-        })
+        });
+        // NSGA-II runs keep the fingerprint of earlier releases (their checkpoints resume).
+        let algorithm = self.algorithm.resolve(p.objectives().len());
+        if algorithm == AlgorithmChoice::Nsga3 {
+            value["algorithm"] = serde_json::json!(algorithm.name());
+            value["partitions"] = serde_json::json!(self.partitions);
+        }
+        value
     }
 
     /// The designs of the final population that could not be measured, and the reason of
@@ -270,6 +299,20 @@ impl StudyRun {
     }
 }
 
+/// Samples of the hypervolume estimate for four or more objectives.
+pub const HYPERVOLUME_SAMPLES: usize = 20_000;
+
+/// The hypervolume of a front: exact for up to three objectives, else a Monte Carlo
+/// estimate of [`HYPERVOLUME_SAMPLES`] seeded samples (exact methods grow as n^{m−1}: a
+/// front of 200 in six objectives would take hours per generation).
+pub fn front_hypervolume(front: &[Vec<f64>], reference: &[f64]) -> f64 {
+    if reference.len() <= 3 {
+        hypervolume(front, reference)
+    } else {
+        moea::indicators::hypervolume_estimate(front, reference, HYPERVOLUME_SAMPLES, 0)
+    }
+}
+
 /// One generation's record: hypervolume of the feasible first front, best objectives of
 /// the feasible designs (NaN while there are none).
 fn record(s: &State, reference: &[f64]) -> HistoryRow {
@@ -280,7 +323,7 @@ fn record(s: &State, reference: &[f64]) -> HistoryRow {
     HistoryRow {
         generation: s.generation(),
         evaluations: s.evaluations(),
-        hypervolume: hypervolume(&front, reference),
+        hypervolume: front_hypervolume(&front, reference),
         best: (0..m)
             .map(|k| feasible.iter().map(|i| i.f[k]).fold(f64::INFINITY, f64::min).min(f64::MAX))
             .collect(),

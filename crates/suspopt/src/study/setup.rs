@@ -41,6 +41,11 @@ pub fn study_run(
             u64::MAX
         ))
     })?;
+    // NSGA-III's directions must fit the population: checked before anything is written.
+    let m = problem.objectives().len();
+    if config.study.algorithm.resolve(m) == crate::config::AlgorithmChoice::Nsga3 {
+        crate::study::optimizer::directions(m, config.study.population, config.study.partitions)?;
+    }
     Ok(StudyRun {
         name: name.clone(),
         problem,
@@ -49,6 +54,8 @@ pub fn study_run(
         generations: config.study.generations,
         scheme: config.study.scheme,
         knee: config.study.knee,
+        algorithm: config.study.algorithm,
+        partitions: config.study.partitions,
         checkpoint: Some(dir.checkpoint(&name)),
         resume: opts.resume,
         progress: opts.progress,
@@ -74,6 +81,9 @@ pub fn study_summary(r: &StudyResult) -> StudySummary {
         final_hypervolume: last.map_or(0.0, |h| h.hypervolume),
         unmeasured: r.unmeasured.0,
         unmeasured_reason: r.unmeasured.1.clone(),
+        w_objectives: r.w_objectives.clone(),
+        algorithm: Some(r.algorithm.0.to_string()),
+        directions: r.algorithm.1,
     }
 }
 

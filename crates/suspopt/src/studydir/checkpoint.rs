@@ -8,7 +8,6 @@
 
 use std::path::Path;
 
-use moea::Nsga2State;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
@@ -30,7 +29,7 @@ pub struct Checkpoint {
     /// study that wrote it.
     pub settings: serde_json::Value,
     /// The optimizer's state.
-    pub state: Nsga2State,
+    pub state: crate::study::optimizer::SavedOptimizer,
     /// One row per generation so far.
     pub history: Vec<HistoryRow>,
     /// The hypervolume reference point.
@@ -89,7 +88,7 @@ mod tests {
         let alg = moea::Nsga2::new(Zdt::Zdt1, 8, v, rng).unwrap();
         Checkpoint {
             settings: serde_json::json!({"seed": 3}),
-            state: alg.save(),
+            state: crate::study::optimizer::SavedOptimizer::Nsga2(alg.save()),
             history: Vec::new(),
             reference: vec![1.0, 2.0],
         }

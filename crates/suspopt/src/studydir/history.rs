@@ -43,8 +43,13 @@ pub fn write(
     let point: Vec<String> =
         objectives.iter().zip(reference).map(|(o, v)| format!("{o}={}", exact(*v))).collect();
     let mut h = format!(
-        "# {provenance}; hypervolume reference point: {} (1.1 × the worst of the initial population)\n",
-        point.join(", ")
+        "# {provenance}; hypervolume reference point: {} (1.1 × the worst of the initial population){}\n",
+        point.join(", "),
+        if objectives.len() > 3 {
+            "; for four or more objectives the hypervolume is a Monte Carlo estimate of 20 000 seeded samples"
+        } else {
+            ""
+        }
     );
     let _ = writeln!(h, "{}", header(objectives).join(","));
     for r in rows {

@@ -21,6 +21,8 @@ pub enum PointLabel {
     Y(Option<u32>),
     /// The trade-off (knee) point.
     Z(Option<u32>),
+    /// The point nearest the normalised utopia point (studies of three or more objectives).
+    U(Option<u32>),
     /// Best value of one objective of a study with three or more.
     Best(Objective),
 }
@@ -39,6 +41,7 @@ impl fmt::Display for PointLabel {
             PointLabel::X(k) => write!(f, "X{}", n(k)),
             PointLabel::Y(k) => write!(f, "Y{}", n(k)),
             PointLabel::Z(k) => write!(f, "Z{}", n(k)),
+            PointLabel::U(k) => write!(f, "U{}", n(k)),
             PointLabel::Best(o) => write!(f, "best {o}"),
         }
     }
@@ -52,7 +55,7 @@ impl FromStr for PointLabel {
         }
         let bad = || {
             format!(
-                "{s:?} is not a point label (X, Y, Z with an optional number, or \"best CODE\")"
+                "{s:?} is not a point label (X, Y, Z, U with an optional number, or \"best CODE\")"
             )
         };
         let mut chars = s.chars();
@@ -63,6 +66,7 @@ impl FromStr for PointLabel {
             'X' => Ok(PointLabel::X(n)),
             'Y' => Ok(PointLabel::Y(n)),
             'Z' => Ok(PointLabel::Z(n)),
+            'U' => Ok(PointLabel::U(n)),
             _ => Err(bad()),
         }
     }
@@ -70,7 +74,7 @@ impl FromStr for PointLabel {
 
 /// The labels of the chosen points of every study of a run, in order: X, Y, Z for two
 /// objectives (numbered X1 … Z6 in a run of several studies), else the best point of each
-/// objective, then Z.
+/// objective, U (nearest the normalised utopia point), then Z.
 pub fn labels(studies: &[Vec<Objective>]) -> Vec<Vec<PointLabel>> {
     studies
         .iter()
@@ -80,7 +84,10 @@ pub fn labels(studies: &[Vec<Objective>]) -> Vec<Vec<PointLabel>> {
             let mut l: Vec<PointLabel> = if objectives.len() == 2 {
                 vec![PointLabel::X(n), PointLabel::Y(n)]
             } else {
-                objectives.iter().map(|o| PointLabel::Best(o.clone())).collect()
+                let mut b: Vec<PointLabel> =
+                    objectives.iter().map(|o| PointLabel::Best(o.clone())).collect();
+                b.push(PointLabel::U(n));
+                b
             };
             l.push(PointLabel::Z(n));
             l

@@ -54,6 +54,15 @@ pub struct StudySummary {
     /// Why the first of them could not.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub unmeasured_reason: Option<String>,
+    /// W's objective values (aggregates over scenarios included).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub w_objectives: Option<Vec<f64>>,
+    /// The optimizer that ran: `nsga2` or `nsga3`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub algorithm: Option<String>,
+    /// NSGA-III's number of reference directions.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub directions: Option<usize>,
 }
 
 /// One scenario of the run, described.

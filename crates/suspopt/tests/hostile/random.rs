@@ -157,3 +157,94 @@ pub fn random_cases() -> Vec<Case> {
     ));
     out
 }
+
+/// Bad scenarios, aggregates and NSGA-III settings.
+pub fn scenario_cases() -> Vec<Case> {
+    let opt = ["optimize", "--config", "c.toml", "--out", "o", "--pop", "8", "--generations", "1"];
+    let mut out = Vec::new();
+    for (name, toml, expect) in [
+        ("scenario name twice", "[[scenario]]\nname = \"a\"\n[[scenario]]\nname = \"a\"\n", "twice"),
+        ("scenario name with a space", "[[scenario]]\nname = \"a b\"\n", "name"),
+        ("scenario name max", "[[scenario]]\nname = \"max\"\n", "name"),
+        ("scenario name empty", "[[scenario]]\nname = \"\"\n", "name"),
+        ("scenario without a name", "[[scenario]]\nspeed = 20.0\n", "name"),
+        ("scenario unknown key", "[[scenario]]\nname = \"a\"\nload = 3\n", "load"),
+        ("scenario unknown vehicle key", "[[scenario]]\nname = \"a\"\nvehicle = { mass = 3.0 }\n", "mass"),
+        ("scenario negative mass", "[[scenario]]\nname = \"a\"\nvehicle = { sprung_mass = -5.0 }\n", "sprung_mass"),
+        ("scenario NaN inertia", "[[scenario]]\nname = \"a\"\nvehicle = { pitch_inertia = nan }\n", "pitch_inertia"),
+        ("scenario zero weight", "[[scenario]]\nname = \"a\"\nweight = 0.0\n", "weight"),
+        ("scenario negative weight", "[[scenario]]\nname = \"a\"\nweight = -1.0\n", "weight"),
+        ("scenario NaN weight", "[[scenario]]\nname = \"a\"\nweight = nan\n", "weight"),
+        ("scenario zero speed", "[[scenario]]\nname = \"a\"\nspeed = 0.0\n", "speed"),
+        ("scenario bad road", "[[scenario]]\nname = \"a\"\nroad = \"iso8608:Q\"\n", "iso8608:Q"),
+        ("scenario missing road file", "[[scenario]]\nname = \"a\"\nroad = \"none.csv\"\n", "none.csv"),
+        (
+            "objective on an unknown scenario",
+            "[[scenario]]\nname = \"a\"\n[optimize]\nobjectives = [\"SA@b\", \"TF@a\"]\n",
+            "\"b\"",
+        ),
+        (
+            "aggregate over no scenarios",
+            "[optimize]\nobjectives = [\"SA@max\", \"TF\"]\n",
+            "no scenarios to aggregate",
+        ),
+        (
+            "mean over no scenarios",
+            "[optimize]\nobjectives = [\"SA@mean\", \"TF\"]\n",
+            "no scenarios to aggregate",
+        ),
+        (
+            "constraint on an unknown scenario",
+            "[[scenario]]\nname = \"a\"\n[optimize]\nobjectives = [\"SA@a\", \"TF@a\"]\nconstraints = [\"SD@z<=0.2\"]\n",
+            "\"z\"",
+        ),
+        (
+            "plain code among scenarios",
+            "[[scenario]]\nname = \"a\"\n[[scenario]]\nname = \"b\"\n[optimize]\nobjectives = [\"SA\", \"TF@max\"]\n",
+            "say where",
+        ),
+        (
+            "random metric in a step scenario",
+            "[[scenario]]\nname = \"a\"\n[optimize]\nobjectives = [\"aw_SA@a\", \"TF@a\"]\n",
+            "random road",
+        ),
+        ("partitions zero", "[study]\npartitions = 0\n[optimize]\nobjectives = [\"SA\", \"PA\", \"RA\"]\n", "partitions"),
+        (
+            "population below the directions",
+            "[study]\npartitions = 12\n[optimize]\nobjectives = [\"SA\", \"PA\", \"RA\"]\n",
+            "reference directions",
+        ),
+        ("unknown algorithm", "[study]\nalgorithm = \"nsga4\"\n", "algorithm"),
+    ] {
+        out.push(case(name, &opt, &[("c.toml", toml)], expect));
+    }
+    out.push(case(
+        "--partitions too many for --pop",
+        &[
+            "optimize",
+            "--objectives",
+            "SA,PA,RA",
+            "--partitions",
+            "12",
+            "--pop",
+            "40",
+            "--out",
+            "o",
+        ],
+        &[],
+        "reference directions",
+    ));
+    out.push(case(
+        "--algorithm unknown",
+        &["optimize", "--algorithm", "moead", "--out", "o"],
+        &[],
+        "--algorithm",
+    ));
+    out.push(case(
+        "NSGA-III with too small a population for its objectives",
+        &["optimize", "--objectives", "SA,PA,RA,TF,TV,SD", "--pop", "4", "--out", "o"],
+        &[],
+        "reference directions",
+    ));
+    out
+}

@@ -1,0 +1,202 @@
+//! The per-scenario view of a study over several scenarios: a table of every objective's
+//! quantity in every scenario for the chosen points and W, and a figure per quantity
+//! comparing the scenarios, so that a reader sees where each design is weakest.
+
+use plotters::prelude::*;
+
+use crate::error::Result;
+use crate::objectives::{At, Objective, Quantity};
+use crate::output::sig;
+use crate::report::figures::Figure;
+use crate::report::plots::{err, W_COLOUR, X_COLOUR, Y_COLOUR, Z_COLOUR};
+use crate::report::tables::Cells;
+use crate::studydir::{Point, PointLabel, Summary};
+
+/// The quantities of the run's objectives that are taken per scenario, with the
+/// scenarios measuring each (in the order of the columns).
+fn quantities(summary: &Summary) -> Vec<(Quantity, Vec<String>)> {
+    let mut out: Vec<(Quantity, Vec<String>)> = Vec::new();
+    let objectives = summary.studies.iter().flat_map(|s| s.objectives.iter());
+    for o in objectives {
+        if out.iter().any(|(q, _)| *q == o.quantity) {
+            continue;
+        }
+        let names: Vec<String> = summary
+            .columns
+            .iter()
+            .filter(|c| c.quantity == o.quantity)
+            .filter_map(|c| match &c.at {
+                At::Named(n) => Some(n.clone()),
+                _ => None,
+            })
+            .collect();
+        if names.len() >= 2 {
+            out.push((o.quantity, names));
+        }
+    }
+    out
+}
+
+/// The designs shown: the chosen points of every study, then W, with their values of the
+/// run's columns.
+fn rows<'a>(points: &'a [Point], summary: &'a Summary) -> Vec<(String, &'a [f64])> {
+    let several = summary.studies.len() > 1;
+    let mut r: Vec<(String, &[f64])> = points
+        .iter()
+        .map(|p| {
+            let name =
+                if several { format!("{} {}", p.study, p.label) } else { p.label.to_string() };
+            (name, p.values.as_slice())
+        })
+        .collect();
+    r.push(("W".into(), summary.w.as_slice()));
+    r
+}
+
+/// The per-scenario table, if the run takes an objective in two or more scenarios.
+pub fn table(points: &[Point], summary: &Summary) -> Option<Cells> {
+    let qs = quantities(summary);
+    if qs.is_empty() {
+        return None;
+    }
+    let mut header = vec!["point".to_string()];
+    let mut cols: Vec<Objective> = Vec::new();
+    for (q, names) in &qs {
+        for n in names {
+            header.push(format!("{}@{n} [{}]", q.code(), q.unit()));
+            cols.push(Objective::in_scenario(*q, n));
+        }
+    }
+    let body = rows(points, summary)
+        .into_iter()
+        .map(|(name, values)| {
+            let mut r = vec![name];
+            for c in &cols {
+                let v = summary.columns.iter().position(|x| x == c).and_then(|k| values.get(k));
+                r.push(v.map_or("–".into(), |v| sig(*v, 5)));
+            }
+            r
+        })
+        .collect();
+    Some(Cells { header, rows: body })
+}
+
+fn colour(label: &str, k: usize) -> RGBColor {
+    match label.rsplit(' ').next().and_then(|l| l.parse::<PointLabel>().ok()) {
+        _ if label == "W" => W_COLOUR,
+        Some(PointLabel::X(_)) => X_COLOUR,
+        Some(PointLabel::Y(_)) => Y_COLOUR,
+        Some(PointLabel::Z(_)) => Z_COLOUR,
+        _ => crate::report::plots::palette(k + 4),
+    }
+}
+
+/// One figure per quantity: its value in every scenario for the chosen points and W.
+pub fn figures(points: &[Point], summary: &Summary) -> Result<Vec<Figure>> {
+    let mut out = Vec::new();
+    for (q, names) in quantities(summary) {
+        let designs = rows(points, summary);
+        let series: Vec<(String, Vec<f64>)> = designs
+            .iter()
+            .map(|(d, values)| {
+                let v = names
+                    .iter()
+                    .map(|n| {
+                        let c = Objective::in_scenario(q, n);
+                        summary
+                            .columns
+                            .iter()
+                            .position(|x| *x == c)
+                            .and_then(|k| values.get(k))
+                            .copied()
+                            .unwrap_or(f64::NAN)
+                    })
+                    .collect();
+                (d.clone(), v)
+            })
+            .collect();
+        let title = format!("{} in every scenario", q.code());
+        let svg = scenario_chart(&title, &format!("{} [{}]", q.name(), q.unit()), &names, &series)?;
+        out.push(Figure {
+            file: format!("scenarios-{}.svg", q.code()),
+            svg,
+            caption: format!(
+                "{title}: {} of the chosen points and W in each of the scenarios {} (lines only join the markers).",
+                q.name(),
+                names.join(", ")
+            ),
+        });
+    }
+    Ok(out)
+}
+
+fn scenario_chart(
+    title: &str,
+    y_label: &str,
+    names: &[String],
+    series: &[(String, Vec<f64>)],
+) -> Result<String> {
+    let all = series.iter().flat_map(|s| s.1.iter().copied());
+    let yr = crate::report::plots::range(all);
+    let n = names.len();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (720, 480)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d(-0.3..(n as f64 - 0.7), yr)
+            .map_err(err)?;
+        let labels = names.to_vec();
+        chart
+            .configure_mesh()
+            .x_labels(n)
+            .x_label_formatter(&|v: &f64| {
+                let k = v.round();
+                if (v - k).abs() < 1e-6 && k >= 0.0 {
+                    labels.get(k as usize).cloned().unwrap_or_default()
+                } else {
+                    String::new()
+                }
+            })
+            .x_desc("scenario")
+            .y_desc(y_label)
+            .y_label_formatter(&|v: &f64| sig(*v, 4))
+            .disable_x_mesh()
+            .light_line_style(WHITE.mix(0.0))
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 15))
+            .draw()
+            .map_err(err)?;
+        for (k, (name, v)) in series.iter().enumerate() {
+            let c = colour(name, k);
+            let pts: Vec<(f64, f64)> = v
+                .iter()
+                .enumerate()
+                .map(|(i, y)| (i as f64, *y))
+                .filter(|p| p.1.is_finite())
+                .collect();
+            chart
+                .draw_series(LineSeries::new(pts.clone(), c.mix(0.5).stroke_width(1)))
+                .map_err(err)?
+                .label(name.clone())
+                .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
+            chart
+                .draw_series(pts.into_iter().map(|p| Circle::new(p, 5, c.filled())))
+                .map_err(err)?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
