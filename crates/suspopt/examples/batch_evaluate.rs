@@ -1,0 +1,43 @@
+//! Times the Rust batch that `suspopt.evaluate` runs (the same `Scenarios::measure` over
+//! rayon), for the Python overhead measurement of `python/benchmarks/compare.py`:
+//!
+//! `cargo run --release -p suspopt --example batch_evaluate -- designs.csv 7`
+//! prints the median wall time in ms of 7 repetitions.
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+use suspopt::measure::Scenarios;
+use suspopt::scenarios::Scenario;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let designs =
+        suspopt::designs::read_csv(std::path::Path::new(&args[1])).expect("a designs CSV");
+    let repeats: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(5);
+    let v = ride::Vehicle::default();
+    let scenario = Scenario {
+        name: "road".into(),
+        vehicle: v,
+        road: ride::AnyRoad::Time(ride::Road::paper_step()),
+        weight: 1.0,
+        declared: false,
+    };
+    let scenarios = Scenarios::new(vec![scenario]).expect("one scenario");
+    let columns = scenarios.columns();
+    let mut times = Vec::new();
+    for _ in 0..repeats {
+        let t = Instant::now();
+        let rows: Vec<Vec<f64>> = designs
+            .par_iter()
+            .map(|d| {
+                let m = scenarios.measure(d).expect("measurable");
+                columns.iter().map(|c| scenarios.value(c, &m, None)).collect()
+            })
+            .collect();
+        std::hint::black_box(rows);
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    println!("{:.3}", times[times.len() / 2]);
+}

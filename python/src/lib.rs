@@ -1,0 +1,100 @@
+//! `suspopt._core`: the Rust side of the Python package. Arrays in, arrays out; every call
+//! copies its inputs, releases the GIL and works in Rust (rayon inside), and turns every
+//! error into the one-line message the CLI prints (`ValueError`, `TypeError` for shapes).
+//! A Rust panic never crosses into the interpreter: it becomes a `RuntimeError`.
+
+mod calls;
+mod study;
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use numpy::{PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use ride::{Design, DESIGN_VARIABLES};
+use suspopt::config::Config;
+
+/// An error of suspopt as a Python `ValueError` with the CLI's message.
+pub(crate) fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// Runs `f` without the GIL, a panic turned into a `RuntimeError`.
+pub(crate) fn guarded<T: Send>(
+    py: Python<'_>,
+    f: impl FnOnce() -> PyResult<T> + Send,
+) -> PyResult<T> {
+    py.allow_threads(|| catch_unwind(AssertUnwindSafe(f))).unwrap_or_else(|p| {
+        let what = p
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_else(|| "unknown".into());
+        Err(PyRuntimeError::new_err(format!(
+            "internal error in suspopt (a Rust panic, caught): {what}; please report it"
+        )))
+    })
+}
+
+/// The configuration from TOML text (empty: the built-in defaults).
+pub(crate) fn config(text: &str) -> PyResult<Config> {
+    Config::parse(text).map_err(value_error)
+}
+
+/// The designs of an (n, 6) array, each checked as the CLI checks a `--designs` row.
+pub(crate) fn designs(x: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<Design>> {
+    let shape = x.shape();
+    if shape[1] != DESIGN_VARIABLES.len() {
+        return Err(PyTypeError::new_err(format!(
+            "X has shape ({}, {}): expected (n, 6), columns {}",
+            shape[0],
+            shape[1],
+            DESIGN_VARIABLES.join(", ")
+        )));
+    }
+    let a = x.as_array();
+    (0..shape[0])
+        .map(|i| {
+            let v: [f64; 6] = std::array::from_fn(|j| a[[i, j]]);
+            let d = Design::from_array(v);
+            d.validate().map_err(|e| PyValueError::new_err(format!("X[{i}]: {e}")))?;
+            Ok(d)
+        })
+        .collect()
+}
+
+/// One design of a (6,) array.
+pub(crate) fn design(x: &PyReadonlyArray1<'_, f64>) -> PyResult<Design> {
+    let a = x.as_slice().map_err(|e| PyTypeError::new_err(e.to_string()))?;
+    if a.len() != 6 {
+        return Err(PyTypeError::new_err(format!(
+            "design has {} values: expected 6, {}",
+            a.len(),
+            DESIGN_VARIABLES.join(", ")
+        )));
+    }
+    let d = Design::from_array(std::array::from_fn(|j| a[j]));
+    d.validate().map_err(|e| PyValueError::new_err(format!("design: {e}")))?;
+    Ok(d)
+}
+
+/// A panic inside the guard, for the test that proves it is caught.
+#[pyfunction]
+fn _check_panic_guard(py: Python<'_>) -> PyResult<()> {
+    guarded(py, || -> PyResult<()> { panic!("deliberate panic of _check_panic_guard") })
+}
+
+/// The package version (the workspace's).
+#[pyfunction]
+fn version() -> &'static str {
+    env!("CARGO_PKG_VERSION")
+}
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(version, m)?)?;
+    m.add_function(wrap_pyfunction!(_check_panic_guard, m)?)?;
+    calls::register(m)?;
+    study::register(m)?;
+    Ok(())
+}

@@ -1,0 +1,133 @@
+//! `optimize`: suspopt's own study in Rust, the same code path as `suspopt optimize` (so
+//! the same front, bit for bit, for the same settings), returned in memory.
+
+use numpy::{IntoPyArray, PyArray1};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use suspopt::config::{AlgorithmChoice, Knee, Scheme};
+use suspopt::optimize::plan;
+use suspopt::study::setup::measured_columns;
+use suspopt::study::{choose_points, Progress, RunOptions};
+use suspopt::studydir::StudyDir;
+
+use crate::calls::{matrix, study_problem};
+use crate::{guarded, value_error};
+
+/// Runs one study; returns a dict of the front (X, F, columns, values), the chosen points
+/// and the history.
+#[pyfunction]
+#[pyo3(signature = (objectives, constraints, road=None, speed=None, config_text="", pop=None, generations=None, seed=None, scheme=None, knee=None, algorithm=None, partitions=None))]
+#[allow(clippy::too_many_arguments)]
+fn optimize<'py>(
+    py: Python<'py>,
+    objectives: Vec<String>,
+    constraints: Vec<String>,
+    road: Option<&str>,
+    speed: Option<f64>,
+    config_text: &str,
+    pop: Option<usize>,
+    generations: Option<usize>,
+    seed: Option<u64>,
+    scheme: Option<&str>,
+    knee: Option<&str>,
+    algorithm: Option<&str>,
+    partitions: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (mut cfg, problem) = study_problem(&objectives, &constraints, road, speed, config_text)?;
+    let s = &mut cfg.study;
+    if let Some(v) = pop {
+        s.population = v;
+    }
+    if let Some(v) = generations {
+        s.generations = v;
+    }
+    if let Some(v) = seed {
+        s.seed = v;
+    }
+    if let Some(v) = scheme {
+        s.scheme = match v {
+            "sbx-pm" => Scheme::SbxPm,
+            "paper" => Scheme::Paper,
+            _ => {
+                return Err(value_error(format!(
+                    "scheme = {v:?}: expected \"sbx-pm\" or \"paper\""
+                )))
+            }
+        };
+    }
+    if let Some(v) = knee {
+        s.knee = match v {
+            "distance" => Knee::Distance,
+            "utopia" => Knee::Utopia,
+            _ => {
+                return Err(value_error(format!(
+                    "knee = {v:?}: expected \"distance\" or \"utopia\""
+                )))
+            }
+        };
+    }
+    if let Some(v) = algorithm {
+        s.algorithm = match v {
+            "auto" => AlgorithmChoice::Auto,
+            "nsga2" => AlgorithmChoice::Nsga2,
+            "nsga3" => AlgorithmChoice::Nsga3,
+            _ => {
+                return Err(value_error(format!(
+                    "algorithm = {v:?}: expected \"auto\", \"nsga2\" or \"nsga3\""
+                )))
+            }
+        };
+    }
+    if partitions.is_some() {
+        s.partitions = partitions;
+    }
+    cfg.validate().map_err(value_error)?;
+    // Nothing is written: the run keeps no checkpoint.
+    let dir = StudyDir::new(std::path::Path::new("."));
+    let mut run =
+        plan(&cfg, problem.clone(), &dir, RunOptions { resume: false, progress: Progress::Quiet })
+            .map_err(value_error)?;
+    run.checkpoint = None;
+    let result = guarded(py, || run.run().map_err(value_error))?;
+    let measured = measured_columns(&problem);
+    let points = choose_points(std::slice::from_ref(&result), measured);
+    let m = result.objectives.len();
+    let x: Vec<Vec<f64>> = result.front.iter().map(|p| p.design.to_array().to_vec()).collect();
+    let f: Vec<Vec<f64>> = result.front.iter().map(|p| p.f.clone()).collect();
+    let values: Vec<Vec<f64>> = result.front.iter().map(|p| p.values.clone()).collect();
+    let out = PyDict::new(py);
+    out.set_item("study", &result.name)?;
+    out.set_item("objectives", result.objectives.iter().map(|o| o.code()).collect::<Vec<_>>())?;
+    out.set_item("X", matrix(py, &x, 6)?)?;
+    out.set_item("F", matrix(py, &f, m)?)?;
+    out.set_item("columns", result.columns.iter().map(|c| c.code()).collect::<Vec<_>>())?;
+    out.set_item("values", matrix(py, &values, result.columns.len())?)?;
+    let labels: Vec<String> = points.iter().map(|p| p.label.to_string()).collect();
+    let px: Vec<Vec<f64>> = points.iter().map(|p| p.design.to_array().to_vec()).collect();
+    let pf: Vec<Vec<f64>> = points.iter().map(|p| p.f.clone()).collect();
+    out.set_item("point_labels", labels)?;
+    out.set_item("point_X", matrix(py, &px, 6)?)?;
+    out.set_item("point_F", matrix(py, &pf, m)?)?;
+    let h = &result.history;
+    out.set_item(
+        "generation",
+        h.iter().map(|r| r.generation as f64).collect::<Vec<_>>().into_pyarray(py),
+    )?;
+    out.set_item(
+        "evaluations",
+        h.iter().map(|r| r.evaluations as f64).collect::<Vec<_>>().into_pyarray(py),
+    )?;
+    out.set_item(
+        "hypervolume",
+        h.iter().map(|r| r.hypervolume).collect::<Vec<_>>().into_pyarray(py),
+    )?;
+    out.set_item("reference_point", PyArray1::from_vec(py, result.reference.clone()))?;
+    out.set_item("algorithm", result.algorithm.0)?;
+    out.set_item("seed", result.seed)?;
+    Ok(out)
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(optimize, m)?)?;
+    Ok(())
+}

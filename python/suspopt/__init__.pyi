@@ -1,0 +1,48 @@
+from dataclasses import dataclass
+from typing import Any, Mapping, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from .problem import Problem as Problem
+
+__version__: str
+DESIGN_VARIABLES: tuple[str, str, str, str, str, str]
+METRICS: tuple[str, str, str, str, str, str]
+STOCHASTIC_METRICS: tuple[str, ...]
+W: tuple[float, float, float, float, float, float]
+
+Designs = Union[npt.ArrayLike, Mapping[str, Sequence[float]]]
+
+def evaluate(X: Designs, road: str = "step", speed: Optional[float] = None,
+             vehicle: Optional[Mapping[str, Any]] = None) -> npt.NDArray[np.float64]: ...
+def stochastic(X: Designs, road_class: str = "C", speed: float = 20.0, coherence: str = "isotropic",
+               band: Optional[Sequence[float]] = None, waviness: Optional[float] = None,
+               vehicle: Optional[Mapping[str, Any]] = None, gd0: Optional[float] = None) -> dict[str, npt.NDArray[np.float64]]: ...
+def simulate(design: Any = "w", road: str = "step", speed: Optional[float] = None, sample: float = 1e-3,
+             duration: Optional[float] = None, comfort: bool = False,
+             vehicle: Optional[Mapping[str, Any]] = None) -> dict[str, npt.NDArray[np.float64]]: ...
+def modes(design: Any = "w", vehicle: Optional[Mapping[str, Any]] = None) -> list[dict[str, Any]]: ...
+def profile_road(path: str, distance: Sequence[float], height: Optional[Sequence[float]] = None,
+                 left: Optional[Sequence[float]] = None, right: Optional[Sequence[float]] = None) -> str: ...
+def default_bounds(vehicle: Optional[Mapping[str, Any]] = None) -> npt.NDArray[np.float64]: ...
+
+@dataclass
+class Result:
+    X: npt.NDArray[np.float64]
+    F: npt.NDArray[np.float64]
+    objectives: list[str]
+    points: dict[str, tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]
+    history: dict[str, npt.NDArray[np.float64]]
+    columns: list[str]
+    values: npt.NDArray[np.float64]
+    algorithm: str
+    study: str
+    seed: int
+    extra: dict[str, Any]
+
+def optimize(objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str] = (), road: Optional[str] = None,
+             speed: Optional[float] = None, vehicle: Optional[Mapping[str, Any]] = None,
+             bounds: Optional[Mapping[str, Any]] = None, pop: int = 200, generations: int = 200, seed: int = 1,
+             scheme: str = "sbx-pm", knee: str = "distance", algorithm: str = "auto",
+             partitions: Optional[int] = None, config: Optional[str] = None) -> Result: ...

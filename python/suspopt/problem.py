@@ -1,0 +1,68 @@
+"""``suspopt.Problem``: a vectorised pymoo problem whose F and G come from one Rust batch
+call per population (optionally spread over a Dask cluster)."""
+
+from __future__ import annotations
+
+from typing import Any, Mapping, Optional, Sequence
+
+import numpy as np
+
+from . import _core
+
+try:
+    from pymoo.core.problem import Problem as _PymooProblem
+except ImportError:  # pymoo is optional: the class then explains what is missing
+    _PymooProblem = object
+
+
+class Problem(_PymooProblem):
+    """The suspension problem for pymoo: six design variables in their bounds, the given
+    objectives (SPEC §6/§7 codes, ``@scenario``/``@max``/``@mean``/``@road`` included) and
+    constraints ``G ≤ 0`` (one per constraint code, then one that is 1 for a design that
+    cannot be measured, e.g. one that does not decay, and 0 otherwise).
+
+    >>> from pymoo.algorithms.moo.nsga2 import NSGA2
+    >>> from pymoo.optimize import minimize
+    >>> res = minimize(Problem(["SA", "TF"]), NSGA2(pop_size=40), ("n_gen", 5), seed=1)  # doctest: +SKIP
+
+    ``client`` (a ``distributed.Client``) evaluates each population on the cluster in chunks
+    of ``chunk_size`` designs; the result is the same as the local call.
+    """
+
+    def __init__(self, objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str] = (),
+                 road: Optional[str] = None, speed: Optional[float] = None,
+                 bounds: Optional[Mapping[str, Any]] = None, vehicle: Optional[Mapping[str, Any]] = None,
+                 config: Optional[str] = None, client: Any = None, chunk_size: Optional[int] = None):
+        if _PymooProblem is object:
+            raise ImportError("suspopt.Problem needs pymoo: pip install pymoo")
+        from . import _config
+        self.objectives = [str(o) for o in objectives]
+        self.constraint_codes = [str(c) for c in constraints]
+        self.road, self.speed = road, speed
+        self.config_text = _config(vehicle, bounds, config or "")
+        self.client, self.chunk_size = client, chunk_size
+        # Checks every code now (a bad one is a ValueError here, not in the first generation).
+        F, G = _core.problem_evaluate(np.array([[96861.0, 52310.0, 2460.0, 2281.0, 98935.0, 615.0]]),
+                                      self.objectives, self.constraint_codes, road, speed, self.config_text)
+        b = np.array(_core.bounds(self.config_text))
+        super().__init__(n_var=6, n_obj=F.shape[1], n_ieq_constr=G.shape[1], xl=b[:, 0], xu=b[:, 1],
+                         vtype=float)
+
+    def batch(self, X: np.ndarray):
+        """(F, G) of a batch of designs, locally."""
+        return _core.problem_evaluate(np.ascontiguousarray(X, dtype=np.float64), self.objectives,
+                                      self.constraint_codes, self.road, self.speed, self.config_text)
+
+    def _evaluate(self, X, out, *args, **kwargs):
+        if self.client is not None:
+            from .dask import map_batches
+            F, G = map_batches(self.client, self, X, self.chunk_size)
+        else:
+            F, G = self.batch(X)
+        out["F"] = F
+        out["G"] = G
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["client"] = None  # a client does not travel to the workers
+        return state
