@@ -401,3 +401,40 @@ fn labels_name_the_study_road_and_compare_with_the_paper_only_under_its_conditio
     let html = std::fs::read_to_string(paper.join("report.html")).unwrap();
     assert!(html.contains("Fig. 3: Pareto front SA vs TF") && html.contains("Fig. 18: "));
 }
+
+#[test]
+fn an_nsga3_study_resumed_to_a_larger_budget_equals_an_uninterrupted_one() {
+    let t = tempfile::tempdir().unwrap();
+    let (whole, part) = (t.path().join("whole"), t.path().join("part"));
+    let args = |out: &Path, generations: &str| -> Vec<String> {
+        [
+            "optimize",
+            "--objectives",
+            "SA,PA,TF",
+            "--pop",
+            "24",
+            "--generations",
+            generations,
+            "--quiet",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .chain(["--out".to_string(), out.to_str().unwrap().to_string()])
+        .collect()
+    };
+    run(&args(&whole, "20").iter().map(|s| s.as_str()).collect::<Vec<_>>());
+    run(&args(&part, "10").iter().map(|s| s.as_str()).collect::<Vec<_>>());
+    let mut resume = args(&part, "20");
+    resume.push("--resume".into());
+    run(&resume.iter().map(|s| s.as_str()).collect::<Vec<_>>());
+    let checkpoint =
+        std::fs::read_to_string(part.join("checkpoints").join("SA-PA-TF.json")).unwrap();
+    assert!(checkpoint.contains("\"nsga3\""), "the checkpoint holds NSGA-III's state");
+    for file in
+        ["fronts/SA-PA-TF.csv", "points.csv", "history/SA-PA-TF.csv", "checkpoints/SA-PA-TF.json"]
+    {
+        let (a, b) =
+            (std::fs::read(whole.join(file)).unwrap(), std::fs::read(part.join(file)).unwrap());
+        assert!(a == b, "{file} differs after resume");
+    }
+}
