@@ -178,6 +178,25 @@ fn run_section(h: &mut String, s: &Summary) {
     kv(h, "program", format!("suspopt {} {command}", s.suspopt));
     kv(h, "seed", s.seed.to_string());
     kv(h, "population × generations", format!("{} × {}", s.population, s.generations));
+    let mut optimizers: Vec<String> = s
+        .studies
+        .iter()
+        .filter_map(|st| {
+            let name = match st.algorithm.as_deref()? {
+                "nsga3" => "NSGA-III",
+                "nsga2" => "NSGA-II",
+                other => other,
+            };
+            Some(match st.directions {
+                Some(d) => format!("{name} ({d} reference directions)"),
+                None => name.to_string(),
+            })
+        })
+        .collect();
+    optimizers.dedup();
+    if !optimizers.is_empty() {
+        kv(h, "optimizer", optimizers.join(", "));
+    }
     kv(h, "variation scheme", s.variation_scheme.name().into());
     kv(h, "knee method", s.knee_method.name().into());
     kv(h, "road", s.road.clone());
