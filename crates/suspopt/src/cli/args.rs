@@ -19,7 +19,8 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Evaluate the six ride metrics of one design or of many (in parallel, in input order).
+    /// Evaluate the ride metrics of one design or of many (in parallel, in input order): the
+    /// six peak metrics, or the ten stochastic ones on a random road.
     Evaluate(EvaluateArgs),
     /// Write the time history of one design on one road as CSV.
     Simulate(SimulateArgs),
