@@ -3,13 +3,13 @@
 //! three or more (Deb & Jain's reference directions keep a many-objective front spread).
 
 use moea::reference::{das_dennis, das_dennis_count};
-use moea::{Algorithm, MoeaError, Nsga2, Nsga2State, Nsga3, Nsga3State, State};
+use moea::{Algorithm, MoeaError, Nsga2, Nsga3, State};
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 
 use crate::config::{AlgorithmChoice, Scheme};
 use crate::error::{Error, Result};
 use crate::problem::SuspensionProblem;
+pub use crate::studydir::checkpoint::SavedOptimizer;
 
 /// A running optimizer.
 pub enum Optimizer<'a> {
@@ -17,26 +17,6 @@ pub enum Optimizer<'a> {
     Nsga2(Nsga2<&'a SuspensionProblem>),
     /// NSGA-III.
     Nsga3(Nsga3<&'a SuspensionProblem>),
-}
-
-/// The saved state of either, tagged by the algorithm's name (`{"nsga2": …}`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum SavedOptimizer {
-    /// NSGA-III's.
-    Nsga3(Nsga3State),
-    /// NSGA-II's.
-    Nsga2(Nsga2State),
-}
-
-impl SavedOptimizer {
-    /// The shared state.
-    pub fn state(&self) -> &State {
-        match self {
-            SavedOptimizer::Nsga3(s) => &s.state,
-            SavedOptimizer::Nsga2(s) => &s.state,
-        }
-    }
 }
 
 /// NSGA-III's reference directions for `m` objectives and a population of `n`: Das–Dennis

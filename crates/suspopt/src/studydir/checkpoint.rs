@@ -8,6 +8,7 @@
 
 use std::path::Path;
 
+use moea::{Nsga2State, Nsga3State, State};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
@@ -21,6 +22,26 @@ const SEAL: &str = "suspopt-checkpoint sha256:";
 /// Largest checkpoint read, bytes (10 000 designs with their history are a few MB).
 pub const MAX_CHECKPOINT_BYTES: u64 = 256 << 20;
 
+/// The saved state of either, tagged by the algorithm's name (`{"nsga2": …}`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SavedOptimizer {
+    /// NSGA-III's.
+    Nsga3(Nsga3State),
+    /// NSGA-II's.
+    Nsga2(Nsga2State),
+}
+
+impl SavedOptimizer {
+    /// The shared state.
+    pub fn state(&self) -> &State {
+        match self {
+            SavedOptimizer::Nsga3(s) => &s.state,
+            SavedOptimizer::Nsga2(s) => &s.state,
+        }
+    }
+}
+
 /// A study in progress.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -29,7 +50,7 @@ pub struct Checkpoint {
     /// study that wrote it.
     pub settings: serde_json::Value,
     /// The optimizer's state.
-    pub state: crate::study::optimizer::SavedOptimizer,
+    pub state: SavedOptimizer,
     /// One row per generation so far.
     pub history: Vec<HistoryRow>,
     /// The hypervolume reference point.
@@ -88,7 +109,7 @@ mod tests {
         let alg = moea::Nsga2::new(Zdt::Zdt1, 8, v, rng).unwrap();
         Checkpoint {
             settings: serde_json::json!({"seed": 3}),
-            state: crate::study::optimizer::SavedOptimizer::Nsga2(alg.save()),
+            state: SavedOptimizer::Nsga2(alg.save()),
             history: Vec::new(),
             reference: vec![1.0, 2.0],
         }
