@@ -27,6 +27,7 @@ pub mod error;
 pub mod metrics;
 pub mod modal;
 pub mod models;
+pub mod names;
 pub mod outputs;
 pub mod road;
 pub mod sim;

@@ -13,72 +13,7 @@ use crate::road::Road;
 use crate::sim::{Peak, PeakResult, SimOptions};
 use crate::vehicle::{Design, Vehicle};
 
-/// One of the six ride metrics; in files and flags by its code (`SA` … `SD`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-pub enum Metric {
-    /// Seat acceleration SA, m/s².
-    #[serde(rename = "SA")]
-    SeatAcceleration,
-    /// Body pitch acceleration PA, rad/s².
-    #[serde(rename = "PA")]
-    PitchAcceleration,
-    /// Body roll acceleration RA, rad/s².
-    #[serde(rename = "RA")]
-    RollAcceleration,
-    /// Dynamic tyre force TF (sum over wheels), N.
-    #[serde(rename = "TF")]
-    TyreForce,
-    /// Wheel velocity TV (sum over wheels), m/s.
-    #[serde(rename = "TV")]
-    WheelVelocity,
-    /// Suspension deflection SD (sum over wheels), m.
-    #[serde(rename = "SD")]
-    SuspensionDeflection,
-}
-
-impl Metric {
-    /// All six, in the order SA PA RA TF TV SD.
-    pub const ALL: [Metric; 6] = [
-        Metric::SeatAcceleration,
-        Metric::PitchAcceleration,
-        Metric::RollAcceleration,
-        Metric::TyreForce,
-        Metric::WheelVelocity,
-        Metric::SuspensionDeflection,
-    ];
-
-    /// The code used in files and flags (SPEC §6).
-    pub fn code(self) -> &'static str {
-        ["SA", "PA", "RA", "TF", "TV", "SD"][self as usize]
-    }
-
-    /// The metric for a code (case-insensitive).
-    pub fn from_code(code: &str) -> Option<Metric> {
-        Self::ALL.into_iter().find(|m| m.code().eq_ignore_ascii_case(code))
-    }
-
-    /// SI unit.
-    pub fn unit(self) -> &'static str {
-        ["m/s²", "rad/s²", "rad/s²", "N", "m/s", "m"][self as usize]
-    }
-
-    /// A readable name.
-    pub fn name(self) -> &'static str {
-        [
-            "seat acceleration",
-            "body pitch acceleration",
-            "body roll acceleration",
-            "dynamic tyre force",
-            "wheel velocity",
-            "suspension deflection",
-        ][self as usize]
-    }
-
-    /// Whether it belongs to the ride comfort group (SA, PA, RA).
-    pub fn is_comfort(self) -> bool {
-        (self as usize) < 3
-    }
-}
+pub use crate::names::Metric;
 
 /// The six metric values of one design on one road (also used for any value per metric,
 /// such as the scales and weights of the weighted sums).

@@ -23,7 +23,7 @@ impl FullCarHistory {
 
     /// The paper's time-response quantity of metric `m` at sample `k` (SPEC §5 step 6):
     /// the output itself for SA, PA, RA, and `Σ_i |·|` over the four wheels for TF, TV, SD.
-    pub fn quantity(&self, k: usize, m: crate::metrics::Metric) -> f64 {
+    pub fn quantity(&self, k: usize, m: crate::names::Metric) -> f64 {
         let mut outputs = RideOutput::of(m);
         match (m.is_comfort(), outputs.next()) {
             (true, Some(o)) => self.ride(k, o),
@@ -32,19 +32,7 @@ impl FullCarHistory {
     }
 }
 
-/// Coordinate indices of the full car (SPEC §1).
-pub mod coord {
-    /// Body heave z, m.
-    pub const HEAVE: usize = 0;
-    /// Body pitch θ, rad.
-    pub const PITCH: usize = 1;
-    /// Body roll φ, rad.
-    pub const ROLL: usize = 2;
-    /// Wheel heave z1..z4 (FR, FL, RR, RL) are `WHEEL + i`, m.
-    pub const WHEEL: usize = 3;
-    /// Seat heave zp, m.
-    pub const SEAT: usize = 7;
-}
+pub use crate::names::coord;
 
 /// Names of the eight coordinates of the full car, in order.
 pub const COORDINATE_NAMES: [&str; 8] = ["z", "theta", "phi", "z1", "z2", "z3", "z4", "zp"];

@@ -9,8 +9,7 @@
 use std::fmt;
 
 use crate::elements::Mechanism;
-use crate::metrics::Metric;
-use crate::models::coord;
+use crate::names::{coord, Metric};
 use crate::sim::linear::{row, Mat};
 
 /// A wheel of the full car, in the order of SPEC §1: 1 front right, 2 front left, 3 rear
