@@ -67,19 +67,20 @@ pub fn knee(front: &[Vec<f64>], method: KneeMethod) -> Option<usize> {
             let m = z[0].len();
             let ext: Vec<Vec<f64>> = extremes(front).iter().map(|&i| z[i].clone()).collect();
             // Hyperplane n·p = 1 through the extremes; fall back to Σp = 1 if degenerate.
-            let normal = solve(ext, vec![1.0; m]).unwrap_or_else(|| vec![1.0; m]);
+            let normal = solve(ext, vec![1.0; m], 1e-12).unwrap_or_else(|| vec![1.0; m]);
             let norm = normal.iter().map(|v| v * v).sum::<f64>().sqrt();
             best(&|p| (1.0 - normal.iter().zip(p).map(|(a, b)| a * b).sum::<f64>()) / norm)
         }
     }
 }
 
-/// Solves `A x = b` by Gaussian elimination with partial pivoting (A given by rows).
-fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
+/// Solves `A x = b` by Gaussian elimination with partial pivoting (A given by rows);
+/// `None` if a pivot is zero or smaller than `min_pivot` in magnitude.
+pub(crate) fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>, min_pivot: f64) -> Option<Vec<f64>> {
     let n = b.len();
     for c in 0..n {
         let p = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
-        if a[p][c].abs() < 1e-12 {
+        if a[p][c] == 0.0 || a[p][c].abs() < min_pivot {
             return None;
         }
         a.swap(c, p);

@@ -26,6 +26,7 @@ use rand::seq::SliceRandom;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::decision::solve;
 use crate::dominance::non_dominated_sort;
 use crate::state::Individual;
 use crate::survival::take;
@@ -39,33 +40,6 @@ pub struct Normalization {
     pub worst: Vec<f64>,
     /// The extreme point of each axis (rows), once there is one.
     pub extremes: Option<Vec<Vec<f64>>>,
-}
-
-/// Solves `a x = b` (n × n, rows) by Gaussian elimination with partial pivoting; `None` if
-/// a pivot is zero or the result is not finite.
-fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
-    let n = b.len();
-    for c in 0..n {
-        let p = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
-        if a[p][c] == 0.0 {
-            return None;
-        }
-        a.swap(c, p);
-        b.swap(c, p);
-        for r in c + 1..n {
-            let f = a[r][c] / a[c][c];
-            for k in c..n {
-                a[r][k] -= f * a[c][k];
-            }
-            b[r] -= f * b[c];
-        }
-    }
-    let mut x = vec![0.0; n];
-    for r in (0..n).rev() {
-        let s: f64 = (r + 1..n).map(|k| a[r][k] * x[k]).sum();
-        x[r] = (b[r] - s) / a[r][r];
-    }
-    x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
 impl Normalization {
@@ -120,7 +94,8 @@ impl Normalization {
         let worst_population = worst_of(&mut (0..f.len()));
         let shifted: Vec<Vec<f64>> =
             extremes.iter().map(|e| (0..m).map(|j| e[j] - ideal[j]).collect()).collect();
-        let plane = solve(shifted.clone(), vec![1.0; m]);
+        let plane =
+            solve(shifted.clone(), vec![1.0; m], 0.0).filter(|x| x.iter().all(|v| v.is_finite()));
         let mut nadir = match plane {
             Some(plane) => {
                 let intercepts: Vec<f64> = plane.iter().map(|v| 1.0 / v).collect();
@@ -265,7 +240,8 @@ pub fn reference_survival(
     let considered: Vec<usize> = kept.iter().chain(last).copied().collect();
     let cf: Vec<&[f64]> = considered.iter().map(|&i| f[i]).collect();
     let assoc = associate(&cf, directions, &ideal, &nadir);
-    let mut chosen: Vec<usize> = kept.clone();
+    // Positions in `considered`: every kept member, then the picks of the last front.
+    let mut chosen: Vec<usize> = (0..kept.len()).collect();
     if !last.is_empty() {
         let mut count = vec![0usize; directions.len()];
         for a in &assoc[..kept.len()] {
@@ -274,14 +250,10 @@ pub fn reference_survival(
         let niche: Vec<usize> = assoc[kept.len()..].iter().map(|a| a.0).collect();
         let dist: Vec<f64> = assoc[kept.len()..].iter().map(|a| a.1).collect();
         let picks = niching(n - kept.len(), &mut count, &niche, &dist, rng);
-        chosen.extend(picks.into_iter().map(|k| last[k]));
+        chosen.extend(picks.into_iter().map(|k| kept.len() + k));
     }
-    let distance_of = |i: usize| {
-        let k = considered.iter().position(|&c| c == i).expect("a considered member");
-        assoc[k].1
-    };
     let keep: Vec<(usize, usize, f64)> =
-        chosen.iter().map(|&i| (i, rank_of[i], distance_of(i))).collect();
+        chosen.into_iter().map(|p| (considered[p], rank_of[considered[p]], assoc[p].1)).collect();
     take(pop, keep)
 }
 

@@ -147,8 +147,10 @@ const DUPLICATE_ROUNDS: usize = 100;
 
 /// Whether `x` equals (within 1e-16 in Euclidean distance, as pymoo's default duplicate
 /// elimination) any of `others`.
-fn duplicates(x: &[f64], others: &[&[f64]]) -> bool {
-    others.iter().any(|o| o.iter().zip(x).map(|(a, b)| (a - b) * (a - b)).sum::<f64>() <= 1e-32)
+fn duplicates<O: AsRef<[f64]>>(x: &[f64], others: &[O]) -> bool {
+    others
+        .iter()
+        .any(|o| o.as_ref().iter().zip(x).map(|(a, b)| (a - b) * (a - b)).sum::<f64>() <= 1e-32)
 }
 
 impl<P: Problem> Nsga3<P> {
@@ -160,14 +162,13 @@ impl<P: Problem> Nsga3<P> {
         let n = self.variation.children(self.state.population_size());
         let mut kept: Vec<Vec<f64>> = Vec::with_capacity(n);
         for _ in 0..DUPLICATE_ROUNDS {
-            for c in self.variation.offspring(&mut self.state) {
+            let batch = self.variation.offspring(&mut self.state);
+            let pop: Vec<&[f64]> = self.state.population().iter().map(|i| i.x.as_slice()).collect();
+            for c in batch {
                 if kept.len() == n {
                     break;
                 }
-                let pop: Vec<&[f64]> =
-                    self.state.population().iter().map(|i| i.x.as_slice()).collect();
-                let earlier: Vec<&[f64]> = kept.iter().map(Vec::as_slice).collect();
-                if !duplicates(&c, &pop) && !duplicates(&c, &earlier) {
+                if !duplicates(&c, &pop) && !duplicates(&c, &kept) {
                     kept.push(c);
                 }
             }
