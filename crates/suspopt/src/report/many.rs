@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use crate::error::{Error, Result};
 use crate::output::sig;
 use crate::report::figures::Figure;
-use crate::report::plots::{err, W_COLOUR, Z_COLOUR};
+use crate::report::plots::{category_labels, err, legend_at, W_COLOUR, Z_COLOUR};
 use crate::report::Study;
 use crate::studydir::{Point, PointLabel, Summary};
 
@@ -146,18 +146,10 @@ fn parallel(
             .y_label_area_size(60)
             .build_cartesian_2d(-0.2..(m as f64 - 0.8), -0.05..1.05)
             .map_err(err)?;
-        let labels = names.to_vec();
         chart
             .configure_mesh()
             .x_labels(m)
-            .x_label_formatter(&|v: &f64| {
-                let k = v.round();
-                if (v - k).abs() < 1e-6 && k >= 0.0 {
-                    labels.get(k as usize).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
+            .x_label_formatter(&category_labels(names))
             .y_desc("normalised value (0: best on the front)")
             .y_label_formatter(&|v: &f64| format!("{v:.1}"))
             .disable_x_mesh()
@@ -181,14 +173,7 @@ fn parallel(
                     PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(3))
                 });
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .label_font(("sans-serif", 12))
-            .draw()
-            .map_err(err)?;
+        legend_at(&mut chart, SeriesLabelPosition::UpperRight, 12)?;
         root.present().map_err(err)?;
     }
     Ok(svg)

@@ -131,22 +131,61 @@ fn axes<'a, 'b>(
     Ok(chart)
 }
 
+/// A chart on `f64` axes.
+pub(crate) type FloatChart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
 /// The legend box, upper right.
-pub(crate) fn legend<'a, DB: DrawingBackend + 'a>(
-    chart: &mut ChartContext<
-        'a,
-        DB,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
+pub(crate) fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut FloatChart<'a, DB>) -> Result<()> {
+    legend_at(chart, SeriesLabelPosition::UpperRight, 14)
+}
+
+/// The legend box at `position`, its labels `font` px high.
+pub(crate) fn legend_at<'a, DB: DrawingBackend + 'a>(
+    chart: &mut FloatChart<'a, DB>,
+    position: SeriesLabelPosition,
+    font: u32,
 ) -> Result<()> {
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(position)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.3))
-        .label_font(("sans-serif", 14))
+        .label_font(("sans-serif", font))
         .draw()
         .map_err(err)
+}
+
+/// Draws each line, 2 px, with its legend entry.
+pub(crate) fn draw_lines<'a, DB: DrawingBackend + 'a>(
+    chart: &mut FloatChart<'a, DB>,
+    series: &[Line<'_>],
+) -> Result<()> {
+    for s in series {
+        let c = s.colour;
+        chart
+            .draw_series(LineSeries::new(s.points.iter().copied(), c.stroke_width(2)))
+            .map_err(err)?
+            .label(s.name.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    Ok(())
+}
+
+/// Tick labels of a category axis: `names[k]` at the integer k, nothing between.
+pub(crate) fn category_labels(names: &[String]) -> impl Fn(&f64) -> String {
+    let names = names.to_vec();
+    move |v: &f64| {
+        let k = v.round();
+        if (v - k).abs() < 1e-6 && k >= 0.0 {
+            names.get(k as usize).cloned().unwrap_or_default()
+        } else {
+            String::new()
+        }
+    }
 }
 
 /// A Pareto front with its marked points.
@@ -312,16 +351,7 @@ pub fn lines(title: &str, x_label: &str, y_label: &str, series: &[Line<'_>]) -> 
         };
         let yr = range(all.map(|p| p.1));
         let mut chart = axes(&root, title, x_label, y_label, xr, yr)?;
-        for s in series {
-            let c = s.colour;
-            chart
-                .draw_series(LineSeries::new(s.points.iter().copied(), c.stroke_width(2)))
-                .map_err(err)?
-                .label(s.name.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                });
-        }
+        draw_lines(&mut chart, series)?;
         legend(&mut chart)?;
         root.present().map_err(err)?;
     }

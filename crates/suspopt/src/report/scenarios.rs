@@ -8,7 +8,9 @@ use crate::error::Result;
 use crate::objectives::{At, Objective, Quantity};
 use crate::output::sig;
 use crate::report::figures::Figure;
-use crate::report::plots::{err, W_COLOUR, X_COLOUR, Y_COLOUR, Z_COLOUR};
+use crate::report::plots::{
+    category_labels, err, legend_at, W_COLOUR, X_COLOUR, Y_COLOUR, Z_COLOUR,
+};
 use crate::report::tables::Cells;
 use crate::studydir::{Point, PointLabel, Summary};
 
@@ -150,18 +152,10 @@ fn scenario_chart(
             .y_label_area_size(80)
             .build_cartesian_2d(-0.3..(n as f64 - 0.7), yr)
             .map_err(err)?;
-        let labels = names.to_vec();
         chart
             .configure_mesh()
             .x_labels(n)
-            .x_label_formatter(&|v: &f64| {
-                let k = v.round();
-                if (v - k).abs() < 1e-6 && k >= 0.0 {
-                    labels.get(k as usize).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
+            .x_label_formatter(&category_labels(names))
             .x_desc("scenario")
             .y_desc(y_label)
             .y_label_formatter(&|v: &f64| sig(*v, 4))
@@ -188,14 +182,7 @@ fn scenario_chart(
                 .draw_series(pts.into_iter().map(|p| Circle::new(p, 5, c.filled())))
                 .map_err(err)?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(err)?;
+        legend_at(&mut chart, SeriesLabelPosition::UpperRight, 13)?;
         root.present().map_err(err)?;
     }
     Ok(svg)

@@ -5,7 +5,9 @@ use plotters::prelude::*;
 
 use crate::error::Result;
 use crate::output::sig;
-use crate::report::plots::{err, legend, range, Line, SIZE};
+use crate::report::plots::{
+    category_labels, draw_lines, err, legend, legend_at, range, Line, SIZE,
+};
 use crate::spectra::COMFORT_BANDS;
 
 /// Tick labels of a log10 axis: the value 10^v, in powers of ten far from 1.
@@ -59,16 +61,12 @@ pub fn log_lines(
             mesh.y_label_formatter(&linear);
         }
         mesh.draw().map_err(err)?;
-        for (s, points) in series.iter().zip(&data) {
-            let c = s.colour;
-            chart
-                .draw_series(LineSeries::new(points.iter().copied(), c.stroke_width(2)))
-                .map_err(err)?
-                .label(s.name.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                });
-        }
+        let mapped: Vec<Line<'_>> = series
+            .iter()
+            .zip(&data)
+            .map(|(s, points)| Line { name: s.name.clone(), points, colour: s.colour })
+            .collect();
+        draw_lines(&mut chart, &mapped)?;
         legend(&mut chart)?;
         root.present().map_err(err)?;
     }
@@ -104,14 +102,7 @@ pub fn comfort_bands(title: &str, marks: &[ComfortMark]) -> Result<String> {
             .build_cartesian_2d(-0.5..n + 1.5, 0.0..top)
             .map_err(err)?;
         let names: Vec<String> = marks.iter().map(|m| m.name.clone()).collect();
-        let label = move |v: &f64| {
-            let k = v.round();
-            if (v - k).abs() < 1e-9 && k >= 0.0 {
-                names.get(k as usize).cloned().unwrap_or_default()
-            } else {
-                String::new()
-            }
-        };
+        let label = category_labels(&names);
         chart
             .configure_mesh()
             .x_desc("design")
@@ -176,14 +167,7 @@ pub fn comfort_bands(title: &str, marks: &[ComfortMark]) -> Result<String> {
             .map_err(err)?
             .label("av (seat, pitch, roll)")
             .legend(|(x, y)| TriangleMarker::new((x + 10, y), 6, BLACK.stroke_width(2)));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .label_font(("sans-serif", 14))
-            .draw()
-            .map_err(err)?;
+        legend_at(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
         root.present().map_err(err)?;
     }
     Ok(svg)
