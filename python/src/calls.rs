@@ -152,14 +152,11 @@ fn simulate<'py>(
         };
         FullCarSimulator::samples(sample, t_end).map_err(value_error)?;
         let h = sim.history(&input, sample, t_end).map_err(value_error)?;
-        let mut w = Vec::new();
-        if comfort {
-            let filter = ride::spectral::Weighting::Wk.state_space();
-            sim.weighted_run(&input, RideOutput::SeatAcc.index(), &filter, sample, t_end, |s| {
-                w.push(s.weighted)
-            })
-            .map_err(value_error)?;
-        }
+        let w = if comfort {
+            ride::comfort::weighted_seat_of(&sim, &input, sample, t_end).map_err(value_error)?
+        } else {
+            Vec::new()
+        };
         Ok((0..h.time.len())
             .map(|k| {
                 let mut row = vec![h.time[k]];

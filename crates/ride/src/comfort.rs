@@ -12,9 +12,9 @@
 //! road's last event at any wheel, so that a shock's decay counts in VDV and MTVV.
 
 use crate::error::{positive, RideError};
-use crate::models::FullCar;
+use crate::models::{FullCar, FullCarSimulator};
 use crate::outputs::RideOutput;
-use crate::road::Road;
+use crate::road::{Road, RoadInput};
 use crate::sim::SimOptions;
 use crate::spectral::Weighting;
 use crate::vehicle::{Design, Vehicle};
@@ -89,6 +89,26 @@ impl TimeComfort {
     }
 }
 
+/// The Wk-weighted seat acceleration of a prepared full-car simulation on a road input,
+/// sampled every `sample` seconds from 0 to `t_end` (the filter appended to the state).
+pub fn weighted_seat_of(
+    sim: &FullCarSimulator,
+    input: &RoadInput,
+    sample: f64,
+    t_end: f64,
+) -> Result<Vec<f64>, RideError> {
+    let mut out = Vec::new();
+    sim.weighted_run(
+        input,
+        RideOutput::SeatAcc.index(),
+        &Weighting::Wk.state_space(),
+        sample,
+        t_end,
+        |s| out.push(s.weighted),
+    )?;
+    Ok(out)
+}
+
 /// The Wk-weighted seat acceleration of a car on a road, sampled every `sample` seconds
 /// from 0 to `t_end`.
 pub fn weighted_seat(
@@ -99,17 +119,7 @@ pub fn weighted_seat(
     t_end: f64,
 ) -> Result<Vec<f64>, RideError> {
     let sim = FullCar::new(vehicle, design)?.simulator(SimOptions::default())?;
-    let input = road.input(vehicle);
-    let mut out = Vec::new();
-    sim.weighted_run(
-        &input,
-        RideOutput::SeatAcc.index(),
-        &Weighting::Wk.state_space(),
-        sample,
-        t_end,
-        |s| out.push(s.weighted),
-    )?;
-    Ok(out)
+    weighted_seat_of(&sim, &road.input(vehicle), sample, t_end)
 }
 
 /// The duration of a comfort run on `road`: its last event plus [`COMFORT_TAIL`], s.
@@ -124,7 +134,9 @@ pub fn seat_comfort(
     road: &Road,
     sample: f64,
 ) -> Result<TimeComfort, RideError> {
-    let a = weighted_seat(vehicle, design, road, sample, run_duration(vehicle, road))?;
+    let sim = FullCar::new(vehicle, design)?.simulator(SimOptions::default())?;
+    let input = road.input(vehicle);
+    let a = weighted_seat_of(&sim, &input, sample, input.last_event() + COMFORT_TAIL)?;
     TimeComfort::of_samples(&a, sample)
 }
 

@@ -52,10 +52,15 @@ pub fn run(a: &RoadCommandArgs) -> Result<()> {
         seed: a.seed,
         per_decade: a.per_decade,
     };
-    let flag = |e: ride::RideError| {
-        let text = e.to_string();
-        let text = text.replace("length", "--length").replace("spacing", "--spacing");
-        Error::input(text.replace("per_decade", "--per-decade"))
+    // The synthesis names its own parameters; here they are flags.
+    let flag = |e: ride::RideError| match e {
+        ride::RideError::InvalidParameter { name, value, expected }
+            if ["length", "spacing", "per_decade"].contains(&name.as_str()) =>
+        {
+            let name = format!("--{}", name.replace('_', "-"));
+            Error::input(ride::RideError::InvalidParameter { name, value, expected }.to_string())
+        }
+        e => Error::input(e.to_string()),
     };
     let points = synthesize(&spectrum, config.vehicle.track_width, &opts).map_err(flag)?;
     let mut out = String::with_capacity(points.len() * 64);

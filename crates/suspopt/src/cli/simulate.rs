@@ -67,13 +67,7 @@ fn history_csv(
         .map_err(|e| Error::input(format!("--sample {} with {given}: {e}", shown(sample))))?;
     let h = sim.history(&input, sample, duration).map_err(model)?;
     let weighted = if comfort {
-        let mut w = Vec::with_capacity(h.time.len());
-        let filter = ride::spectral::Weighting::Wk.state_space();
-        sim.weighted_run(&input, RideOutput::SeatAcc.index(), &filter, sample, duration, |s| {
-            w.push(s.weighted)
-        })
-        .map_err(model)?;
-        Some(w)
+        Some(ride::comfort::weighted_seat_of(&sim, &input, sample, duration).map_err(model)?)
     } else {
         None
     };

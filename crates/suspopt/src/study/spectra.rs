@@ -14,9 +14,9 @@ use crate::studydir::{Series, StudyDir};
 /// File stem of the spectra (`responses/spectra.csv`).
 pub const SPECTRA: &str = "spectra";
 
-/// Frequencies of the spectra: 0.1–100 Hz, 241 points (40 per decade).
+/// Frequencies of the spectra: 0.1–100 Hz, 241 points (80 per decade).
 pub fn grid() -> Vec<f64> {
-    log_grid(0.1, 100.0, 121 + 120).expect("a valid grid")
+    log_grid(0.1, 100.0, 241).expect("a valid grid")
 }
 
 /// The columns of `responses/spectra.csv` after `f_hz`: per design `<name>_T` (seat heave
