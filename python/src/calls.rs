@@ -7,7 +7,7 @@ use rayon::prelude::*;
 use ride::models::{FullCar, COORDINATE_NAMES};
 use ride::spectral::stochastic::STOCHASTIC_CODES;
 use ride::{AnyRoad, Design, FullCarSimulator, RideOutput, SimOptions, Wheel};
-use suspopt::cli::args::RoadArgs;
+use suspopt::cli::args::{RoadArgs, SpectrumArgs};
 use suspopt::cli::inputs::{road as checked_road, with_road};
 use suspopt::config::Config;
 use suspopt::measure::Scenarios;
@@ -25,7 +25,11 @@ pub(crate) fn road_args(
     band: Option<String>,
     waviness: Option<f64>,
 ) -> RoadArgs {
-    RoadArgs { road: road.map(String::from), speed, coherence, band, waviness }
+    RoadArgs {
+        road: road.map(String::from),
+        speed,
+        spectrum: SpectrumArgs { coherence, band, waviness },
+    }
 }
 
 /// Rows × columns as a 2-D array.

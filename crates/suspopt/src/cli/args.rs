@@ -168,6 +168,14 @@ pub struct RoadArgs {
     /// Speed, m/s (default: the config's, 20 m/s).
     #[arg(long, value_name = "m/s", allow_negative_numbers = true)]
     pub speed: Option<f64>,
+    #[command(flatten)]
+    /// The spectrum of a random road.
+    pub spectrum: SpectrumArgs,
+}
+
+/// The spectrum flags of a random road (`--road iso8608:…`, `suspopt road`).
+#[derive(Debug, Args, Default, Clone)]
+pub struct SpectrumArgs {
     /// Coherence of a random road's two tracks: isotropic (default), independent or
     /// identical.
     #[arg(long, value_name = "KIND")]
@@ -254,15 +262,9 @@ pub struct RoadCommandArgs {
     /// G_d(n0) in m³ instead of a class, e.g. 256e-6.
     #[arg(long, value_name = "m^3", allow_negative_numbers = true)]
     pub gd0: Option<f64>,
-    /// Waviness w (default 2).
-    #[arg(long, value_name = "W", allow_negative_numbers = true)]
-    pub waviness: Option<f64>,
-    /// Band, cycles/m: NMIN,NMAX (default 0.01,10).
-    #[arg(long, value_name = "NMIN,NMAX", allow_negative_numbers = true)]
-    pub band: Option<String>,
-    /// Coherence of the two tracks: isotropic (default), independent or identical.
-    #[arg(long, value_name = "KIND")]
-    pub coherence: Option<String>,
+    #[command(flatten)]
+    /// Waviness, band and coherence.
+    pub spectrum: SpectrumArgs,
     /// Length of the profile, m.
     #[arg(long, default_value_t = 1000.0, allow_negative_numbers = true)]
     pub length: f64,

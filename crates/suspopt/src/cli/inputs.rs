@@ -4,7 +4,7 @@
 use ride::spectral::{Coherence, RandomRoad};
 use ride::{AnyRoad, Design, DESIGN_VARIABLES};
 
-use crate::cli::args::{ConfigFile, DesignArgs, RoadArgs, StudyArgs};
+use crate::cli::args::{ConfigFile, DesignArgs, RoadArgs, SpectrumArgs, StudyArgs};
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::roads::{self, SpectrumFlags};
@@ -50,7 +50,7 @@ pub fn single_design(a: &DesignArgs) -> Result<(String, Design)> {
 }
 
 /// The spectrum flags `--coherence`, `--band`, `--waviness`, checked.
-pub fn spectrum_flags(a: &RoadArgs) -> Result<SpectrumFlags> {
+pub fn spectrum_flags(a: &SpectrumArgs) -> Result<SpectrumFlags> {
     let coherence = a
         .coherence
         .as_deref()
@@ -83,7 +83,7 @@ pub fn spectrum_flags(a: &RoadArgs) -> Result<SpectrumFlags> {
 /// against the vehicle.
 pub fn road(a: &RoadArgs, config: &Config) -> Result<AnyRoad> {
     let speed = a.speed.unwrap_or(config.road().speed());
-    let flags = spectrum_flags(a)?;
+    let flags = spectrum_flags(&a.spectrum)?;
     let road =
         match a.road.as_deref() {
             None => match config.road() {
@@ -105,9 +105,9 @@ pub fn road(a: &RoadArgs, config: &Config) -> Result<AnyRoad> {
 pub fn with_road(mut config: Config, a: &RoadArgs) -> Result<Config> {
     if a.road.is_some()
         || a.speed.is_some()
-        || a.coherence.is_some()
-        || a.band.is_some()
-        || a.waviness.is_some()
+        || a.spectrum.coherence.is_some()
+        || a.spectrum.band.is_some()
+        || a.spectrum.waviness.is_some()
     {
         config.road.road = road(a, &config)?;
         config.road.file = None;

@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use ride::spectral::synthesis::{synthesize, SynthesisOptions};
 use ride::spectral::{RoadClass, RoadSpectrum};
 
-use crate::cli::args::{RoadArgs, RoadCommandArgs};
+use crate::cli::args::RoadCommandArgs;
 use crate::cli::inputs::{load_config, spectrum_flags};
 use crate::config::MAX_SEED;
 use crate::error::{Error, Result};
@@ -35,13 +35,7 @@ pub fn run(a: &RoadCommandArgs) -> Result<()> {
         }
         (None, None) => RoadSpectrum::class(RoadClass::C),
     };
-    let flags = spectrum_flags(&RoadArgs {
-        road: None,
-        speed: None,
-        coherence: a.coherence.clone(),
-        band: a.band.clone(),
-        waviness: a.waviness,
-    })?;
+    let flags = spectrum_flags(&a.spectrum)?;
     let spectrum = flags.apply(base);
     if a.seed > MAX_SEED {
         return Err(Error::input(format!("--seed {}: expected 0 to {MAX_SEED}", a.seed)));
