@@ -1,10 +1,10 @@
 //! `optimize`: suspopt's own study in Rust, the same code path as `suspopt optimize` (so
 //! the same front, bit for bit, for the same settings), returned in memory.
 
+use clap::ValueEnum;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use suspopt::config::{AlgorithmChoice, Knee, Scheme};
 use suspopt::optimize::plan;
 use suspopt::study::setup::measured_columns;
 use suspopt::study::{choose_points, Progress, RunOptions};
@@ -12,6 +12,17 @@ use suspopt::studydir::StudyDir;
 
 use crate::calls::{matrix, study_problem};
 use crate::{guarded, value_error};
+
+/// The value of a CLI choice (`--scheme`, `--knee`, `--algorithm`) by its flag spelling.
+fn choice<T: ValueEnum>(field: &str, v: &str) -> PyResult<T> {
+    T::from_str(v, false).map_err(|_| {
+        let names: Vec<String> = T::value_variants()
+            .iter()
+            .filter_map(|x| x.to_possible_value().map(|p| format!("{:?}", p.get_name())))
+            .collect();
+        value_error(format!("{field} = {v:?}: expected one of {}", names.join(", ")))
+    })
+}
 
 /// Runs one study; returns a dict of the front (X, F, columns, values), the chosen points
 /// and the history.
@@ -45,38 +56,13 @@ fn optimize<'py>(
         s.seed = v;
     }
     if let Some(v) = scheme {
-        s.scheme = match v {
-            "sbx-pm" => Scheme::SbxPm,
-            "paper" => Scheme::Paper,
-            _ => {
-                return Err(value_error(format!(
-                    "scheme = {v:?}: expected \"sbx-pm\" or \"paper\""
-                )))
-            }
-        };
+        s.scheme = choice("scheme", v)?;
     }
     if let Some(v) = knee {
-        s.knee = match v {
-            "distance" => Knee::Distance,
-            "utopia" => Knee::Utopia,
-            _ => {
-                return Err(value_error(format!(
-                    "knee = {v:?}: expected \"distance\" or \"utopia\""
-                )))
-            }
-        };
+        s.knee = choice("knee", v)?;
     }
     if let Some(v) = algorithm {
-        s.algorithm = match v {
-            "auto" => AlgorithmChoice::Auto,
-            "nsga2" => AlgorithmChoice::Nsga2,
-            "nsga3" => AlgorithmChoice::Nsga3,
-            _ => {
-                return Err(value_error(format!(
-                    "algorithm = {v:?}: expected \"auto\", \"nsga2\" or \"nsga3\""
-                )))
-            }
-        };
+        s.algorithm = choice("algorithm", v)?;
     }
     if partitions.is_some() {
         s.partitions = partitions;
