@@ -13,7 +13,6 @@ use suspopt::config::Config;
 use suspopt::measure::Scenarios;
 use suspopt::objectives::{Constraint, Objective};
 use suspopt::optimize::{problem, Goals};
-use suspopt::scenarios::Scenario;
 
 use crate::{config, design, designs, guarded, value_error};
 
@@ -42,20 +41,16 @@ pub(crate) fn matrix<'py>(
     flat.into_pyarray(py).reshape([rows.len(), cols])
 }
 
-/// The values of `columns` for every design on one road, in input order (the CLI's
+/// The values of every column for every design on one road, in input order (the CLI's
 /// `evaluate`, bit for bit).
 fn measure_all(cfg: &Config, road: AnyRoad, ds: &[Design]) -> PyResult<Vec<Vec<f64>>> {
-    let scenario =
-        Scenario { name: "road".into(), vehicle: cfg.vehicle, road, weight: 1.0, declared: false };
-    let scenarios = Scenarios::new(vec![scenario]).map_err(value_error)?;
-    let columns = scenarios.columns();
+    let scenarios = Scenarios::on_road(cfg.vehicle, road).map_err(value_error)?;
     ds.par_iter()
         .enumerate()
         .map(|(i, d)| {
-            let m = scenarios.measure(d).map_err(|f| {
+            scenarios.column_values(d).map_err(|f| {
                 value_error(suspopt::error::Error::user_design(format!("X[{i}]"), f.error))
-            })?;
-            Ok(columns.iter().map(|c| scenarios.value(c, &m, None)).collect())
+            })
         })
         .collect()
 }

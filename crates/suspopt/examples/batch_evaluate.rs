@@ -8,7 +8,6 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 use suspopt::measure::Scenarios;
-use suspopt::scenarios::Scenario;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -16,25 +15,13 @@ fn main() {
         suspopt::designs::read_csv(std::path::Path::new(&args[1])).expect("a designs CSV");
     let repeats: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(5);
     let v = ride::Vehicle::default();
-    let scenario = Scenario {
-        name: "road".into(),
-        vehicle: v,
-        road: ride::AnyRoad::Time(ride::Road::paper_step()),
-        weight: 1.0,
-        declared: false,
-    };
-    let scenarios = Scenarios::new(vec![scenario]).expect("one scenario");
-    let columns = scenarios.columns();
+    let scenarios =
+        Scenarios::on_road(v, ride::AnyRoad::Time(ride::Road::paper_step())).expect("one scenario");
     let mut times = Vec::new();
     for _ in 0..repeats {
         let t = Instant::now();
-        let rows: Vec<Vec<f64>> = designs
-            .par_iter()
-            .map(|d| {
-                let m = scenarios.measure(d).expect("measurable");
-                columns.iter().map(|c| scenarios.value(c, &m, None)).collect()
-            })
-            .collect();
+        let rows: Vec<Vec<f64>> =
+            designs.par_iter().map(|d| scenarios.column_values(d).expect("measurable")).collect();
         std::hint::black_box(rows);
         times.push(t.elapsed().as_secs_f64() * 1e3);
     }

@@ -8,7 +8,7 @@
 
 use ride::models::FullCar;
 use ride::spectral::{stochastic_on, PreparedRoad, StochasticMetric, StochasticMetrics};
-use ride::{AnyRoad, Design, Metric, RideError, RideMetrics, SimOptions};
+use ride::{AnyRoad, Design, Metric, RideError, RideMetrics, SimOptions, Vehicle};
 
 use crate::error::{Error, Result};
 use crate::objectives::{At, Objective, Quantity, Weighting};
@@ -67,6 +67,23 @@ impl Scenarios {
             })
             .collect::<Result<Vec<_>>>()?;
         Ok(Self { scenarios, prepared })
+    }
+
+    /// The one scenario of `suspopt evaluate`: `vehicle` on `road`, plain column codes.
+    pub fn on_road(vehicle: Vehicle, road: AnyRoad) -> Result<Self> {
+        Self::new(vec![Scenario {
+            name: "road".into(),
+            vehicle,
+            road,
+            weight: 1.0,
+            declared: false,
+        }])
+    }
+
+    /// A design's value of every column ([`Scenarios::columns`]), in order.
+    pub fn column_values(&self, design: &Design) -> std::result::Result<Vec<f64>, Failure> {
+        let m = self.measure(design)?;
+        Ok(self.columns().iter().map(|c| self.value(c, &m, None)).collect())
     }
 
     /// The scenarios.

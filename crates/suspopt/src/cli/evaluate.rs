@@ -15,7 +15,6 @@ use crate::error::{Error, Result};
 use crate::measure::Scenarios;
 use crate::output::{exact, sig, text_table};
 use crate::roads::describe;
-use crate::scenarios::Scenario;
 use crate::studydir::{Front, FrontRow};
 
 /// Sample step of `--comfort` runs, s.
@@ -33,14 +32,7 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
             .collect(),
         None => vec![single_design(&a.design)?],
     };
-    let scenario = Scenario {
-        name: "road".into(),
-        vehicle: config.vehicle,
-        road: road.clone(),
-        weight: 1.0,
-        declared: false,
-    };
-    let scenarios = Scenarios::new(vec![scenario])?;
+    let scenarios = Scenarios::on_road(config.vehicle, road.clone())?;
     let columns = scenarios.columns();
     let comfort_road = match (a.comfort, road.time()) {
         (false, _) => None,
@@ -61,15 +53,13 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
         named
             .par_iter()
             .map(|(name, d)| {
-                let m = scenarios.measure(d).map_err(|f| {
+                let mut values = scenarios.column_values(d).map_err(|f| {
                     let what = match &a.designs {
                         Some(path) => format!("{}, design {name}", path.display()),
                         None => format!("design {name}"),
                     };
                     Error::user_design(what, f.error)
                 })?;
-                let mut values: Vec<f64> =
-                    columns.iter().map(|c| scenarios.value(c, &m, None)).collect();
                 if let Some(r) = &comfort_road {
                     let c = seat_comfort(&config.vehicle, d, r, COMFORT_SAMPLE).map_err(|e| {
                         Error::user_design(format!("design {name}, comfort run"), e)
