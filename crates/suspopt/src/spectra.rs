@@ -104,33 +104,27 @@ pub fn frf_table(
         .collect())
 }
 
-/// The seat's heave transmissibility `|z̈p| / |z̈_road|` with all four wheels moving together
-/// (`|Σ_w H_SA,w| / ω²`), per frequency of `grid`.
-pub fn seat_transmissibility(vehicle: &Vehicle, design: &Design, grid: &[f64]) -> Result<Vec<f64>> {
-    let frf = FullCar::new(vehicle, design)?.frequency_response()?;
-    Ok(grid
-        .iter()
-        .map(|&f| {
-            let omega = 2.0 * PI * f;
-            let h = frf.at(omega)[RideOutput::SeatAcc.index()];
-            h.iter().sum::<num_complex::Complex64>().norm() / (omega * omega)
-        })
-        .collect())
-}
-
-/// The Wk-weighted seat-acceleration PSD ((m/s²)²/Hz) on a random road, per frequency.
-pub fn weighted_seat_psd(
+/// Per frequency of `grid`, from one frequency response of the design: the seat's heave
+/// transmissibility `|z̈p| / |z̈_road|` with all four wheels moving together
+/// (`|Σ_w H_SA,w| / ω²`), and the Wk-weighted seat-acceleration PSD ((m/s²)²/Hz) on `road`.
+pub fn seat_spectra(
     vehicle: &Vehicle,
     design: &Design,
     road: &RandomRoad,
     grid: &[f64],
-) -> Result<Vec<f64>> {
+) -> Result<(Vec<f64>, Vec<f64>)> {
     let frf = FullCar::new(vehicle, design)?.frequency_response()?;
     let p = PreparedRoad::new(vehicle, road)?;
+    let seat = RideOutput::SeatAcc.index();
     Ok(grid
         .iter()
-        .map(|&f| p.response_psd(&frf, f)[RideOutput::SeatAcc.index()] * Weighting::Wk.power(f))
-        .collect())
+        .map(|&f| {
+            let omega = 2.0 * PI * f;
+            let h = frf.at(omega)[seat];
+            let t = h.iter().sum::<num_complex::Complex64>().norm() / (omega * omega);
+            (t, p.response_psd(&frf, f)[seat] * Weighting::Wk.power(f))
+        })
+        .unzip())
 }
 
 /// The ISO 2631-1 Annex C reactions to a comfort value `av` (m/s²), in order; the ranges
@@ -174,7 +168,8 @@ mod tests {
     #[test]
     fn the_seat_moves_with_the_road_at_low_frequency() {
         // Far below the body modes the car follows the road: transmissibility → 1.
-        let t = seat_transmissibility(&Vehicle::default(), &Design::W, &[0.01]).unwrap();
+        let road = RandomRoad::class(ride::spectral::RoadClass::C, 20.0);
+        let (t, _) = seat_spectra(&Vehicle::default(), &Design::W, &road, &[0.01]).unwrap();
         assert!((t[0] - 1.0).abs() < 1e-3, "{}", t[0]);
     }
 

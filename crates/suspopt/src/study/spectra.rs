@@ -7,7 +7,7 @@ use ride::spectral::{stochastic, RandomRoad};
 use ride::{Design, Vehicle};
 
 use crate::error::{Error, Result};
-use crate::spectra::{log_grid, seat_transmissibility, weighted_seat_psd};
+use crate::spectra::{log_grid, seat_spectra};
 use crate::studydir::summary::RandomRoadResponses;
 use crate::studydir::{Series, StudyDir};
 
@@ -40,8 +40,9 @@ pub fn write(
     let (mut aw, mut av) = (Vec::new(), Vec::new());
     for (name, d) in &all {
         let model = |e| Error::model(format!("spectra of {name} on {road_name}"), e);
-        series.columns.push((format!("{name}_T"), seat_transmissibility(vehicle, d, &f)?));
-        series.columns.push((format!("{name}_wpsd"), weighted_seat_psd(vehicle, d, road, &f)?));
+        let (t, wpsd) = seat_spectra(vehicle, d, road, &f)?;
+        series.columns.push((format!("{name}_T"), t));
+        series.columns.push((format!("{name}_wpsd"), wpsd));
         let m = stochastic(vehicle, d, road).map_err(model)?.metrics;
         aw.push(m.aw_SA);
         av.push(m.av);
