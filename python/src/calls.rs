@@ -4,9 +4,9 @@
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use rayon::prelude::*;
-use ride::models::{FullCar, COORDINATE_NAMES};
+use ride::models::FullCar;
 use ride::spectral::stochastic::STOCHASTIC_CODES;
-use ride::{AnyRoad, Design, FullCarSimulator, RideOutput, SimOptions, Wheel};
+use ride::{AnyRoad, Design, FullCarHistory, FullCarSimulator, SimOptions};
 use suspopt::cli::args::{RoadArgs, SpectrumArgs};
 use suspopt::cli::inputs::{road as checked_road, with_road};
 use suspopt::config::Config;
@@ -131,10 +131,7 @@ fn simulate<'py>(
     if !(sample.is_finite() && sample > 0.0) {
         return Err(value_error(format!("sample = {sample}: expected a step > 0 s")));
     }
-    let mut names = vec!["time".to_string()];
-    names.extend(COORDINATE_NAMES.iter().map(|s| s.to_string()));
-    names.extend(Wheel::ALL.iter().map(|w| format!("r{}", w.number())));
-    names.extend(RideOutput::ALL.iter().map(|o| o.code()));
+    let mut names = FullCarHistory::columns();
     if comfort {
         names.push("SA_Wk".into());
     }
@@ -158,10 +155,7 @@ fn simulate<'py>(
         };
         Ok((0..h.time.len())
             .map(|k| {
-                let mut row = vec![h.time[k]];
-                row.extend(&h.states[k][..COORDINATE_NAMES.len()]);
-                row.extend(&h.road[k]);
-                row.extend(&h.outputs[k]);
+                let mut row = h.row(k);
                 if comfort {
                     row.push(w[k]);
                 }

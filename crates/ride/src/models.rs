@@ -16,6 +16,25 @@ pub type FullCarSimulator = Simulator<8, 16, RIDE_OUTPUTS, 4>;
 pub type FullCarHistory = History<16, RIDE_OUTPUTS, 4>;
 
 impl FullCarHistory {
+    /// The names of the values of [`FullCarHistory::row`]: `time`, the eight coordinates,
+    /// the road inputs `r1`..`r4` and the fifteen ride outputs (`SA` … `SD4`).
+    pub fn columns() -> Vec<String> {
+        let mut c = vec!["time".to_string()];
+        c.extend(COORDINATE_NAMES.iter().map(|s| s.to_string()));
+        c.extend(Wheel::ALL.iter().map(|w| format!("r{}", w.number())));
+        c.extend(RideOutput::ALL.iter().map(|o| o.code()));
+        c
+    }
+
+    /// Sample `k` as one row of [`FullCarHistory::columns`].
+    pub fn row(&self, k: usize) -> Vec<f64> {
+        let mut row = vec![self.time[k]];
+        row.extend(&self.states[k][..COORDINATE_NAMES.len()]);
+        row.extend(&self.road[k]);
+        row.extend(&self.outputs[k]);
+        row
+    }
+
     /// Ride output `o` at sample `k`.
     pub fn ride(&self, k: usize, o: RideOutput) -> f64 {
         self.outputs[k][o.index()]

@@ -3,10 +3,7 @@
 
 use std::fmt::Write as _;
 
-use ride::models::COORDINATE_NAMES;
-use ride::{
-    Design, FullCarSimulator, RideOutput, Road, SimOptions, Vehicle, Wheel, DESIGN_VARIABLES,
-};
+use ride::{Design, FullCarHistory, FullCarSimulator, Road, SimOptions, Vehicle, DESIGN_VARIABLES};
 
 use crate::cli::args::SimulateArgs;
 use crate::cli::inputs::{load_config, road, single_design};
@@ -81,10 +78,7 @@ fn history_csv(
         variables.join(", "),
         describe_time(road),
     );
-    let mut header = vec!["time".to_string()];
-    header.extend(COORDINATE_NAMES.iter().map(|s| s.to_string()));
-    header.extend(Wheel::ALL.iter().map(|w| format!("r{}", w.number())));
-    header.extend(RideOutput::ALL.iter().map(|o| o.code()));
+    let mut header = FullCarHistory::columns();
     if weighted.is_some() {
         header.push("SA_Wk".into());
     }
@@ -92,10 +86,9 @@ fn history_csv(
     out.push('\n');
     let decimals = time_decimals(sample);
     for k in 0..h.time.len() {
-        let mut row = vec![format!("{:.decimals$}", h.time[k])];
-        row.extend(h.states[k][..COORDINATE_NAMES.len()].iter().map(|v| format!("{v:e}")));
-        row.extend(h.road[k].iter().map(|v| format!("{v:e}")));
-        row.extend(h.outputs[k].iter().map(|v| format!("{v:e}")));
+        let values = h.row(k);
+        let mut row = vec![format!("{:.decimals$}", values[0])];
+        row.extend(values[1..].iter().map(|v| format!("{v:e}")));
         if let Some(w) = &weighted {
             row.push(format!("{:e}", w[k]));
         }
