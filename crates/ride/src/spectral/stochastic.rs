@@ -13,23 +13,22 @@
 //! rational approximation. Weighted metrics multiply `G_y` by `|W(f)|²` (ISO 2631-1). The
 //! variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in `ln f` by adaptive
 //! Gauss–Kronrod ([`super::quadrature`]), from panels with an edge at every mode's undamped
-//! frequency, until the embedded Gauss rule's error bound is 0.2 % of every variance
+//! frequency and none spanning more than eight periods `1/τ` of the delay's cross term, until the embedded Gauss rule's error bound is 0.2 % of every variance
 //! ([`VARIANCE_TOLERANCE`]: 0.1 % of an RMS value even for the cruder rule). The 15-point
 //! Kronrod estimate used is far better: within 10⁻⁴ of a brute-force integral of the
 //! definition over random designs and roads (test). The
 //! response is evaluated at four frequencies at once, in the lanes of a vector register.
 
-use nalgebra::{DMatrix, SymmetricEigen};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
-use crate::elements::Mechanism;
 use crate::error::RideError;
 use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
+pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
 use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::Lanes;
-use crate::spectral::quadrature::{integrate, Integral};
+use crate::spectral::quadrature::Integral;
 use crate::spectral::spectrum::RandomRoad;
 use crate::spectral::weighting::Weighting;
 use crate::vehicle::{Design, Vehicle};
@@ -257,101 +256,17 @@ impl PreparedRoad {
         let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
         let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
         let h = frf.combined_lanes(&omega, &inputs);
+        let gt = f.map(|f| self.road.temporal_psd(f));
+        let gamma = f.map(|f| self.road.spectrum.coherence.at(f / self.road.speed, self.track));
         let mut out = [[0.0; RIDE_OUTPUTS]; L];
-        for l in 0..L {
-            let gt = self.road.temporal_psd(f[l]);
-            let gamma = self.road.spectrum.coherence.at(f[l] / self.road.speed, self.track);
-            for (o, [hr, hl]) in h.iter().enumerate() {
-                let (r2, l2, x) = (hr.norm_sqr()[l], hl.norm_sqr()[l], hr.dot_conj_re(hl)[l]);
-                out[l][o] = gt * (r2 + l2 + 2.0 * gamma * x);
+        for (o, [hr, hl]) in h.iter().enumerate() {
+            let (r2, l2, x) = (hr.norm_sqr(), hl.norm_sqr(), hr.dot_conj_re(hl));
+            for l in 0..L {
+                out[l][o] = gt[l] * (r2[l] + l2[l] + 2.0 * gamma[l] * x[l]);
             }
         }
         out
     }
-}
-
-/// Undamped natural frequencies (Hz) with their modal damping ratios `φᵀCφ/(2ω)` of the
-/// mass-normalised modes of a mechanism of `N` coordinates: where its response peaks, and
-/// how sharply.
-pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, RideError> {
-    if mech.dof() != N {
-        return Err(RideError::InvalidModel(format!("{} coordinates, expected {N}", mech.dof())));
-    }
-    let (mut k, mut c) = ([[0.0; N]; N], [[0.0; N]; N]);
-    mech.assemble_into(k.as_flattened_mut(), |s| s.stiffness, |t| t.stiffness);
-    mech.assemble_into(c.as_flattened_mut(), |s| s.damping, |t| t.damping);
-    let s: Vec<f64> = mech.coordinates.iter().map(|x| 1.0 / x.inertia.sqrt()).collect();
-    let kt = DMatrix::<f64>::from_fn(N, N, |i, j| k[j][i] * s[i] * s[j]);
-    let ct = DMatrix::<f64>::from_fn(N, N, |i, j| c[j][i] * s[i] * s[j]);
-    let eig = SymmetricEigen::new(kt);
-    let mut out = Vec::with_capacity(N);
-    for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
-        if lambda.is_nan() || lambda <= 0.0 {
-            return Err(RideError::InvalidModel(
-                "the stiffness matrix is not positive definite".into(),
-            ));
-        }
-        let v = eig.eigenvectors.column(m);
-        let w = lambda.sqrt();
-        let zeta = (v.transpose() * &ct * v)[(0, 0)] / (2.0 * w);
-        out.push((w / (2.0 * std::f64::consts::PI), zeta));
-    }
-    Ok(out)
-}
-
-/// `∫ psd(f) df` over `band` (Hz) for a vector of one-sided PSDs, in `ln f` from panels
-/// that bracket the `resonances`, to a relative error bound `tol` on every component.
-/// `psd` is given the 15 frequencies of a panel at once.
-#[inline(always)]
-pub fn band_integral<const K: usize>(
-    band: (f64, f64),
-    resonances: &[(f64, f64)],
-    tol: f64,
-    mut psd: impl FnMut(&[f64; 15]) -> [[f64; K]; 15],
-) -> Integral<K> {
-    let breaks = breakpoints(band, resonances);
-    // d f = f d(ln f).
-    let integrand = |u: &[f64; 15]| {
-        let f = u.map(f64::exp);
-        let mut y = psd(&f);
-        for (yi, fi) in y.iter_mut().zip(f) {
-            for v in yi.iter_mut() {
-                *v *= fi;
-            }
-        }
-        y
-    };
-    integrate(integrand, &breaks, tol, 1e-12, 400)
-}
-
-/// The starting panels in `ln f`: the band's ends and each resonance inside it (points
-/// closer than a quarter of the narrowest peak's width merged), no panel wider than a
-/// factor 3 in frequency. A peak then sits at a panel's edge, sampled densely by the
-/// Kronrod nodes of both neighbours, and the adaptive halving resolves it.
-fn breakpoints(band: (f64, f64), resonances: &[(f64, f64)]) -> Vec<f64> {
-    let (lo, hi) = (band.0.ln(), band.1.ln());
-    let mut b = vec![lo, hi];
-    b.extend(resonances.iter().map(|r| r.0.ln()).filter(|x| *x > lo && *x < hi));
-    b.sort_by(f64::total_cmp);
-    let narrowest = resonances.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min);
-    let mut out: Vec<f64> = Vec::with_capacity(b.len() + 8);
-    for x in b {
-        match out.last() {
-            Some(&last) if x - last < 0.25 * narrowest && x < hi => {}
-            Some(&last) => {
-                let pieces = ((x - last) / 3f64.ln()).ceil().max(1.0) as usize;
-                for k in 1..pieces {
-                    out.push(last + (x - last) * k as f64 / pieces as f64);
-                }
-                out.push(x);
-            }
-            None => out.push(x),
-        }
-    }
-    if out.last() != Some(&hi) {
-        out.push(hi);
-    }
-    out
 }
 
 /// The ten stochastic metrics of a design on a random road (SPEC §7).
@@ -403,6 +318,7 @@ pub fn stochastic_on(
     let Integral { value, relative_error, evaluations } = band_integral(
         road.road.frequency_band(),
         &resonances::<8>(&car.mechanism)?,
+        1.0 / road.delay,
         VARIANCE_TOLERANCE,
         psd,
     );

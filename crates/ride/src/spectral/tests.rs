@@ -137,7 +137,7 @@ fn quarter_car_variances(
     let outputs = [Output::Acceleration(0), Output::Deflection(0), Output::TyreForce(0)];
     let frf = FrequencyResponse::<2, 3, 1>::new(&mech, &outputs).unwrap();
     let res = resonances::<2>(&mech).unwrap();
-    let r = band_integral(band, &res, 1e-7, |f: &[f64; 15]| {
+    let r = band_integral(band, &res, f64::INFINITY, 1e-7, |f: &[f64; 15]| {
         f.map(|f| {
             let omega = 2.0 * std::f64::consts::PI * f;
             // Road displacement PSD of a white velocity: sv / ω².
@@ -208,13 +208,25 @@ fn brute_force(car: &FullCar, road: &PreparedRoad, band: (f64, f64)) -> [f64; 18
 #[test]
 fn the_stochastic_metrics_equal_a_brute_force_integral_of_their_definition() {
     let v = Vehicle::default();
-    let mut designs = random_designs(4);
+    let mut designs = random_designs(7);
     designs.push(Design::W);
-    for (i, d) in designs.iter().enumerate() {
-        let coherence = [Coherence::Isotropic, Coherence::Independent, Coherence::Identical][i % 3];
+    // Speeds, wavinesses and coherences that stress the quadrature: at 5 m/s the
+    // wheelbase delay's cross term makes 26 periods over the band, most of them above the
+    // wheel hop, and waviness 1.5 keeps them large in the body's accelerations.
+    let roads = [
+        (20.0, 2.0, Coherence::Isotropic),
+        (12.0, 2.0, Coherence::Independent),
+        (31.0, 2.0, Coherence::Identical),
+        (5.0, 1.5, Coherence::Isotropic),
+        (5.0, 2.0, Coherence::Independent),
+        (40.0, 3.0, Coherence::Identical),
+        (8.0, 1.5, Coherence::Independent),
+        (20.0, 2.0, Coherence::Isotropic),
+    ];
+    for (d, &(speed, waviness, coherence)) in designs.iter().zip(&roads) {
         let road = RandomRoad {
-            speed: [20.0, 12.0, 31.0][i % 3],
-            spectrum: RoadSpectrum { coherence, ..RoadSpectrum::class(RoadClass::C) },
+            speed,
+            spectrum: RoadSpectrum { coherence, waviness, ..RoadSpectrum::class(RoadClass::C) },
         };
         let prepared = PreparedRoad::new(&v, &road).unwrap();
         let car = FullCar::new(&v, d).unwrap();

@@ -1,0 +1,119 @@
+//! The band integral of response spectra: where a car's response peaks (its modes'
+//! undamped frequencies and damping ratios) and the adaptive Gauss–Kronrod integral over a
+//! road's band from panels placed on those peaks and short enough for the wheelbase
+//! delay's oscillating cross term (docs/MODEL.md, "The integral and its error").
+
+use nalgebra::{DMatrix, SymmetricEigen};
+
+use crate::elements::Mechanism;
+use crate::error::RideError;
+use crate::spectral::quadrature::{integrate, Integral};
+
+/// Undamped natural frequencies (Hz) with their modal damping ratios `φᵀCφ/(2ω)` of the
+/// mass-normalised modes of a mechanism of `N` coordinates: where its response peaks, and
+/// how sharply.
+pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, RideError> {
+    if mech.dof() != N {
+        return Err(RideError::InvalidModel(format!("{} coordinates, expected {N}", mech.dof())));
+    }
+    let (mut k, mut c) = ([[0.0; N]; N], [[0.0; N]; N]);
+    mech.assemble_into(k.as_flattened_mut(), |s| s.stiffness, |t| t.stiffness);
+    mech.assemble_into(c.as_flattened_mut(), |s| s.damping, |t| t.damping);
+    let s: Vec<f64> = mech.coordinates.iter().map(|x| 1.0 / x.inertia.sqrt()).collect();
+    let kt = DMatrix::<f64>::from_fn(N, N, |i, j| k[j][i] * s[i] * s[j]);
+    let ct = DMatrix::<f64>::from_fn(N, N, |i, j| c[j][i] * s[i] * s[j]);
+    let eig = SymmetricEigen::new(kt);
+    let mut out = Vec::with_capacity(N);
+    for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
+        if lambda.is_nan() || lambda <= 0.0 {
+            return Err(RideError::InvalidModel(
+                "the stiffness matrix is not positive definite".into(),
+            ));
+        }
+        let v = eig.eigenvectors.column(m);
+        let w = lambda.sqrt();
+        let zeta = (v.transpose() * &ct * v)[(0, 0)] / (2.0 * w);
+        out.push((w / (2.0 * std::f64::consts::PI), zeta));
+    }
+    Ok(out)
+}
+
+/// `∫ psd(f) df` over `band` (Hz) for a vector of one-sided PSDs, in `ln f` from panels
+/// that bracket the `resonances`, to a relative error bound `tol` on every component.
+/// `period` (Hz) is the shortest period in f of an oscillating factor of the integrand
+/// (`1/τ` for the wheelbase delay's `e^{jωτ}`; `f64::INFINITY` if none): no starting
+/// panel spans more than [`MAX_PERIODS_PER_PANEL`] of them. `psd` is given the 15
+/// frequencies of a panel at once.
+pub fn band_integral<const K: usize>(
+    band: (f64, f64),
+    resonances: &[(f64, f64)],
+    period: f64,
+    tol: f64,
+    mut psd: impl FnMut(&[f64; 15]) -> [[f64; K]; 15],
+) -> Integral<K> {
+    let breaks = breakpoints(band, resonances, period);
+    // d f = f d(ln f).
+    let integrand = |u: &[f64; 15]| {
+        let f = u.map(f64::exp);
+        let mut y = psd(&f);
+        for (yi, fi) in y.iter_mut().zip(f) {
+            for v in yi.iter_mut() {
+                *v *= fi;
+            }
+        }
+        y
+    };
+    integrate(integrand, &breaks, tol, 1e-12, 400)
+}
+
+/// Periods of an oscillating factor one starting panel may span. Fifteen Kronrod nodes
+/// resolve a few periods, but over many they and the embedded Gauss rule can agree by
+/// chance on a wrong value: the cross term of the wheelbase delay makes ~`n_max (a+b)` ≈ 26
+/// periods over the ISO band, and with the panels of the resonances alone at 5 m/s and
+/// waviness 1.5 the rear–front cross term of pitch was integrated 0.1 % wrong with a
+/// converged error bound. Eight periods per panel leaves every variance within 2·10⁻⁵ of
+/// a converged integral over 120 random designs and roads (5–40 m/s, waviness 1.5–3).
+pub const MAX_PERIODS_PER_PANEL: f64 = 8.0;
+
+/// The starting panels in `ln f`: the band's ends and each resonance inside it (points
+/// closer than a quarter of the narrowest peak's width merged), no panel wider than a
+/// factor 3 in frequency nor than [`MAX_PERIODS_PER_PANEL`] periods of `period` (Hz). A
+/// peak then sits at a panel's edge, sampled densely by the Kronrod nodes of both
+/// neighbours, and the adaptive halving resolves it.
+fn breakpoints(band: (f64, f64), resonances: &[(f64, f64)], period: f64) -> Vec<f64> {
+    let (lo, hi) = (band.0.ln(), band.1.ln());
+    let mut b = vec![lo, hi];
+    b.extend(resonances.iter().map(|r| r.0.ln()).filter(|x| *x > lo && *x < hi));
+    b.sort_by(f64::total_cmp);
+    let narrowest = resonances.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min);
+    let mut out: Vec<f64> = Vec::with_capacity(b.len() + 8);
+    for x in b {
+        match out.last() {
+            Some(&last) if x - last < 0.25 * narrowest && x < hi => {}
+            Some(&last) => {
+                let pieces = ((x - last) / 3f64.ln()).ceil().max(1.0) as usize;
+                for k in 1..pieces {
+                    out.push(last + (x - last) * k as f64 / pieces as f64);
+                }
+                out.push(x);
+            }
+            None => out.push(x),
+        }
+    }
+    if out.last() != Some(&hi) {
+        out.push(hi);
+    }
+    // Split panels that span too many periods, evenly in f.
+    let mut capped: Vec<f64> = Vec::with_capacity(out.len() + 8);
+    capped.push(out[0]);
+    for w in out.windows(2) {
+        let (a, b) = (w[0].exp(), w[1].exp());
+        let periods = (b - a) / period;
+        let pieces = (periods / MAX_PERIODS_PER_PANEL).ceil().clamp(1.0, 1e3) as usize;
+        for k in 1..pieces {
+            capped.push((a + (b - a) * k as f64 / pieces as f64).ln());
+        }
+        capped.push(w[1]);
+    }
+    capped
+}
