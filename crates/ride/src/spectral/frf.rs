@@ -7,7 +7,8 @@
 //! pattern of K and C) are condensed onto the *core* by one rank-one update each, the core
 //! is solved densely, and the leaves follow: the full car's eight coordinates cost five
 //! scalar condensations and a 3 × 3 body solve per frequency, not a dense 8 × 8 one. A
-//! pivot that is tiny for its size falls back to a dense LU with partial pivoting.
+//! pivot that is tiny for its size, or a core of more than four coordinates, falls back to a
+//! dense LU with partial pivoting.
 //!
 //! Each output is written in second-order terms, `y = Σ c·(jω)^p·q_j + Σ d·(jω)^p·r_w`
 //! (an acceleration is `(jω)² q_j`, a tyre force `k_t(r − q) + c_t(jω)(r − q)`), which is
@@ -20,6 +21,10 @@ use crate::elements::Mechanism;
 use crate::error::RideError;
 use crate::outputs::Output;
 use crate::spectral::lanes::Lanes;
+
+/// The largest core solved by the condensed LDLᵀ (the full car's body has three
+/// coordinates); a larger core is solved by the dense fallback.
+const MAX_CORE: usize = 4;
 
 /// Most terms of one output (a deflection between two body points has up to six).
 const MAX_TERMS: usize = 8;
@@ -283,21 +288,25 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             let n = z.norm_sqr();
             (0..L).any(|l| !(n[l] > 1e-24 * scale[l] && n[l] > 0.0))
         };
-        // The core block (lower triangle, column-major over core positions).
-        let mut s = [[Lanes::ZERO; N]; N];
+        if N - nl > MAX_CORE {
+            return self.dense_fallback(omega, inputs);
+        }
+        // The core block (upper triangle over core positions, offset by `nl`): small and
+        // fixed in size, so that no N × N block is cleared per call.
+        let mut s = [[Lanes::ZERO; MAX_CORE]; MAX_CORE];
         let mut scale = [0.0f64; L];
         for a in nl..N {
             for b in a..N {
-                s[a][b] = entry(b, a);
+                s[a - nl][b - nl] = entry(b, a);
             }
-            let n = s[a][a].norm_sqr();
+            let n = s[a - nl][a - nl].norm_sqr();
             for l in 0..L {
                 scale[l] = scale[l].max(n[l]);
             }
         }
-        // Leaves: their pivots and links, condensed onto the core.
+        // Leaves: their pivots, condensed onto the core (the links `entry(q, l)` are
+        // recomputed where needed: two products per lane, cheaper than storing them).
         let mut inv = [Lanes::ZERO; N];
-        let mut link = [[Lanes::ZERO; N]; N];
         for l in 0..nl {
             let d = entry(l, l);
             let n = d.norm_sqr();
@@ -307,31 +316,29 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             }
             inv[l] = d.inv();
             let ls = &self.links[l][..self.links_len[l]];
-            for &q in ls {
-                link[l][q] = entry(q, l);
-            }
             for (i, &a) in ls.iter().enumerate() {
-                let t = link[l][a] * inv[l];
+                let t = entry(a, l) * inv[l];
                 for &b in &ls[i..] {
-                    s[a][b] -= t * link[l][b];
+                    s[a - nl][b - nl] -= t * entry(b, l);
                 }
             }
         }
         // Dense LDLᵀ of the condensed core; `s[a][b]` for b > a becomes L_ba.
-        for a in nl..N {
+        let mut inv_core = [Lanes::ZERO; MAX_CORE];
+        for a in 0..N - nl {
             if small(&s[a][a], &scale) {
                 return self.dense_fallback(omega, inputs);
             }
-            inv[a] = s[a][a].inv();
-            for b in a + 1..N {
-                let t = s[a][b] * inv[a];
-                for c in b..N {
+            inv_core[a] = s[a][a].inv();
+            for b in a + 1..N - nl {
+                let t = s[a][b] * inv_core[a];
+                for c in b..N - nl {
                     let sac = s[a][c];
                     s[b][c] -= t * sac;
                 }
             }
-            for b in a + 1..N {
-                s[a][b] = s[a][b] * inv[a];
+            for b in a + 1..N - nl {
+                s[a][b] = s[a][b] * inv_core[a];
             }
         }
         let mut out = [[Lanes::ZERO; N]; P];
@@ -342,32 +349,33 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 if !x[l].is_zero() {
                     let xl = x[l] * inv[l];
                     for &q in &self.links[l][..self.links_len[l]] {
-                        x[q] -= link[l][q] * xl;
+                        x[q] -= entry(q, l) * xl;
                     }
                 }
             }
             // Core: forward, diagonal, backward.
-            for a in nl..N {
-                let xa = x[a];
-                for b in a + 1..N {
-                    x[b] -= s[a][b] * xa;
+            let core = &mut x[nl..];
+            for a in 0..N - nl {
+                let xa = core[a];
+                for b in a + 1..N - nl {
+                    core[b] -= s[a][b] * xa;
                 }
             }
-            for a in nl..N {
-                x[a] = x[a] * inv[a];
+            for a in 0..N - nl {
+                core[a] = core[a] * inv_core[a];
             }
-            for a in (nl..N).rev() {
-                let mut v = x[a];
-                for b in a + 1..N {
-                    v -= s[a][b] * x[b];
+            for a in (0..N - nl).rev() {
+                let mut v = core[a];
+                for b in a + 1..N - nl {
+                    v -= s[a][b] * core[b];
                 }
-                x[a] = v;
+                core[a] = v;
             }
             // Leaves from the core.
             for l in 0..nl {
                 let mut v = x[l];
                 for &q in &self.links[l][..self.links_len[l]] {
-                    v -= link[l][q] * x[q];
+                    v -= entry(q, l) * x[q];
                 }
                 x[l] = v * inv[l];
             }

@@ -279,3 +279,64 @@ fn identical_tracks_under_a_symmetric_car_excite_no_roll_and_classes_scale_by_tw
         assert!((a / b - 2.0).abs() < 1e-9, "{a} vs {b}");
     }
 }
+
+#[test]
+fn a_core_too_large_to_condense_is_solved_densely_and_exactly() {
+    use crate::elements::{Coordinate, Mechanism, Point, SpringDamper, Tyre};
+    // Six masses all coupled to each other: one leaf, a core of five (more than the
+    // condensed solve takes), so every frequency goes through the dense fallback.
+    let n = 6;
+    let mass = |i: usize| 10.0 + 7.0 * i as f64;
+    let (kij, cij) = (
+        |i: usize, j: usize| 1e4 * (1 + i + 2 * j) as f64,
+        |i: usize, j: usize| 30.0 * (2 + i * j) as f64,
+    );
+    let (kt, ct) = (2e5, 50.0);
+    let mut springs = Vec::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            springs.push(SpringDamper {
+                name: format!("s{i}{j}").into(),
+                upper: Point::coordinate(i),
+                lower: Point::coordinate(j),
+                stiffness: kij(i, j),
+                damping: cij(i, j),
+            });
+        }
+    }
+    let mech = Mechanism {
+        coordinates: (0..n)
+            .map(|i| Coordinate { name: format!("q{i}").into(), inertia: mass(i) })
+            .collect(),
+        springs,
+        tyres: vec![Tyre { name: "t".into(), wheel: 0, road: 0, stiffness: kt, damping: ct }],
+    };
+    let outputs: [Output; 6] = std::array::from_fn(Output::Displacement);
+    let frf = FrequencyResponse::<6, 6, 1>::new(&mech, &outputs).unwrap();
+    assert_eq!(frf.solve_order().1, 1, "one leaf");
+    for f in [0.1, 1.0, 3.0, 10.0, 100.0] {
+        let w = 2.0 * std::f64::consts::PI * f;
+        // Z(jω) = K − ω²M + jωC assembled by hand from the springs.
+        let mut z = DMatrix::from_element(n, n, Complex64::new(0.0, 0.0));
+        for i in 0..n {
+            z[(i, i)] -= Complex64::new(w * w * mass(i), 0.0);
+            for j in 0..n {
+                if i != j {
+                    let (a, b) = (i.min(j), i.max(j));
+                    let e = Complex64::new(kij(a, b), w * cij(a, b));
+                    z[(i, i)] += e;
+                    z[(i, j)] -= e;
+                }
+            }
+        }
+        z[(0, 0)] += Complex64::new(kt, w * ct);
+        let mut rhs = DVector::from_element(n, Complex64::new(0.0, 0.0));
+        rhs[0] = Complex64::new(kt, w * ct);
+        let x = z.lu().solve(&rhs).unwrap();
+        let ours = frf.at(w);
+        for j in 0..n {
+            let e = (ours[j][0] - x[j]).norm();
+            assert!(e <= 1e-10 * x[j].norm(), "{f} Hz q{j}: {} vs {}", ours[j][0], x[j]);
+        }
+    }
+}
