@@ -7,7 +7,7 @@
 //! pattern of K and C) are condensed onto the *core* by one rank-one update each, the core
 //! is solved densely, and the leaves follow: the full car's eight coordinates cost five
 //! scalar condensations and a 3 × 3 body solve per frequency, not a dense 8 × 8 one. A
-//! pivot that is tiny for its size, or a core of more than four coordinates, falls back to a
+//! pivot that is tiny for its size, or a core of more than three coordinates, falls back to a
 //! dense LU with partial pivoting.
 //!
 //! Each output is written in second-order terms, `y = Σ c·(jω)^p·q_j + Σ d·(jω)^p·r_w`
@@ -23,8 +23,8 @@ use crate::outputs::Output;
 use crate::spectral::lanes::Lanes;
 
 /// The largest core solved by the condensed LDLᵀ (the full car's body has three
-/// coordinates); a larger core is solved by the dense fallback.
-const MAX_CORE: usize = 4;
+/// coordinates, the half car's two); a larger core is solved by the dense fallback.
+const MAX_CORE: usize = 3;
 
 /// Most terms of one output (a deflection between two body points has up to six).
 const MAX_TERMS: usize = 8;
@@ -100,9 +100,10 @@ pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
     perm: [usize; N],
     /// Positions `0..leaves` are leaves: coordinates coupled to no other leaf.
     leaves: usize,
-    /// Per leaf, the core positions it couples to.
-    links: [[usize; N]; N],
-    links_len: [usize; N],
+    /// Per leaf, its stiffness and damping coupling to each core coordinate (zero where
+    /// uncoupled and past the core): dense, so that the condensation runs unrolled.
+    link_k: [[f64; MAX_CORE]; N],
+    link_c: [[f64; MAX_CORE]; N],
     /// Per road input, its tyre's coordinate (position), stiffness and damping: the road
     /// force `(k_t + jω c_t) r`.
     road: [(usize, f64, f64); W],
@@ -158,13 +159,14 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 c[q][p] = c0[perm[q]][perm[p]];
             }
         }
-        let mut links = [[0usize; N]; N];
-        let mut links_len = [0usize; N];
-        for l in 0..leaves {
-            for q in leaves..N {
-                if coupled(perm[l], perm[q]) {
-                    links[l][links_len[l]] = q;
-                    links_len[l] += 1;
+        let (mut link_k, mut link_c) = ([[0.0; MAX_CORE]; N], [[0.0; MAX_CORE]; N]);
+        if N - leaves <= MAX_CORE {
+            for l in 0..leaves {
+                for q in leaves..N {
+                    if coupled(perm[l], perm[q]) {
+                        link_k[l][q - leaves] = k[l][q];
+                        link_c[l][q - leaves] = c[l][q];
+                    }
                 }
             }
         }
@@ -179,7 +181,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 term.index = pos[term.index];
             }
         }
-        Ok(Self { m, k, c, perm, leaves, links, links_len, road, outputs: terms })
+        Ok(Self { m, k, c, perm, leaves, link_k, link_c, road, outputs: terms })
     }
 
     /// `H(jω)`: per output, its response to a unit harmonic input at each road input.
@@ -288,24 +290,38 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             let n = z.norm_sqr();
             (0..L).any(|l| !(n[l] > 1e-24 * scale[l] && n[l] > 0.0))
         };
-        if N - nl > MAX_CORE {
+        let nc = N - nl;
+        if nc > MAX_CORE {
             return self.dense_fallback(omega, inputs);
         }
-        // The core block (upper triangle over core positions, offset by `nl`): small and
-        // fixed in size, so that no N × N block is cleared per call.
+        // A leaf's coupling to core coordinate `a` (zero past the core or where uncoupled).
+        let link = |l: usize, a: usize| {
+            let mut z = Lanes::real(self.link_k[l][a]);
+            for i in 0..L {
+                z.im[i] = omega[i] * self.link_c[l][a];
+            }
+            z
+        };
+        // The core block (upper triangle over core coordinates), padded to MAX_CORE with
+        // an identity: fixed in size, so the loops below are unrolled and nothing N × N is
+        // cleared per call. The padding only ever meets zeros and leaves the result's bits
+        // as they are.
         let mut s = [[Lanes::ZERO; MAX_CORE]; MAX_CORE];
         let mut scale = [0.0f64; L];
-        for a in nl..N {
-            for b in a..N {
-                s[a - nl][b - nl] = entry(b, a);
-            }
-            let n = s[a - nl][a - nl].norm_sqr();
-            for l in 0..L {
-                scale[l] = scale[l].max(n[l]);
+        for a in 0..MAX_CORE {
+            if a < nc {
+                for b in a..nc {
+                    s[a][b] = entry(nl + b, nl + a);
+                }
+                let n = s[a][a].norm_sqr();
+                for l in 0..L {
+                    scale[l] = scale[l].max(n[l]);
+                }
+            } else {
+                s[a][a] = Lanes::real(1.0);
             }
         }
-        // Leaves: their pivots, condensed onto the core (the links `entry(q, l)` are
-        // recomputed where needed: two products per lane, cheaper than storing them).
+        // Leaves: their pivots, condensed onto the core by a rank-one update each.
         let mut inv = [Lanes::ZERO; N];
         for l in 0..nl {
             let d = entry(l, l);
@@ -315,67 +331,68 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 return self.dense_fallback(omega, inputs);
             }
             inv[l] = d.inv();
-            let ls = &self.links[l][..self.links_len[l]];
-            for (i, &a) in ls.iter().enumerate() {
-                let t = entry(a, l) * inv[l];
-                for &b in &ls[i..] {
-                    s[a - nl][b - nl] -= t * entry(b, l);
+            for a in 0..MAX_CORE {
+                let t = link(l, a) * inv[l];
+                for b in a..MAX_CORE {
+                    s[a][b] -= t * link(l, b);
                 }
             }
         }
         // Dense LDLᵀ of the condensed core; `s[a][b]` for b > a becomes L_ba.
         let mut inv_core = [Lanes::ZERO; MAX_CORE];
-        for a in 0..N - nl {
-            if small(&s[a][a], &scale) {
+        for a in 0..MAX_CORE {
+            if a < nc && small(&s[a][a], &scale) {
                 return self.dense_fallback(omega, inputs);
             }
             inv_core[a] = s[a][a].inv();
-            for b in a + 1..N - nl {
+            for b in a + 1..MAX_CORE {
                 let t = s[a][b] * inv_core[a];
-                for c in b..N - nl {
+                for c in b..MAX_CORE {
                     let sac = s[a][c];
                     s[b][c] -= t * sac;
                 }
             }
-            for b in a + 1..N - nl {
+            for b in a + 1..MAX_CORE {
                 s[a][b] = s[a][b] * inv_core[a];
             }
         }
         let mut out = [[Lanes::ZERO; N]; P];
         for (x, input) in out.iter_mut().zip(inputs) {
             *x = self.forces(omega, input);
+            let mut core = [Lanes::ZERO; MAX_CORE];
+            core[..nc].copy_from_slice(&x[nl..]);
             // Condense the leaves' forces onto the core.
             for l in 0..nl {
                 if !x[l].is_zero() {
                     let xl = x[l] * inv[l];
-                    for &q in &self.links[l][..self.links_len[l]] {
-                        x[q] -= entry(q, l) * xl;
+                    for (a, ca) in core.iter_mut().enumerate() {
+                        *ca -= link(l, a) * xl;
                     }
                 }
             }
             // Core: forward, diagonal, backward.
-            let core = &mut x[nl..];
-            for a in 0..N - nl {
+            for a in 0..MAX_CORE {
                 let xa = core[a];
-                for b in a + 1..N - nl {
+                for b in a + 1..MAX_CORE {
                     core[b] -= s[a][b] * xa;
                 }
             }
-            for a in 0..N - nl {
+            for a in 0..MAX_CORE {
                 core[a] = core[a] * inv_core[a];
             }
-            for a in (0..N - nl).rev() {
+            for a in (0..MAX_CORE).rev() {
                 let mut v = core[a];
-                for b in a + 1..N - nl {
+                for b in a + 1..MAX_CORE {
                     v -= s[a][b] * core[b];
                 }
                 core[a] = v;
             }
+            x[nl..].copy_from_slice(&core[..nc]);
             // Leaves from the core.
             for l in 0..nl {
                 let mut v = x[l];
-                for &q in &self.links[l][..self.links_len[l]] {
-                    v -= entry(q, l) * x[q];
+                for (a, ca) in core.iter().enumerate() {
+                    v -= link(l, a) * *ca;
                 }
                 x[l] = v * inv[l];
             }
