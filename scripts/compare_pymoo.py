@@ -3,6 +3,7 @@
 
     python3 scripts/compare_pymoo.py nsga2-speed     # NSGA-II on ZDT1, 100 x 250: wall times
     python3 scripts/compare_pymoo.py nsga3-igd       # NSGA-III on DTLZ1-4: median IGD (issue 10)
+    python3 scripts/compare_pymoo.py nsga3-spread [N] # DTLZ4 over N seeds (default 100, ~35 min)
 
 Not part of the tests. Needs pymoo from PyPI (``pip install pymoo``); builds moea's
 ``solve`` example with cargo. Every time is a median over repeated runs, as this machine is
@@ -118,6 +119,63 @@ def nsga3_igd(seeds=(1, 2, 3, 4, 5)):
         print(f"    pymoo {', '.join(f'{v:.3e}' for v in theirs)}", file=sys.stderr)
 
 
+def nsga3_spread(n_seeds=100):
+    """DTLZ4 (3 objectives, 600 generations) over seeds 1..N for both: the medians, the
+    quartiles, how many runs lost part of the front (IGD > 0.1), a Mann-Whitney rank test
+    of the two samples and the ratio of 5-seed medians over disjoint blocks of seeds, which
+    shows how much a 5-seed median of this heavy-tailed IGD moves by chance."""
+    import tempfile
+
+    from pymoo.algorithms.moo.nsga3 import NSGA3
+    from pymoo.indicators.igd import IGD
+    from pymoo.optimize import minimize
+    from pymoo.problems import get_problem
+    from pymoo.util.ref_dirs import get_reference_directions
+
+    build_solve()
+    name, m, p, gens = "dtlz4", 3, 12, 600
+    ref_dirs = get_reference_directions("das-dennis", m, n_partitions=p)
+    pop = -(-len(ref_dirs) // 4) * 4
+    problem = get_problem(name, n_var=m + 9, n_obj=m)
+    indicator = IGD(problem.pareto_front(ref_dirs))
+    tmp = Path(tempfile.mkdtemp())
+    ours, theirs = [], []
+    for seed in range(1, n_seeds + 1):
+        out = tmp / f"{seed}.csv"
+        subprocess.run(
+            [str(SOLVE), "--algorithm", "nsga3", "--problem", name, "--objectives", str(m),
+             "--partitions", str(p), "--pop", str(pop), "--generations", str(gens - 1),
+             "--seed", str(seed), "--out", str(out)],
+            check=True, capture_output=True,
+        )
+        ours.append(indicator(read_front(out)))
+        res = minimize(problem, NSGA3(ref_dirs=ref_dirs, pop_size=pop), ("n_gen", gens),
+                       seed=seed, verbose=False)
+        theirs.append(indicator(res.F))
+    # Mann-Whitney U with the normal approximation (no ties in practice).
+    u = sum((a < b) + 0.5 * (a == b) for a in ours for b in theirs)
+    n1, n2 = len(ours), len(theirs)
+    z = (u - n1 * n2 / 2) / (n1 * n2 * (n1 + n2 + 1) / 12) ** 0.5
+    from math import erf, sqrt
+
+    p_value = 2 * (1 - 0.5 * (1 + erf(abs(z) / sqrt(2))))
+    q = lambda v: ", ".join(f"{x:.3e}" for x in statistics.quantiles(v, n=4))  # noqa: E731
+    print(f"DTLZ4, 3 objectives, {gens} generations, seeds 1-{n_seeds}")
+    print(f"  moea : median {statistics.median(ours):.3e}, quartiles {q(ours)}, "
+          f"{sum(v > 0.1 for v in ours)} runs with IGD > 0.1")
+    print(f"  pymoo: median {statistics.median(theirs):.3e}, quartiles {q(theirs)}, "
+          f"{sum(v > 0.1 for v in theirs)} runs with IGD > 0.1")
+    print(f"  ratio of medians {statistics.median(ours) / statistics.median(theirs):.3f}; "
+          f"Mann-Whitney z = {z:.2f}, two-sided p = {p_value:.2f}")
+    blocks = [statistics.median(ours[i:i + 5]) / statistics.median(theirs[i:i + 5])
+              for i in range(0, n_seeds - 4, 5)]
+    print(f"  5-seed median ratios over disjoint blocks: {', '.join(f'{r:.2f}' for r in blocks)}")
+    print(f"  blocks within 10 %: {sum(r <= 1.1 for r in blocks)} of {len(blocks)}")
+
+
 if __name__ == "__main__":
     what = sys.argv[1] if len(sys.argv) > 1 else "nsga2-speed"
-    {"nsga2-speed": nsga2_speed, "nsga3-igd": nsga3_igd}[what]()
+    if what == "nsga3-spread":
+        nsga3_spread(int(sys.argv[2]) if len(sys.argv) > 2 else 100)
+    else:
+        {"nsga2-speed": nsga2_speed, "nsga3-igd": nsga3_igd}[what]()
