@@ -171,6 +171,19 @@ def nsga3_spread(n_seeds=100):
               for i in range(0, n_seeds - 4, 5)]
     print(f"  5-seed median ratios over disjoint blocks: {', '.join(f'{r:.2f}' for r in blocks)}")
     print(f"  blocks within 10 %: {sum(r <= 1.1 for r in blocks)} of {len(blocks)}")
+    # The same criterion for pymoo against itself, over all ordered pairs of its blocks.
+    own = [statistics.median(theirs[i:i + 5]) for i in range(0, n_seeds - 4, 5)]
+    pairs = [a / b for i, a in enumerate(own) for j, b in enumerate(own) if i != j]
+    print(f"  pymoo against itself: ordered block pairs within 10 %: "
+          f"{sum(r <= 1.1 for r in pairs) / len(pairs):.0%}")
+    import random
+
+    rng = random.Random(1)
+    boot = sorted(
+        statistics.median(rng.choices(ours, k=n1)) / statistics.median(rng.choices(theirs, k=n2))
+        for _ in range(10000)
+    )
+    print(f"  bootstrap 95 % interval of the ratio of medians: {boot[250]:.2f}-{boot[9750]:.2f}")
 
 
 if __name__ == "__main__":
