@@ -10,12 +10,15 @@ use crate::report::plots::{
 };
 use crate::spectra::COMFORT_BANDS;
 
-/// Tick labels of a log10 axis: the value 10^v, in powers of ten far from 1.
+/// Tick labels of a log10 axis: the value 10^v — a whole decade as `0.01`, `1`, `1000`
+/// near 1 and `1e-4` far from it, any other tick to two significant digits.
 fn decades(v: &f64) -> String {
-    if (-2.0..=3.0).contains(v) {
-        sig(10f64.powf(*v), 2)
-    } else {
-        format!("{:.1e}", 10f64.powf(*v))
+    let whole = (v - v.round()).abs() < 1e-9;
+    match (whole, (-2.0..=3.0).contains(v)) {
+        (true, true) => format!("{}", 10f64.powi(v.round() as i32)),
+        (true, false) => format!("1e{}", v.round() as i32),
+        (false, true) => sig(10f64.powf(*v), 2),
+        (false, false) => format!("{:.1e}", 10f64.powf(*v)),
     }
 }
 
@@ -171,4 +174,17 @@ pub fn comfort_bands(title: &str, marks: &[ComfortMark]) -> Result<String> {
         root.present().map_err(err)?;
     }
     Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn decade_labels_are_plain_near_one_and_powers_of_ten_far_from_it() {
+        let l = |v: f64| super::decades(&v);
+        assert_eq!(
+            [l(0.0), l(-2.0), l(3.0), l(-4.0), l(6.0)],
+            ["1", "0.01", "1000", "1e-4", "1e6"]
+        );
+        assert_eq!(l(0.5), "3.2");
+    }
 }
