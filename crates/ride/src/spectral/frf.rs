@@ -213,22 +213,37 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],
     ) -> [[Lanes<L>; P]; O] {
+        self.with_combined_lanes(omega, inputs, |h| *h)
+    }
+
+    /// Hands the responses of [`FrequencyResponse::combined_lanes`] to `use_them` where
+    /// they were computed, compiled with them for AVX2 where the CPU has it: what is made
+    /// of the responses (e.g. their PSDs) is computed in the same vector code, and the
+    /// responses themselves are never copied out.
+    #[inline(always)]
+    pub fn with_combined_lanes<const P: usize, const L: usize, R>(
+        &self,
+        omega: &[f64; L],
+        inputs: &[[Lanes<L>; W]; P],
+        use_them: impl FnOnce(&[[Lanes<L>; P]; O]) -> R,
+    ) -> R {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            return unsafe { self.combined_lanes_avx2(omega, inputs) };
+            return unsafe { self.combined_lanes_avx2(omega, inputs, use_them) };
         }
-        self.combined_lanes_impl(omega, inputs)
+        use_them(&self.combined_lanes_impl(omega, inputs))
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn combined_lanes_avx2<const P: usize, const L: usize>(
+    unsafe fn combined_lanes_avx2<const P: usize, const L: usize, R>(
         &self,
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],
-    ) -> [[Lanes<L>; P]; O] {
-        self.combined_lanes_impl(omega, inputs)
+        use_them: impl FnOnce(&[[Lanes<L>; P]; O]) -> R,
+    ) -> R {
+        use_them(&self.combined_lanes_impl(omega, inputs))
     }
 
     #[inline(always)]
@@ -358,9 +373,15 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         }
         let mut out = [[Lanes::ZERO; N]; P];
         for (x, input) in out.iter_mut().zip(inputs) {
-            *x = self.forces(omega, input);
+            self.add_forces(omega, input, x);
+            // (Element by element over the fixed MAX_CORE: a slice copy of run-time length
+            // would be a call to memcpy.)
             let mut core = [Lanes::ZERO; MAX_CORE];
-            core[..nc].copy_from_slice(&x[nl..]);
+            for a in 0..MAX_CORE {
+                if a < nc {
+                    core[a] = x[nl + a];
+                }
+            }
             // Condense the leaves' forces onto the core.
             for l in 0..nl {
                 if !x[l].is_zero() {
@@ -387,7 +408,11 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 }
                 core[a] = v;
             }
-            x[nl..].copy_from_slice(&core[..nc]);
+            for a in 0..MAX_CORE {
+                if a < nc {
+                    x[nl + a] = core[a];
+                }
+            }
             // Leaves from the core.
             for l in 0..nl {
                 let mut v = x[l];
@@ -400,16 +425,19 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         out
     }
 
-    /// The road forces `(k_t + jω c_t) r_w` on the coordinates (solve order).
+    /// Adds the road forces `(k_t + jω c_t) r_w` on the coordinates (solve order) to `b`.
     #[inline(always)]
-    fn forces<const L: usize>(&self, omega: &[f64; L], input: &[Lanes<L>; W]) -> [Lanes<L>; N] {
-        let mut b = [Lanes::ZERO; N];
+    fn add_forces<const L: usize>(
+        &self,
+        omega: &[f64; L],
+        input: &[Lanes<L>; W],
+        b: &mut [Lanes<L>; N],
+    ) {
         for (w, &(p, kt, ct)) in self.road.iter().enumerate() {
             let mut g = Lanes::real(kt);
             g.im = omega.map(|o| o * ct);
             b[p] += input[w] * g;
         }
-        b
     }
 
     /// The same by a dense LU with partial pivoting, lane by lane (a pivot was tiny).
