@@ -213,41 +213,28 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],
     ) -> [[Lanes<L>; P]; O] {
-        self.with_combined_lanes(omega, inputs, |h| *h)
-    }
-
-    /// Hands the responses of [`FrequencyResponse::combined_lanes`] to `use_them` where
-    /// they were computed, compiled with them for AVX2 where the CPU has it: what is made
-    /// of the responses (e.g. their PSDs) is computed in the same vector code, and the
-    /// responses themselves are never copied out.
-    #[inline(always)]
-    pub fn with_combined_lanes<const P: usize, const L: usize, R>(
-        &self,
-        omega: &[f64; L],
-        inputs: &[[Lanes<L>; W]; P],
-        use_them: impl FnOnce(&[[Lanes<L>; P]; O]) -> R,
-    ) -> R {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            return unsafe { self.combined_lanes_avx2(omega, inputs, use_them) };
+            return unsafe { self.combined_lanes_avx2(omega, inputs) };
         }
-        use_them(&self.combined_lanes_impl(omega, inputs))
+        self.combined_lanes_inline(omega, inputs)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn combined_lanes_avx2<const P: usize, const L: usize, R>(
+    unsafe fn combined_lanes_avx2<const P: usize, const L: usize>(
         &self,
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],
-        use_them: impl FnOnce(&[[Lanes<L>; P]; O]) -> R,
-    ) -> R {
-        use_them(&self.combined_lanes_impl(omega, inputs))
+    ) -> [[Lanes<L>; P]; O] {
+        self.combined_lanes_inline(omega, inputs)
     }
 
+    /// [`FrequencyResponse::combined_lanes`] inlined into the caller, for a caller that is
+    /// itself compiled for the vector unit (and uses the responses there, uncopied).
     #[inline(always)]
-    fn combined_lanes_impl<const P: usize, const L: usize>(
+    pub(crate) fn combined_lanes_inline<const P: usize, const L: usize>(
         &self,
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],

@@ -239,9 +239,34 @@ impl PreparedRoad {
         self.output_psd(&frf.combined(omega, &self.track_inputs(omega)), f)
     }
 
-    /// [`PreparedRoad::response_psd`] at `L` frequencies at once.
-    #[inline(always)]
+    /// [`PreparedRoad::response_psd`] at `L` frequencies at once (compiled for AVX2, the
+    /// response and its PSDs in one piece of vector code, where the CPU has it; the same
+    /// bits either way).
     pub fn response_psd_lanes<const L: usize>(
+        &self,
+        frf: &FullCarResponse,
+        f: &[f64; L],
+    ) -> [[f64; RIDE_OUTPUTS]; L] {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { self.response_psd_lanes_avx2(frf, f) };
+        }
+        self.response_psd_lanes_inline(frf, f)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn response_psd_lanes_avx2<const L: usize>(
+        &self,
+        frf: &FullCarResponse,
+        f: &[f64; L],
+    ) -> [[f64; RIDE_OUTPUTS]; L] {
+        self.response_psd_lanes_inline(frf, f)
+    }
+
+    #[inline(always)]
+    fn response_psd_lanes_inline<const L: usize>(
         &self,
         frf: &FullCarResponse,
         f: &[f64; L],
@@ -255,17 +280,16 @@ impl PreparedRoad {
         }
         let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
         let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
+        let h = frf.combined_lanes_inline(&omega, &inputs);
         let gt = f.map(|f| self.road.temporal_psd(f));
         let gamma = f.map(|f| self.road.spectrum.coherence.at(f / self.road.speed, self.track));
         let mut out = [[0.0; RIDE_OUTPUTS]; L];
-        frf.with_combined_lanes(&omega, &inputs, |h| {
-            for (o, [hr, hl]) in h.iter().enumerate() {
-                let (r2, l2, x) = (hr.norm_sqr(), hl.norm_sqr(), hr.dot_conj_re(hl));
-                for l in 0..L {
-                    out[l][o] = gt[l] * (r2[l] + l2[l] + 2.0 * gamma[l] * x[l]);
-                }
+        for (o, [hr, hl]) in h.iter().enumerate() {
+            let (r2, l2, x) = (hr.norm_sqr(), hl.norm_sqr(), hr.dot_conj_re(hl));
+            for l in 0..L {
+                out[l][o] = gt[l] * (r2[l] + l2[l] + 2.0 * gamma[l] * x[l]);
             }
-        });
+        }
         out
     }
 }
