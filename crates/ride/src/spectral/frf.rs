@@ -243,24 +243,31 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         let mut jw = Lanes::ZERO;
         jw.im = *omega;
         let powers = [Lanes::real(1.0), jw, jw * jw];
+        // (jω)^order is real for orders 0 and 2 (1 and −ω²) and imaginary for order 1 (jω):
+        // a term `coef·(jω)^order·z` is then two real products per lane, not a complex one
+        // (the same bits as the complex product with a zero part, which only adds zeros).
+        let factor = [powers[0].re, powers[1].im, powers[2].re];
         let mut h = [[Lanes::ZERO; P]; O];
         for (ho, t) in h.iter_mut().zip(&self.outputs) {
-            // The output's coefficient on each coordinate at these frequencies.
-            let mut terms = [Lanes::ZERO; MAX_TERMS];
+            let scaled = |term: &Term| -> [f64; L] {
+                let f = &factor[term.order as usize];
+                std::array::from_fn(|l| f[l] * term.coef)
+            };
+            let mut terms = [[0.0; L]; MAX_TERMS];
             for (c, term) in terms.iter_mut().zip(&t.q[..t.nq]) {
-                *c = powers[term.order as usize].times(term.coef);
+                *c = scaled(term);
             }
-            let mut road = [Lanes::ZERO; 2];
+            let mut road = [[0.0; L]; 2];
             for (c, term) in road.iter_mut().zip(&t.r[..t.nr]) {
-                *c = powers[term.order as usize].times(term.coef);
+                *c = scaled(term);
             }
             for p in 0..P {
                 let mut y = Lanes::ZERO;
                 for (c, term) in terms.iter().zip(&t.q[..t.nq]) {
-                    y += q[p][term.index] * *c;
+                    y.add_term(&q[p][term.index], c, term.order == 1);
                 }
                 for (c, term) in road.iter().zip(&t.r[..t.nr]) {
-                    y += inputs[p][term.index] * *c;
+                    y.add_term(&inputs[p][term.index], c, term.order == 1);
                 }
                 ho[p] = y;
             }
