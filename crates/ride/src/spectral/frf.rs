@@ -240,13 +240,10 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         inputs: &[[Lanes<L>; W]; P],
     ) -> [[Lanes<L>; P]; O] {
         let q = self.coordinates_at(omega, inputs);
-        let mut jw = Lanes::ZERO;
-        jw.im = *omega;
-        let powers = [Lanes::real(1.0), jw, jw * jw];
         // (jω)^order is real for orders 0 and 2 (1 and −ω²) and imaginary for order 1 (jω):
         // a term `coef·(jω)^order·z` is then two real products per lane, not a complex one
         // (the same bits as the complex product with a zero part, which only adds zeros).
-        let factor = [powers[0].re, powers[1].im, powers[2].re];
+        let factor = [[1.0; L], *omega, omega.map(|w| -(w * w))];
         let mut h = [[Lanes::ZERO; P]; O];
         for (ho, t) in h.iter_mut().zip(&self.outputs) {
             let scaled = |term: &Term| -> [f64; L] {

@@ -51,28 +51,6 @@ impl<const L: usize> Lanes<L> {
         out
     }
 
-    /// `z · s` for a real `s` per lane.
-    #[inline(always)]
-    pub fn scale(&self, s: &[f64; L]) -> Self {
-        let mut out = *self;
-        for l in 0..L {
-            out.re[l] *= s[l];
-            out.im[l] *= s[l];
-        }
-        out
-    }
-
-    /// `z · c` for one real `c`.
-    #[inline(always)]
-    pub fn times(&self, c: f64) -> Self {
-        let mut out = *self;
-        for l in 0..L {
-            out.re[l] *= c;
-            out.im[l] *= c;
-        }
-        out
-    }
-
     /// `Re(a · b̄)` per lane.
     #[inline(always)]
     pub fn dot_conj_re(&self, b: &Self) -> [f64; L] {
