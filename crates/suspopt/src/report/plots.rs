@@ -110,6 +110,18 @@ fn axes<'a, 'b>(
     yr: std::ops::Range<f64>,
 ) -> Result<Chart<'a, 'b>> {
     let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
+    framed(root, title, (x_label, &ticks(xs)), (y_label, &ticks(ys)), xr, yr)
+}
+
+/// The frame of [`axes`] with each axis's name and tick labels given.
+pub(crate) fn framed<'a, 'b>(
+    root: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+    title: &str,
+    x: (&str, &dyn Fn(&f64) -> String),
+    y: (&str, &dyn Fn(&f64) -> String),
+    xr: std::ops::Range<f64>,
+    yr: std::ops::Range<f64>,
+) -> Result<Chart<'a, 'b>> {
     let mut chart = ChartBuilder::on(root)
         .caption(title, ("sans-serif", 20))
         .margin(16)
@@ -119,10 +131,10 @@ fn axes<'a, 'b>(
         .map_err(err)?;
     chart
         .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .x_label_formatter(&ticks(xs))
-        .y_label_formatter(&ticks(ys))
+        .x_desc(x.0)
+        .y_desc(y.0)
+        .x_label_formatter(x.1)
+        .y_label_formatter(y.1)
         .light_line_style(WHITE.mix(0.0))
         .label_style(("sans-serif", 14))
         .axis_desc_style(("sans-serif", 16))

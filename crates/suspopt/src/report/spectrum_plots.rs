@@ -6,7 +6,7 @@ use plotters::prelude::*;
 use crate::error::Result;
 use crate::output::sig;
 use crate::report::plots::{
-    category_labels, draw_lines, err, legend, legend_at, range, Line, SIZE,
+    category_labels, draw_lines, err, framed, legend, legend_at, range, Line, SIZE,
 };
 use crate::spectra::COMFORT_BANDS;
 
@@ -43,27 +43,9 @@ pub fn log_lines(
         root.fill(&WHITE).map_err(err)?;
         let xr = range(data.iter().flatten().map(|p| p.0));
         let yr = range(data.iter().flatten().map(|p| p.1));
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(16)
-            .x_label_area_size(48)
-            .y_label_area_size(80)
-            .build_cartesian_2d(xr, yr)
-            .map_err(err)?;
         let linear = |v: &f64| sig(*v, 3);
-        let mut mesh = chart.configure_mesh();
-        mesh.x_desc(x_label)
-            .y_desc(y_label)
-            .x_label_formatter(&decades)
-            .light_line_style(WHITE.mix(0.0))
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16));
-        if log_y {
-            mesh.y_label_formatter(&decades);
-        } else {
-            mesh.y_label_formatter(&linear);
-        }
-        mesh.draw().map_err(err)?;
+        let y_ticks: &dyn Fn(&f64) -> String = if log_y { &decades } else { &linear };
+        let mut chart = framed(&root, title, (x_label, &decades), (y_label, y_ticks), xr, yr)?;
         let mapped: Vec<Line<'_>> = series
             .iter()
             .zip(&data)
