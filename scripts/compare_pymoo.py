@@ -73,17 +73,44 @@ def read_front(path):
     return np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
 
 
-def nsga3_igd(seeds=(1, 2, 3, 4, 5)):
-    """Median IGD over five seeds of moea's and pymoo's NSGA-III, against the same analytic
-    front (pymoo's ``pareto_front(ref_dirs)`` on the run's own reference directions)."""
-    import tempfile
-
-    import numpy as np
+def nsga3_runs(name, m, p, gens, seeds, tmp):
+    """Runs moea's and pymoo's NSGA-III on one DTLZ case for each seed with Deb & Jain's
+    settings and returns (k, directions, population, moea IGDs, pymoo IGDs), each IGD
+    against the same analytic front (pymoo's ``pareto_front(ref_dirs)`` on the run's own
+    reference directions)."""
     from pymoo.algorithms.moo.nsga3 import NSGA3
     from pymoo.indicators.igd import IGD
     from pymoo.optimize import minimize
     from pymoo.problems import get_problem
     from pymoo.util.ref_dirs import get_reference_directions
+
+    ref_dirs = get_reference_directions("das-dennis", m, n_partitions=p)
+    pop = -(-len(ref_dirs) // 4) * 4
+    # Deb & Jain's k (5 for DTLZ1, 10 otherwise), as moea's problems: pymoo's own
+    # default n_var (7 and 10) would give DTLZ2 with 5 objectives only k = 6.
+    k = 5 if name == "dtlz1" else 10
+    problem = get_problem(name, n_var=m + k - 1, n_obj=m)
+    indicator = IGD(problem.pareto_front(ref_dirs))
+    ours, theirs = [], []
+    for seed in seeds:
+        out = tmp / f"{name}-{m}-{seed}.csv"
+        subprocess.run(
+            [str(SOLVE), "--algorithm", "nsga3", "--problem", name, "--objectives", str(m),
+             # pymoo counts the initial population as generation 1: the same evaluations.
+             "--partitions", str(p), "--pop", str(pop), "--generations", str(gens - 1),
+             "--seed", str(seed), "--out", str(out)],
+            check=True, capture_output=True,
+        )
+        ours.append(indicator(read_front(out)))
+        res = minimize(problem, NSGA3(ref_dirs=ref_dirs, pop_size=pop), ("n_gen", gens),
+                       seed=seed, verbose=False)
+        theirs.append(indicator(res.F))
+    return k, len(ref_dirs), pop, ours, theirs
+
+
+def nsga3_igd(seeds=(1, 2, 3, 4, 5)):
+    """Median IGD over five seeds of moea's and pymoo's NSGA-III (``nsga3_runs``)."""
+    import tempfile
 
     build_solve()
     print(f"NSGA-III, median IGD over seeds {list(seeds)} (pymoo {__import__('pymoo').__version__})")
@@ -91,29 +118,9 @@ def nsga3_igd(seeds=(1, 2, 3, 4, 5)):
     print("|---|---|---|---|---|---|---|---|---|")
     tmp = Path(tempfile.mkdtemp())
     for name, m, p, gens in NSGA3_CASES:
-        ref_dirs = get_reference_directions("das-dennis", m, n_partitions=p)
-        pop = -(-len(ref_dirs) // 4) * 4
-        # Deb & Jain's k (5 for DTLZ1, 10 otherwise), as moea's problems: pymoo's own
-        # default n_var (7 and 10) would give DTLZ2 with 5 objectives only k = 6.
-        k = 5 if name == "dtlz1" else 10
-        problem = get_problem(name, n_var=m + k - 1, n_obj=m)
-        indicator = IGD(problem.pareto_front(ref_dirs))
-        ours, theirs = [], []
-        for seed in seeds:
-            out = tmp / f"{name}-{m}-{seed}.csv"
-            subprocess.run(
-                [str(SOLVE), "--algorithm", "nsga3", "--problem", name, "--objectives", str(m),
-                 # pymoo counts the initial population as generation 1: the same evaluations.
-                 "--partitions", str(p), "--pop", str(pop), "--generations", str(gens - 1),
-                 "--seed", str(seed), "--out", str(out)],
-                check=True, capture_output=True,
-            )
-            ours.append(indicator(read_front(out)))
-            res = minimize(problem, NSGA3(ref_dirs=ref_dirs, pop_size=pop), ("n_gen", gens),
-                           seed=seed, verbose=False)
-            theirs.append(indicator(res.F))
+        k, n_dirs, pop, ours, theirs = nsga3_runs(name, m, p, gens, seeds, tmp)
         mo, mt = statistics.median(ours), statistics.median(theirs)
-        print(f"| {name.upper()} | {m} | {m + k - 1} | {len(ref_dirs)} | {pop} | {gens} | {mo:.3e} | {mt:.3e} | {mo / mt:.3f} |")
+        print(f"| {name.upper()} | {m} | {m + k - 1} | {n_dirs} | {pop} | {gens} | {mo:.3e} | {mt:.3e} | {mo / mt:.3f} |")
         sys.stdout.flush()
         print(f"    moea  {', '.join(f'{v:.3e}' for v in ours)}", file=sys.stderr)
         print(f"    pymoo {', '.join(f'{v:.3e}' for v in theirs)}", file=sys.stderr)
@@ -126,32 +133,11 @@ def nsga3_spread(n_seeds=100):
     shows how much a 5-seed median of this heavy-tailed IGD moves by chance."""
     import tempfile
 
-    from pymoo.algorithms.moo.nsga3 import NSGA3
-    from pymoo.indicators.igd import IGD
-    from pymoo.optimize import minimize
-    from pymoo.problems import get_problem
-    from pymoo.util.ref_dirs import get_reference_directions
-
     build_solve()
-    name, m, p, gens = "dtlz4", 3, 12, 600
-    ref_dirs = get_reference_directions("das-dennis", m, n_partitions=p)
-    pop = -(-len(ref_dirs) // 4) * 4
-    problem = get_problem(name, n_var=m + 9, n_obj=m)
-    indicator = IGD(problem.pareto_front(ref_dirs))
-    tmp = Path(tempfile.mkdtemp())
-    ours, theirs = [], []
-    for seed in range(1, n_seeds + 1):
-        out = tmp / f"{seed}.csv"
-        subprocess.run(
-            [str(SOLVE), "--algorithm", "nsga3", "--problem", name, "--objectives", str(m),
-             "--partitions", str(p), "--pop", str(pop), "--generations", str(gens - 1),
-             "--seed", str(seed), "--out", str(out)],
-            check=True, capture_output=True,
-        )
-        ours.append(indicator(read_front(out)))
-        res = minimize(problem, NSGA3(ref_dirs=ref_dirs, pop_size=pop), ("n_gen", gens),
-                       seed=seed, verbose=False)
-        theirs.append(indicator(res.F))
+    gens = 600
+    _, _, _, ours, theirs = nsga3_runs(
+        "dtlz4", 3, 12, gens, range(1, n_seeds + 1), Path(tempfile.mkdtemp())
+    )
     # Mann-Whitney U with the normal approximation (no ties in practice).
     u = sum((a < b) + 0.5 * (a == b) for a in ours for b in theirs)
     n1, n2 = len(ours), len(theirs)
@@ -174,8 +160,9 @@ def nsga3_spread(n_seeds=100):
     # The same criterion for pymoo against itself, over all ordered pairs of its blocks.
     own = [statistics.median(theirs[i:i + 5]) for i in range(0, n_seeds - 4, 5)]
     pairs = [a / b for i, a in enumerate(own) for j, b in enumerate(own) if i != j]
-    print(f"  pymoo against itself: ordered block pairs within 10 %: "
-          f"{sum(r <= 1.1 for r in pairs) / len(pairs):.0%}")
+    if pairs:
+        print(f"  pymoo against itself: ordered block pairs within 10 %: "
+              f"{sum(r <= 1.1 for r in pairs) / len(pairs):.0%}")
     import random
 
     rng = random.Random(1)
