@@ -162,28 +162,20 @@ impl Variation {
     }
 }
 
-/// One binary tournament: the index of the winner.
-fn tournament(kind: Tournament, pop: &[Individual], rng: &mut impl Rng) -> usize {
+/// One binary tournament of two members drawn at random, by constraint-domination, then
+/// the larger crowding distance, then a coin (Deb's NSGA-II): the index of the winner.
+fn crowded_tournament(pop: &[Individual], rng: &mut impl Rng) -> usize {
     let n = pop.len();
     let (a, b) = (rng.gen_range(0..n), rng.gen_range(0..n));
     let (pa, pb) = (&pop[a], &pop[b]);
-    match kind {
-        Tournament::DominanceCrowding => {
-            if constrained_dominates(&pa.f, pa.cv, &pb.f, pb.cv) {
-                return a;
-            }
-            if constrained_dominates(&pb.f, pb.cv, &pa.f, pa.cv) {
-                return b;
-            }
-            if pa.crowding != pb.crowding {
-                return if pa.crowding > pb.crowding { a } else { b };
-            }
-        }
-        Tournament::ViolationRandom => {
-            if (pa.cv > 0.0 || pb.cv > 0.0) && pa.cv != pb.cv {
-                return if pa.cv < pb.cv { a } else { b };
-            }
-        }
+    if constrained_dominates(&pa.f, pa.cv, &pb.f, pb.cv) {
+        return a;
+    }
+    if constrained_dominates(&pb.f, pb.cv, &pa.f, pa.cv) {
+        return b;
+    }
+    if pa.crowding != pb.crowding {
+        return if pa.crowding > pb.crowding { a } else { b };
     }
     if rng.gen::<bool>() {
         a
@@ -237,7 +229,7 @@ fn sbx_pm(s: &SbxPm, state: &mut State) -> Vec<Vec<f64>> {
     while out.len() < n {
         let (a, b) = match drawn.as_mut() {
             Some(w) => (w.next().expect("enough winners"), w.next().expect("enough winners")),
-            None => (tournament(s.tournament, pop, rng), tournament(s.tournament, pop, rng)),
+            None => (crowded_tournament(pop, rng), crowded_tournament(pop, rng)),
         };
         let (p1, p2) = (&pop[a].x, &pop[b].x);
         let (mut c1, mut c2) = if rng.gen::<f64>() < s.crossover_probability {
