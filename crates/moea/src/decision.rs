@@ -35,13 +35,18 @@ pub fn extremes(front: &[Vec<f64>]) -> Vec<usize> {
         .collect()
 }
 
+/// The smallest and the largest value of each of the `m` objectives over `points`.
+pub(crate) fn extent<P: AsRef<[f64]>>(points: &[P], m: usize) -> (Vec<f64>, Vec<f64>) {
+    let column = |k: usize| points.iter().map(move |p| p.as_ref()[k]);
+    let lo = (0..m).map(|k| column(k).fold(f64::INFINITY, f64::min)).collect();
+    let hi = (0..m).map(|k| column(k).fold(f64::NEG_INFINITY, f64::max)).collect();
+    (lo, hi)
+}
+
 /// The front scaled to [0, 1] per objective (min → 0, max → 1; a constant objective → 0).
 pub fn normalise(front: &[Vec<f64>]) -> Vec<Vec<f64>> {
     let m = front.first().map_or(0, |p| p.len());
-    let lo: Vec<f64> =
-        (0..m).map(|k| front.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min)).collect();
-    let hi: Vec<f64> =
-        (0..m).map(|k| front.iter().map(|p| p[k]).fold(f64::NEG_INFINITY, f64::max)).collect();
+    let (lo, hi) = extent(front, m);
     front
         .iter()
         .map(|p| {

@@ -26,7 +26,7 @@ use rand::seq::SliceRandom;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::decision::solve;
+use crate::decision::{extent, solve};
 use crate::dominance::non_dominated_sort;
 use crate::state::Individual;
 use crate::survival::take;
@@ -206,10 +206,7 @@ pub fn reference_survival(
     let feasible: Vec<usize> = (0..pop.len()).filter(|&i| cv[i] <= 0.0).collect();
     let (ideal, nadir) = if feasible.is_empty() {
         // Nothing feasible: normalise by the population itself, remembering nothing.
-        let m = norm.ideal.len();
-        let lo = (0..m).map(|j| f.iter().map(|p| p[j]).fold(f64::INFINITY, f64::min)).collect();
-        let hi = (0..m).map(|j| f.iter().map(|p| p[j]).fold(f64::NEG_INFINITY, f64::max)).collect();
-        (lo, hi)
+        extent(&f, norm.ideal.len())
     } else {
         let ff: Vec<&[f64]> = feasible.iter().map(|&i| f[i]).collect();
         // The first front is feasible whenever anything is (constraint-domination).
