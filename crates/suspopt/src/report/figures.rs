@@ -246,8 +246,9 @@ pub fn random_road(spectra: &Series, rr: &RandomRoadResponses) -> Result<Vec<Fig
     let mut t = Vec::new();
     let mut p = Vec::new();
     for n in &rr.designs {
-        t.push(column(&format!("{n}_T"))?);
-        p.push(column(&format!("{n}_wpsd"))?);
+        let [t_name, wpsd_name] = crate::study::spectra::design_columns(n);
+        t.push(column(&t_name)?);
+        p.push(column(&wpsd_name)?);
     }
     fn lines<'a>(rr: &RandomRoadResponses, data: &'a [Vec<(f64, f64)>]) -> Vec<Line<'a>> {
         rr.designs

@@ -19,10 +19,15 @@ pub fn grid() -> Vec<f64> {
     log_grid(0.1, 100.0, 241).expect("a valid grid")
 }
 
-/// The columns of `responses/spectra.csv` after `f_hz`: per design `<name>_T` (seat heave
+/// A design's two columns of `responses/spectra.csv`: `<name>_T` (seat heave
 /// transmissibility) and `<name>_wpsd` (Wk-weighted seat PSD, (m/s²)²/Hz).
+pub fn design_columns(name: &str) -> [String; 2] {
+    [format!("{name}_T"), format!("{name}_wpsd")]
+}
+
+/// The columns of `responses/spectra.csv` after `f_hz`: each design's [`design_columns`].
 pub fn spectra_columns(names: &[String]) -> Vec<String> {
-    names.iter().flat_map(|n| [format!("{n}_T"), format!("{n}_wpsd")]).collect()
+    names.iter().flat_map(|n| design_columns(n)).collect()
 }
 
 /// Writes the spectra of `designs` (named; W is added last) on `road`.
@@ -41,8 +46,9 @@ pub fn write(
     for (name, d) in &all {
         let model = |e| Error::model(format!("spectra of {name} on {road_name}"), e);
         let (t, wpsd) = seat_spectra(vehicle, d, road, &f)?;
-        series.columns.push((format!("{name}_T"), t));
-        series.columns.push((format!("{name}_wpsd"), wpsd));
+        let [t_name, wpsd_name] = design_columns(name);
+        series.columns.push((t_name, t));
+        series.columns.push((wpsd_name, wpsd));
         let m = stochastic(vehicle, d, road).map_err(model)?.metrics;
         aw.push(m.aw_SA);
         av.push(m.av);
