@@ -42,26 +42,28 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
 /// that bracket the `resonances`, to a relative error bound `tol` on every component.
 /// `period` (Hz) is the shortest period in f of an oscillating factor of the integrand
 /// (`1/τ` for the wheelbase delay's `e^{jωτ}`; `f64::INFINITY` if none): no starting
-/// panel spans more than [`MAX_PERIODS_PER_PANEL`] of them. `psd` is given the 15
-/// frequencies of a panel at once.
+/// panel spans more than [`MAX_PERIODS_PER_PANEL`] of them. `psd` is given many frequencies
+/// at once (all the starting panels', then two panels' at a time) and writes the PSDs at
+/// each into its second argument.
 pub fn band_integral<const K: usize>(
     band: (f64, f64),
     resonances: &[(f64, f64)],
     period: f64,
     tol: f64,
-    mut psd: impl FnMut(&[f64; 15]) -> [[f64; K]; 15],
+    mut psd: impl FnMut(&[f64], &mut [[f64; K]]),
 ) -> Integral<K> {
     let breaks = breakpoints(band, resonances, period);
     // d f = f d(ln f).
-    let integrand = |u: &[f64; 15]| {
-        let f = u.map(f64::exp);
-        let mut y = psd(&f);
-        for (yi, fi) in y.iter_mut().zip(f) {
+    let mut f = Vec::new();
+    let integrand = |u: &[f64], y: &mut [[f64; K]]| {
+        f.clear();
+        f.extend(u.iter().map(|u| u.exp()));
+        psd(&f, y);
+        for (yi, fi) in y.iter_mut().zip(&f) {
             for v in yi.iter_mut() {
                 *v *= fi;
             }
         }
-        y
     };
     integrate(integrand, &breaks, tol, 1e-12, 400)
 }

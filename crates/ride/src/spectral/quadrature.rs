@@ -46,11 +46,14 @@ struct Panel<const K: usize> {
     error: [f64; K],
 }
 
+/// Nodes of one panel.
+pub const NODES: usize = 15;
+
 /// The 15 Kronrod abscissae of `[a, b]`, in the order [`combine`] expects.
 #[inline(always)]
-fn abscissae(a: f64, b: f64) -> [f64; 15] {
+fn abscissae(a: f64, b: f64) -> [f64; NODES] {
     let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
-    let mut x = [c; 15];
+    let mut x = [c; NODES];
     for j in 0..7 {
         x[2 * j] = c - h * XGK[j];
         x[2 * j + 1] = c + h * XGK[j];
@@ -60,7 +63,7 @@ fn abscissae(a: f64, b: f64) -> [f64; 15] {
 
 /// The K15 and G7 estimates of a panel from its integrand values.
 #[inline(always)]
-fn combine<const K: usize>(a: f64, b: f64, y: &[[f64; K]; 15]) -> Panel<K> {
+fn combine<const K: usize>(a: f64, b: f64, y: &[[f64; K]]) -> Panel<K> {
     let h = 0.5 * (b - a);
     let mut kron = [0.0; K];
     let mut gauss = [0.0; K];
@@ -82,13 +85,26 @@ fn combine<const K: usize>(a: f64, b: f64, y: &[[f64; K]; 15]) -> Panel<K> {
     Panel { a, b, value: kron, error }
 }
 
-#[inline(always)]
-fn panel<const K: usize>(
-    a: f64,
-    b: f64,
-    f: &mut impl FnMut(&[f64; 15]) -> [[f64; K]; 15],
-) -> Panel<K> {
-    combine(a, b, &f(&abscissae(a, b)))
+/// Integrates the panels `intervals` onto `out`: all their abscissae are given to `f` at
+/// once (so that it may evaluate them together, e.g. in vector lanes), which writes the
+/// integrands at each. `x` and `y` are scratch space.
+fn push_panels<const K: usize>(
+    intervals: &[(f64, f64)],
+    f: &mut impl FnMut(&[f64], &mut [[f64; K]]),
+    x: &mut Vec<f64>,
+    y: &mut Vec<[f64; K]>,
+    out: &mut Vec<Panel<K>>,
+) {
+    x.clear();
+    for &(a, b) in intervals {
+        x.extend(abscissae(a, b));
+    }
+    y.clear();
+    y.resize(x.len(), [0.0; K]);
+    f(x, y);
+    for (&(a, b), yi) in intervals.iter().zip(y.chunks_exact(NODES)) {
+        out.push(combine(a, b, yi));
+    }
 }
 
 /// The result of [`integrate`].
@@ -105,19 +121,21 @@ pub struct Integral<const K: usize> {
 /// Integrates `f` over `[a, b]`, starting from the panels between consecutive `breaks`
 /// (sorted, inside [a, b]), until every component's error bound is at most `tol` of its
 /// integral (components below `floor` times the largest one are not refined for), using
-/// at most `max_panels` panels. `f` is given a panel's 15 abscissae at once (so that it
-/// may evaluate them together) and returns the integrands at each.
-#[inline(always)]
+/// at most `max_panels` panels. `f` is given the abscissae of all the panels it is to
+/// evaluate at once, and writes the integrands at each into its second argument.
 pub fn integrate<const K: usize>(
-    mut f: impl FnMut(&[f64; 15]) -> [[f64; K]; 15],
+    mut f: impl FnMut(&[f64], &mut [[f64; K]]),
     breaks: &[f64],
     tol: f64,
     floor: f64,
     max_panels: usize,
 ) -> Integral<K> {
-    let mut panels: Vec<Panel<K>> =
-        breaks.windows(2).filter(|w| w[1] > w[0]).map(|w| panel(w[0], w[1], &mut f)).collect();
-    let mut evaluations = 15 * panels.len();
+    let (mut x, mut y) = (Vec::new(), Vec::new());
+    let start: Vec<(f64, f64)> =
+        breaks.windows(2).filter(|w| w[1] > w[0]).map(|w| (w[0], w[1])).collect();
+    let mut panels: Vec<Panel<K>> = Vec::with_capacity(start.len() + 8);
+    push_panels(&start, &mut f, &mut x, &mut y, &mut panels);
+    let mut evaluations = NODES * panels.len();
     loop {
         let mut total = [0.0; K];
         let mut error = [0.0; K];
@@ -143,9 +161,8 @@ pub fn integrate<const K: usize>(
             .expect("at least one panel");
         let p = panels.swap_remove(worst);
         let mid = 0.5 * (p.a + p.b);
-        panels.push(panel(p.a, mid, &mut f));
-        panels.push(panel(mid, p.b, &mut f));
-        evaluations += 30;
+        push_panels(&[(p.a, mid), (mid, p.b)], &mut f, &mut x, &mut y, &mut panels);
+        evaluations += 2 * NODES;
     }
 }
 
@@ -157,7 +174,12 @@ pub fn integrate_each<const K: usize>(
     floor: f64,
     max_panels: usize,
 ) -> Integral<K> {
-    integrate(|x: &[f64; 15]| x.map(&mut f), breaks, tol, floor, max_panels)
+    let each = |x: &[f64], y: &mut [[f64; K]]| {
+        for (xi, yi) in x.iter().zip(y) {
+            *yi = f(*xi);
+        }
+    };
+    integrate(each, breaks, tol, floor, max_panels)
 }
 
 #[cfg(test)]

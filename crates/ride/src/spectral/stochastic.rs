@@ -319,16 +319,13 @@ pub fn stochastic_on(
     car: &FullCar,
 ) -> Result<StochasticEvaluation, RideError> {
     let frf = car.frequency_response()?;
-    let psd = |f: &[f64; 15]| -> [[f64; K]; 15] {
-        let mut out = [[0.0; K]; 15];
-        for chunk in 0..4 {
-            // Frequencies 4·chunk.. (the last chunk repeats the final one).
-            let idx: [usize; 4] = std::array::from_fn(|l| (4 * chunk + l).min(14));
-            let g = road.response_psd_lanes(&frf, &idx.map(|i| f[i]));
-            for (l, &i) in idx.iter().enumerate() {
-                let (wk, we) = (Weighting::Wk.power(f[i]), Weighting::We.power(f[i]));
-                let y = &mut out[i];
-                let g = &g[l];
+    let psd = |f: &[f64], out: &mut [[f64; K]]| {
+        for (f, out) in f.chunks(4).zip(out.chunks_mut(4)) {
+            // Four frequencies at a time (a short last chunk repeats its final one).
+            let lanes: [f64; 4] = std::array::from_fn(|l| f[l.min(f.len() - 1)]);
+            let g = road.response_psd_lanes(&frf, &lanes);
+            for ((y, g), &f) in out.iter_mut().zip(&g).zip(f) {
+                let (wk, we) = (Weighting::Wk.power(f), Weighting::We.power(f));
                 y[0] = g[0];
                 y[1] = g[0] * wk;
                 y[2] = g[1];
@@ -338,7 +335,6 @@ pub fn stochastic_on(
                 y[6..].copy_from_slice(&g[3..]);
             }
         }
-        out
     };
     let Integral { value, relative_error, evaluations } = band_integral(
         road.road.frequency_band(),

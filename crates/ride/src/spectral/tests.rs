@@ -137,13 +137,13 @@ fn quarter_car_variances(
     let outputs = [Output::Acceleration(0), Output::Deflection(0), Output::TyreForce(0)];
     let frf = FrequencyResponse::<2, 3, 1>::new(&mech, &outputs).unwrap();
     let res = resonances::<2>(&mech).unwrap();
-    let r = band_integral(band, &res, f64::INFINITY, 1e-7, |f: &[f64; 15]| {
-        f.map(|f| {
+    let r = band_integral(band, &res, f64::INFINITY, 1e-7, |f: &[f64], y: &mut [[f64; 3]]| {
+        for (f, y) in f.iter().zip(y) {
             let omega = 2.0 * std::f64::consts::PI * f;
             // Road displacement PSD of a white velocity: sv / ω².
             let g = sv / (omega * omega);
-            frf.at(omega).map(|h| h[0].norm_sqr() * g)
-        })
+            *y = frf.at(omega).map(|h| h[0].norm_sqr() * g);
+        }
     });
     assert!(r.relative_error <= 1e-7, "{r:?}");
     r.value
