@@ -10,9 +10,10 @@
 //! pivot that is tiny for its size, or a core of more than three coordinates, falls back to a
 //! dense LU with partial pivoting.
 //!
-//! Each output is written in second-order terms, `y = Σ c·(jω)^p·q_j + Σ d·(jω)^p·r_w`
-//! (an acceleration is `(jω)² q_j`, a tyre force `k_t(r − q) + c_t(jω)(r − q)`), which is
-//! exact and needs no matrix A.
+//! Each output is written as `P(jω)·z`: a polynomial of degree two in jω times a real
+//! combination `z` of coordinates and road inputs (an acceleration is `(jω)²·q_j`, a tyre
+//! force `(k_t + c_t·jω)·(r − q)`), which is exact and needs no matrix A. Its power under
+//! two partially coherent inputs is then `|P|²` times a quadratic form of the two `z`.
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -26,65 +27,85 @@ use crate::spectral::lanes::Lanes;
 /// coordinates, the half car's two); a larger core is solved by the dense fallback.
 const MAX_CORE: usize = 3;
 
-/// Most terms of one output (a deflection between two body points has up to six).
+/// Most coordinates in one output (a deflection between two body points has up to six).
 const MAX_TERMS: usize = 8;
 
-/// One term `coef · (jω)^order · v`, of coordinate or road `index`.
+/// An output `P(jω)·z`, `P(jω) = p₀ + p₁·jω + p₂·(jω)²`, `z = Σ c_i q_i + d·r_w`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Term {
-    index: usize,
-    order: u8,
-    coef: f64,
-}
-
-/// An output as sums of terms over coordinates and over road inputs.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct OutputTerms {
-    q: [Term; MAX_TERMS],
+struct OutputForm {
+    /// Coordinate (index; solve order once prepared) and coefficient of each term of `z`.
+    q: [(usize, f64); MAX_TERMS],
     nq: usize,
-    r: [Term; 2],
-    nr: usize,
+    /// The road input in `z`, if any, and its coefficient.
+    r: Option<(usize, f64)>,
+    /// `p₀, p₁, p₂`.
+    p: [f64; 3],
 }
 
-const NO_TERM: Term = Term { index: 0, order: 0, coef: 0.0 };
-
-impl OutputTerms {
+impl OutputForm {
     fn new(o: Output, mech: &Mechanism) -> Result<Self, RideError> {
-        let mut t = Self { q: [NO_TERM; MAX_TERMS], nq: 0, r: [NO_TERM; 2], nr: 0 };
-        let mut push = |index: usize, order: u8, coef: f64| -> Result<(), RideError> {
-            if coef == 0.0 {
-                return Ok(());
-            }
-            if t.nq == MAX_TERMS {
-                return Err(RideError::InvalidModel(format!(
-                    "output {o:?} has more than {MAX_TERMS} terms"
-                )));
-            }
-            t.q[t.nq] = Term { index, order, coef };
-            t.nq += 1;
-            Ok(())
+        let single = |j: usize, p: [f64; 3]| {
+            let mut q = [(0, 0.0); MAX_TERMS];
+            q[0] = (j, 1.0);
+            Self { q, nq: 1, r: None, p }
         };
-        match o {
-            Output::Acceleration(j) => push(j, 2, 1.0)?,
-            Output::Velocity(j) => push(j, 1, 1.0)?,
-            Output::Displacement(j) => push(j, 0, 1.0)?,
+        Ok(match o {
+            Output::Acceleration(j) => single(j, [0.0, 0.0, 1.0]),
+            Output::Velocity(j) => single(j, [0.0, 1.0, 0.0]),
+            Output::Displacement(j) => single(j, [1.0, 0.0, 0.0]),
             Output::Deflection(s) => {
                 let mut g = vec![0.0; mech.dof()];
                 mech.springs[s].deflection_into(&mut g);
-                for (j, &v) in g.iter().enumerate() {
-                    push(j, 0, v)?;
+                let mut t = Self { q: [(0, 0.0); MAX_TERMS], nq: 0, r: None, p: [1.0, 0.0, 0.0] };
+                for (j, &v) in g.iter().enumerate().filter(|(_, v)| **v != 0.0) {
+                    if t.nq == MAX_TERMS {
+                        return Err(RideError::InvalidModel(format!(
+                            "output {o:?} has more than {MAX_TERMS} terms"
+                        )));
+                    }
+                    t.q[t.nq] = (j, v);
+                    t.nq += 1;
                 }
+                t
             }
             Output::TyreForce(k) => {
                 let tyre = &mech.tyres[k];
-                push(tyre.wheel, 0, -tyre.stiffness)?;
-                push(tyre.wheel, 1, -tyre.damping)?;
-                t.r[0] = Term { index: tyre.road, order: 0, coef: tyre.stiffness };
-                t.r[1] = Term { index: tyre.road, order: 1, coef: tyre.damping };
-                t.nr = 2;
+                let mut t = single(tyre.wheel, [tyre.stiffness, tyre.damping, 0.0]);
+                t.q[0].1 = -1.0;
+                t.r = Some((tyre.road, 1.0));
+                t
             }
+        })
+    }
+
+    /// `P(jω)` per lane.
+    #[inline(always)]
+    fn factor<const L: usize>(&self, omega: &[f64; L]) -> Lanes<L> {
+        let [p0, p1, p2] = self.p;
+        Lanes::new(omega.map(|w| p0 - p2 * (w * w)), omega.map(|w| p1 * w))
+    }
+
+    /// `|P(jω)|²` per lane.
+    #[inline(always)]
+    fn factor_power<const L: usize>(&self, omega: &[f64; L]) -> [f64; L] {
+        self.factor(omega).norm_sqr()
+    }
+
+    /// `z` from the coordinates (solve order) and the road inputs.
+    #[inline(always)]
+    fn combination<const L: usize, const N: usize, const W: usize>(
+        &self,
+        q: &[Lanes<L>; N],
+        input: &[Lanes<L>; W],
+    ) -> Lanes<L> {
+        let mut z = Lanes::ZERO;
+        for &(j, c) in &self.q[..self.nq] {
+            z.add_scaled(&q[j], c);
         }
-        Ok(t)
+        if let Some((w, d)) = self.r {
+            z.add_scaled(&input[w], d);
+        }
+        z
     }
 }
 
@@ -107,7 +128,7 @@ pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
     /// Per road input, its tyre's coordinate (position), stiffness and damping: the road
     /// force `(k_t + jω c_t) r`.
     road: [(usize, f64, f64); W],
-    outputs: [OutputTerms; O],
+    outputs: [OutputForm; O],
 }
 
 impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> {
@@ -174,11 +195,11 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         for t in &mech.tyres {
             road[t.road] = (pos[t.wheel], t.stiffness, t.damping);
         }
-        let mut terms = [OutputTerms::new(Output::Displacement(0), mech)?; O];
+        let mut terms = [OutputForm::new(Output::Displacement(0), mech)?; O];
         for (t, &o) in terms.iter_mut().zip(outputs) {
-            *t = OutputTerms::new(o, mech)?;
+            *t = OutputForm::new(o, mech)?;
             for term in &mut t.q[..t.nq] {
-                term.index = pos[term.index];
+                term.0 = pos[term.0];
             }
         }
         Ok(Self { m, k, c, perm, leaves, link_k, link_c, road, outputs: terms })
@@ -240,36 +261,38 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         inputs: &[[Lanes<L>; W]; P],
     ) -> [[Lanes<L>; P]; O] {
         let q = self.coordinates_at(omega, inputs);
-        // (jω)^order is real for orders 0 and 2 (1 and −ω²) and imaginary for order 1 (jω):
-        // a term `coef·(jω)^order·z` is then two real products per lane, not a complex one
-        // (the same bits as the complex product with a zero part, which only adds zeros).
-        let factor = [[1.0; L], *omega, omega.map(|w| -(w * w))];
         let mut h = [[Lanes::ZERO; P]; O];
         for (ho, t) in h.iter_mut().zip(&self.outputs) {
-            let scaled = |term: &Term| -> [f64; L] {
-                let f = &factor[term.order as usize];
-                std::array::from_fn(|l| f[l] * term.coef)
-            };
-            let mut terms = [[0.0; L]; MAX_TERMS];
-            for (c, term) in terms.iter_mut().zip(&t.q[..t.nq]) {
-                *c = scaled(term);
-            }
-            let mut road = [[0.0; L]; 2];
-            for (c, term) in road.iter_mut().zip(&t.r[..t.nr]) {
-                *c = scaled(term);
-            }
+            let factor = t.factor(omega);
             for p in 0..P {
-                let mut y = Lanes::ZERO;
-                for (c, term) in terms.iter().zip(&t.q[..t.nq]) {
-                    y.add_term(&q[p][term.index], c, term.order == 1);
-                }
-                for (c, term) in road.iter().zip(&t.r[..t.nr]) {
-                    y.add_term(&inputs[p][term.index], c, term.order == 1);
-                }
-                ho[p] = y;
+                ho[p] = t.combination(&q[p], &inputs[p]) * factor;
             }
         }
         h
+    }
+
+    /// Per output, its power `|y₁|² + |y₂|² + 2γ·Re(y₁ ȳ₂)` under two inputs of coherence
+    /// γ (per lane), each a combination of the road inputs as in
+    /// [`FrequencyResponse::combined`]: `|P(jω)|²` times that form of the two `z`, with no
+    /// complex product per output. Inlined into a caller compiled for the vector unit.
+    #[inline(always)]
+    pub(crate) fn coherent_power_lanes_inline<const L: usize>(
+        &self,
+        omega: &[f64; L],
+        inputs: &[[Lanes<L>; W]; 2],
+        gamma: &[f64; L],
+    ) -> [[f64; L]; O] {
+        let q = self.coordinates_at(omega, inputs);
+        let mut out = [[0.0; L]; O];
+        for (o, t) in out.iter_mut().zip(&self.outputs) {
+            let (a, b) = (t.combination(&q[0], &inputs[0]), t.combination(&q[1], &inputs[1]));
+            let (a2, b2, x, pw) =
+                (a.norm_sqr(), b.norm_sqr(), a.dot_conj_re(&b), t.factor_power(omega));
+            for l in 0..L {
+                o[l] = pw[l] * (a2[l] + b2[l] + 2.0 * gamma[l] * x[l]);
+            }
+        }
+        out
     }
 
     /// The coordinates (solve order) for each combined input: the leaves are condensed

@@ -61,19 +61,12 @@ impl<const L: usize> Lanes<L> {
         out
     }
 
-    /// `self += z · a` for a real `a` per lane, or `self += z · j·a` if `imaginary`.
+    /// `self += c·z` for a real `c`.
     #[inline(always)]
-    pub fn add_term(&mut self, z: &Self, a: &[f64; L], imaginary: bool) {
-        if imaginary {
-            for l in 0..L {
-                self.re[l] -= z.im[l] * a[l];
-                self.im[l] += z.re[l] * a[l];
-            }
-        } else {
-            for l in 0..L {
-                self.re[l] += z.re[l] * a[l];
-                self.im[l] += z.im[l] * a[l];
-            }
+    pub fn add_scaled(&mut self, z: &Self, c: f64) {
+        for l in 0..L {
+            self.re[l] += z.re[l] * c;
+            self.im[l] += z.im[l] * c;
         }
     }
 

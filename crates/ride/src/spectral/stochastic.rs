@@ -280,14 +280,13 @@ impl PreparedRoad {
         }
         let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
         let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
-        let h = frf.combined_lanes_inline(&omega, &inputs);
-        let gt = f.map(|f| self.road.temporal_psd(f));
         let gamma = f.map(|f| self.road.spectrum.coherence.at(f / self.road.speed, self.track));
+        let power = frf.coherent_power_lanes_inline(&omega, &inputs, &gamma);
+        let gt = f.map(|f| self.road.temporal_psd(f));
         let mut out = [[0.0; RIDE_OUTPUTS]; L];
-        for (o, [hr, hl]) in h.iter().enumerate() {
-            let (r2, l2, x) = (hr.norm_sqr(), hl.norm_sqr(), hr.dot_conj_re(hl));
+        for (o, p) in power.iter().enumerate() {
             for l in 0..L {
-                out[l][o] = gt[l] * (r2[l] + l2[l] + 2.0 * gamma[l] * x[l]);
+                out[l][o] = gt[l] * p[l];
             }
         }
         out
