@@ -29,6 +29,57 @@ impl<const L: usize> Lanes<L> {
         Self { re, im }
     }
 
+    /// `e^{jθ}` per lane, for `|θ| < 10⁶`: sine and cosine by Cody–Waite reduction to
+    /// `|r| ≤ π/4` and Cephes' minimax polynomials, in plain arithmetic (so that it runs in
+    /// the vector lanes, where `sin_cos` is a call per number); within 2 ulp of `sin_cos`
+    /// (test).
+    #[inline(always)]
+    pub fn unit_phasor(theta: &[f64; L]) -> Self {
+        // π/2 in three parts, the first two of at most 25 bits, so that k·part is exact for |k| < 2²⁸.
+        const P1: f64 = 1.570796251296997;
+        const P2: f64 = 7.549789415861596e-08;
+        const P3: f64 = 5.390302858158119e-15;
+        const SIN: [f64; 6] = [
+            1.5896230157654656e-10,
+            -2.5050747762857807e-08,
+            2.7557313621385722e-06,
+            -0.0001984126982958954,
+            0.008333333333322118,
+            -0.1666666666666663,
+        ];
+        const COS: [f64; 6] = [
+            -1.1358536521387682e-11,
+            2.087570084197473e-09,
+            -2.755731417929674e-07,
+            2.4801587288851704e-05,
+            -0.0013888888888873056,
+            0.041666666666666595,
+        ];
+        // Round to nearest by the 1.5·2⁵² trick: the quadrant is the low bits of `shifted`.
+        const SHIFT: f64 = 6_755_399_441_055_744.0;
+        let mut out = Self::ZERO;
+        for l in 0..L {
+            let shifted = theta[l] * std::f64::consts::FRAC_2_PI + SHIFT;
+            let k = shifted - SHIFT;
+            let quadrant = shifted.to_bits() & 3;
+            let r = ((theta[l] - k * P1) - k * P2) - k * P3;
+            let z = r * r;
+            let horner = |c: &[f64; 6]| c.iter().fold(0.0, |acc, &ci| acc * z + ci);
+            let sin = r + r * z * horner(&SIN);
+            let cos = 1.0 - 0.5 * z + z * z * horner(&COS);
+            // Quadrants 0..3: (sin, cos), (cos, −sin), (−sin, −cos), (−cos, sin), by bit
+            // selection and sign flips (no branch, so that the lanes stay in one register).
+            let swap = (quadrant & 1).wrapping_neg();
+            let pick =
+                |a: f64, b: f64| f64::from_bits((a.to_bits() & !swap) | (b.to_bits() & swap));
+            let s_sign = (quadrant >> 1) << 63;
+            let c_sign = ((quadrant ^ (quadrant >> 1)) & 1) << 63;
+            out.im[l] = f64::from_bits(pick(sin, cos).to_bits() ^ s_sign);
+            out.re[l] = f64::from_bits(pick(cos, sin).to_bits() ^ c_sign);
+        }
+        out
+    }
+
     /// `|z|²` per lane.
     #[inline(always)]
     pub fn norm_sqr(&self) -> [f64; L] {
@@ -125,5 +176,32 @@ impl<const L: usize> Mul for Lanes<L> {
             out.im[l] = self.re[l] * b.im[l] + self.im[l] * b.re[l];
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unit_phasors_agree_with_sin_cos_to_two_ulp() {
+        // Every angle of the ISO band's delay (|ωτ| ≤ 2π·n_max·(a+b) ≈ 170) and beyond,
+        // densely, including multiples of π/2 and their neighbours.
+        let mut worst: f64 = 0.0;
+        let mut check = |t: f64| {
+            let z = Lanes::<1>::unit_phasor(&[t]);
+            let (s, c) = t.sin_cos();
+            worst = worst.max((z.im[0] - s).abs()).max((z.re[0] - c).abs());
+        };
+        for i in 0..2_000_000 {
+            check(-500.0 + i as f64 * 5e-4 + 1e-9 * (i % 7) as f64);
+        }
+        for k in -400..400 {
+            let t = k as f64 * std::f64::consts::FRAC_PI_2;
+            for d in [-1e-12, 0.0, 1e-12] {
+                check(t + d);
+            }
+        }
+        assert!(worst <= 2.0 * f64::EPSILON, "worst absolute error {worst:e}");
     }
 }

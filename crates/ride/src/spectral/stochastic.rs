@@ -239,54 +239,65 @@ impl PreparedRoad {
         self.output_psd(&frf.combined(omega, &self.track_inputs(omega)), f)
     }
 
-    /// [`PreparedRoad::response_psd`] at `L` frequencies at once (compiled for AVX2, the
-    /// response and its PSDs in one piece of vector code, where the CPU has it; the same
-    /// bits either way).
-    pub fn response_psd_lanes<const L: usize>(
+    /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at `L`
+    /// frequencies at once: [`PreparedRoad::response_psd`] and the ISO 2631 weightings in
+    /// one piece of vector code (compiled for AVX2 where the CPU has it; the same bits
+    /// either way).
+    fn integrands_lanes<const L: usize>(
         &self,
         frf: &FullCarResponse,
         f: &[f64; L],
-    ) -> [[f64; RIDE_OUTPUTS]; L] {
+    ) -> [[f64; K]; L] {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            return unsafe { self.response_psd_lanes_avx2(frf, f) };
+            return unsafe { self.integrands_lanes_avx2(frf, f) };
         }
-        self.response_psd_lanes_inline(frf, f)
+        self.integrands_lanes_inline(frf, f)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn response_psd_lanes_avx2<const L: usize>(
+    unsafe fn integrands_lanes_avx2<const L: usize>(
         &self,
         frf: &FullCarResponse,
         f: &[f64; L],
-    ) -> [[f64; RIDE_OUTPUTS]; L] {
-        self.response_psd_lanes_inline(frf, f)
+    ) -> [[f64; K]; L] {
+        self.integrands_lanes_inline(frf, f)
     }
 
     #[inline(always)]
-    fn response_psd_lanes_inline<const L: usize>(
+    fn integrands_lanes_inline<const L: usize>(
         &self,
         frf: &FullCarResponse,
         f: &[f64; L],
-    ) -> [[f64; RIDE_OUTPUTS]; L] {
+    ) -> [[f64; K]; L] {
         let omega = f.map(|f| 2.0 * std::f64::consts::PI * f);
-        let mut delay = Lanes::ZERO;
-        for l in 0..L {
-            let (s, c) = (-omega[l] * self.delay).sin_cos();
-            delay.re[l] = c;
-            delay.im[l] = s;
-        }
+        let delay = Lanes::unit_phasor(&omega.map(|w| -w * self.delay));
         let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
         let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
         let gamma = f.map(|f| self.road.spectrum.coherence.at(f / self.road.speed, self.track));
         let power = frf.coherent_power_lanes_inline(&omega, &inputs, &gamma);
         let gt = f.map(|f| self.road.temporal_psd(f));
-        let mut out = [[0.0; RIDE_OUTPUTS]; L];
-        for (o, p) in power.iter().enumerate() {
+        let (wk, we) = (f.map(|f| Weighting::Wk.power(f)), f.map(|f| Weighting::We.power(f)));
+        // SA, aw SA, PA, aw PA, RA, aw RA, then the per-wheel outputs as they come.
+        let mut g = [[0.0; L]; RIDE_OUTPUTS];
+        for (g, p) in g.iter_mut().zip(&power) {
             for l in 0..L {
-                out[l][o] = gt[l] * p[l];
+                g[l] = gt[l] * p[l];
+            }
+        }
+        let mut out = [[0.0; K]; L];
+        for l in 0..L {
+            let y = &mut out[l];
+            y[0] = g[0][l];
+            y[1] = g[0][l] * wk[l];
+            y[2] = g[1][l];
+            y[3] = g[1][l] * we[l];
+            y[4] = g[2][l];
+            y[5] = g[2][l] * we[l];
+            for o in 3..RIDE_OUTPUTS {
+                y[o + 3] = g[o][l];
             }
         }
         out
@@ -322,17 +333,8 @@ pub fn stochastic_on(
         for (f, out) in f.chunks(4).zip(out.chunks_mut(4)) {
             // Four frequencies at a time (a short last chunk repeats its final one).
             let lanes: [f64; 4] = std::array::from_fn(|l| f[l.min(f.len() - 1)]);
-            let g = road.response_psd_lanes(&frf, &lanes);
-            for ((y, g), &f) in out.iter_mut().zip(&g).zip(f) {
-                let (wk, we) = (Weighting::Wk.power(f), Weighting::We.power(f));
-                y[0] = g[0];
-                y[1] = g[0] * wk;
-                y[2] = g[1];
-                y[3] = g[1] * we;
-                y[4] = g[2];
-                y[5] = g[2] * we;
-                y[6..].copy_from_slice(&g[3..]);
-            }
+            let y = road.integrands_lanes(&frf, &lanes);
+            out.copy_from_slice(&y[..out.len()]);
         }
     };
     let Integral { value, relative_error, evaluations } = band_integral(
