@@ -121,10 +121,12 @@ pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
     perm: [usize; N],
     /// Positions `0..leaves` are leaves: coordinates coupled to no other leaf.
     leaves: usize,
-    /// Per leaf, its stiffness and damping coupling to each core coordinate (zero where
-    /// uncoupled and past the core): dense, so that the condensation runs unrolled.
-    link_k: [[f64; MAX_CORE]; N],
-    link_c: [[f64; MAX_CORE]; N],
+    /// Per leaf, its coupling to the core as `(β + jωγ)·g`: `g` per core coordinate (zero
+    /// past the core: dense, so that the condensation runs unrolled) and `(β, γ)`. A leaf
+    /// hangs on the core by elements of one geometry (a spring and a damper at one point),
+    /// so that its condensation is a rank-one update by a real `g gᵀ`.
+    link_g: [[f64; MAX_CORE]; N],
+    link_scale: [(f64, f64); N],
     /// Per road input, its tyre's coordinate (position), stiffness and damping: the road
     /// force `(k_t + jω c_t) r`.
     road: [(usize, f64, f64); W],
@@ -149,13 +151,16 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         let coupled = |i: usize, j: usize| {
             i != j && (k0[j][i] != 0.0 || c0[j][i] != 0.0 || k0[i][j] != 0.0 || c0[i][j] != 0.0)
         };
-        // Leaves, fewest couplings first, each coupled to no leaf chosen before it.
+        // Leaves, fewest couplings first, each coupled to no leaf chosen before it and to
+        // the rest by elements of one geometry.
         let degree = |i: usize| (0..N).filter(|&j| coupled(i, j)).count();
         let mut by_degree: Vec<usize> = (0..N).collect();
         by_degree.sort_by_key(|&i| (degree(i), i));
         let mut is_leaf = [false; N];
         for &i in &by_degree {
-            if (0..N).all(|j| !(is_leaf[j] && coupled(i, j))) {
+            if one_geometry(&k0[i], &c0[i], i).is_some()
+                && (0..N).all(|j| !(is_leaf[j] && coupled(i, j)))
+            {
                 is_leaf[i] = true;
             }
         }
@@ -180,15 +185,12 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 c[q][p] = c0[perm[q]][perm[p]];
             }
         }
-        let (mut link_k, mut link_c) = ([[0.0; MAX_CORE]; N], [[0.0; MAX_CORE]; N]);
+        let (mut link_g, mut link_scale) = ([[0.0; MAX_CORE]; N], [(0.0, 0.0); N]);
         if N - leaves <= MAX_CORE {
             for l in 0..leaves {
-                for q in leaves..N {
-                    if coupled(perm[l], perm[q]) {
-                        link_k[l][q - leaves] = k[l][q];
-                        link_c[l][q - leaves] = c[l][q];
-                    }
-                }
+                let (scale, reference) = one_geometry(&k[l], &c[l], l).expect("chosen so");
+                link_scale[l] = scale;
+                link_g[l][..N - leaves].copy_from_slice(&reference[leaves..N]);
             }
         }
         let mut road = [(0, 0.0, 0.0); W];
@@ -202,7 +204,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 term.0 = pos[term.0];
             }
         }
-        Ok(Self { m, k, c, perm, leaves, link_k, link_c, road, outputs: terms })
+        Ok(Self { m, k, c, perm, leaves, link_g, link_scale, road, outputs: terms })
     }
 
     /// `H(jω)`: per output, its response to a unit harmonic input at each road input.
@@ -323,13 +325,10 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         if nc > MAX_CORE {
             return self.dense_fallback(omega, inputs);
         }
-        // A leaf's coupling to core coordinate `a` (zero past the core or where uncoupled).
-        let link = |l: usize, a: usize| {
-            let mut z = Lanes::real(self.link_k[l][a]);
-            for i in 0..L {
-                z.im[i] = omega[i] * self.link_c[l][a];
-            }
-            z
+        // A leaf's coupling to the core is `λ·g`, `λ = β + jωγ`.
+        let lambda = |l: usize| {
+            let (beta, gamma) = self.link_scale[l];
+            Lanes::new([beta; L], omega.map(|w| w * gamma))
         };
         // The core block (upper triangle over core coordinates), padded to MAX_CORE with
         // an identity: fixed in size, so the loops below are unrolled and nothing N × N is
@@ -360,10 +359,13 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 return self.dense_fallback(omega, inputs);
             }
             inv[l] = d.inv();
+            // link·linkᵀ/d = (λ²/d)·g gᵀ.
+            let lam = lambda(l);
+            let sigma = lam * lam * inv[l];
+            let g = &self.link_g[l];
             for a in 0..MAX_CORE {
-                let t = link(l, a) * inv[l];
                 for b in a..MAX_CORE {
-                    s[a][b] -= t * link(l, b);
+                    s[a][b].add_scaled(&sigma, -(g[a] * g[b]));
                 }
             }
         }
@@ -399,9 +401,9 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             // Condense the leaves' forces onto the core.
             for l in 0..nl {
                 if !x[l].is_zero() {
-                    let xl = x[l] * inv[l];
-                    for (a, ca) in core.iter_mut().enumerate() {
-                        *ca -= link(l, a) * xl;
+                    let w = lambda(l) * (x[l] * inv[l]);
+                    for (ca, &g) in core.iter_mut().zip(&self.link_g[l]) {
+                        ca.add_scaled(&w, -g);
                     }
                 }
             }
@@ -429,11 +431,11 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             }
             // Leaves from the core.
             for l in 0..nl {
-                let mut v = x[l];
-                for (a, ca) in core.iter().enumerate() {
-                    v -= link(l, a) * *ca;
+                let mut t = Lanes::ZERO;
+                for (ca, &g) in core.iter().zip(&self.link_g[l]) {
+                    t.add_scaled(ca, g);
                 }
-                x[l] = v * inv[l];
+                x[l] = (x[l] - lambda(l) * t) * inv[l];
             }
         }
         out
@@ -490,4 +492,30 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     pub fn solve_order(&self) -> ([usize; N], usize) {
         (self.perm, self.leaves)
     }
+}
+
+/// Whether coordinate `i`, of stiffness and damping rows `k` and `c`, is coupled to the
+/// others by elements of one geometry: its off-diagonal couplings `(β + jωγ)·g` for one
+/// real `g` (to rounding). Gives `(β, γ)` and `g` (zero at `i`).
+fn one_geometry<const N: usize>(
+    k: &[f64; N],
+    c: &[f64; N],
+    i: usize,
+) -> Option<((f64, f64), [f64; N])> {
+    let off = |row: &[f64; N]| {
+        let mut g = *row;
+        g[i] = 0.0;
+        g
+    };
+    let (gk, gc) = (off(k), off(c));
+    let largest = |g: &[f64; N]| (0..N).max_by(|&a, &b| g[a].abs().total_cmp(&g[b].abs()));
+    let r = largest(&gk)?;
+    let (scale, g, other) =
+        if gk[r] != 0.0 { ((1.0, gc[r] / gk[r]), gk, gc) } else { ((0.0, 1.0), gc, gk) };
+    let ratio = if gk[r] != 0.0 { scale.1 } else { 0.0 };
+    let proportional = (0..N).all(|j| {
+        let expected = ratio * g[j];
+        (other[j] - expected).abs() <= 1e-12 * (other[j].abs() + expected.abs())
+    });
+    proportional.then_some((scale, g))
 }

@@ -95,9 +95,9 @@ impl<const L: usize> Lanes<L> {
     pub fn inv(&self) -> Self {
         let mut out = Self::ZERO;
         for l in 0..L {
-            let n = self.re[l] * self.re[l] + self.im[l] * self.im[l];
-            out.re[l] = self.re[l] / n;
-            out.im[l] = -self.im[l] / n;
+            let n = 1.0 / (self.re[l] * self.re[l] + self.im[l] * self.im[l]);
+            out.re[l] = self.re[l] * n;
+            out.im[l] = -self.im[l] * n;
         }
         out
     }

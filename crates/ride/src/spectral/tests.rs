@@ -283,8 +283,9 @@ fn identical_tracks_under_a_symmetric_car_excite_no_roll_and_classes_scale_by_tw
 #[test]
 fn a_core_too_large_to_condense_is_solved_densely_and_exactly() {
     use crate::elements::{Coordinate, Mechanism, Point, SpringDamper, Tyre};
-    // Six masses all coupled to each other: one leaf, a core of five (more than the
-    // condensed solve takes), so every frequency goes through the dense fallback.
+    // Six masses all coupled to each other (by springs and dampers in no common
+    // proportion): a core of more than the condensed solve takes, so every frequency goes
+    // through the dense fallback.
     let n = 6;
     let mass = |i: usize| 10.0 + 7.0 * i as f64;
     let (kij, cij) = (
@@ -313,7 +314,7 @@ fn a_core_too_large_to_condense_is_solved_densely_and_exactly() {
     };
     let outputs: [Output; 6] = std::array::from_fn(Output::Displacement);
     let frf = FrequencyResponse::<6, 6, 1>::new(&mech, &outputs).unwrap();
-    assert_eq!(frf.solve_order().1, 1, "one leaf");
+    assert!(n - frf.solve_order().1 > 3, "a core of more than three: {:?}", frf.solve_order());
     for f in [0.1, 1.0, 3.0, 10.0, 100.0] {
         let w = 2.0 * std::f64::consts::PI * f;
         // Z(jω) = K − ω²M + jωC assembled by hand from the springs.
