@@ -7,6 +7,7 @@
 pub mod band;
 pub mod frf;
 pub mod lanes;
+mod output_form;
 pub mod quadrature;
 pub mod spectrum;
 pub mod stochastic;
