@@ -75,11 +75,11 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         let degree = |i: usize| (0..N).filter(|&j| coupled(i, j)).count();
         let mut by_degree: Vec<usize> = (0..N).collect();
         by_degree.sort_by_key(|&i| (degree(i), i));
+        let geometry: [Option<Link<N>>; N] =
+            std::array::from_fn(|i| one_geometry(&k0[i], &c0[i], i));
         let mut is_leaf = [false; N];
         for &i in &by_degree {
-            if one_geometry(&k0[i], &c0[i], i).is_some()
-                && (0..N).all(|j| !(is_leaf[j] && coupled(i, j)))
-            {
+            if geometry[i].is_some() && (0..N).all(|j| !(is_leaf[j] && coupled(i, j))) {
                 is_leaf[i] = true;
             }
         }
@@ -107,9 +107,11 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         let (mut link_g, mut link_scale) = ([[0.0; MAX_CORE]; N], [(0.0, 0.0); N]);
         if N - leaves <= MAX_CORE {
             for l in 0..leaves {
-                let (scale, reference) = one_geometry(&k[l], &c[l], l).expect("chosen so");
+                let (scale, g) = geometry[perm[l]].expect("chosen so");
                 link_scale[l] = scale;
-                link_g[l][..N - leaves].copy_from_slice(&reference[leaves..N]);
+                for q in leaves..N {
+                    link_g[l][q - leaves] = g[perm[q]];
+                }
             }
         }
         let mut road = [(0, 0.0, 0.0); W];
@@ -416,11 +418,10 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
 /// Whether coordinate `i`, of stiffness and damping rows `k` and `c`, is coupled to the
 /// others by elements of one geometry: its off-diagonal couplings `(β + jωγ)·g` for one
 /// real `g` (to rounding). Gives `(β, γ)` and `g` (zero at `i`).
-fn one_geometry<const N: usize>(
-    k: &[f64; N],
-    c: &[f64; N],
-    i: usize,
-) -> Option<((f64, f64), [f64; N])> {
+/// A coordinate's coupling to the others, `(β + jωγ)·g`: `((β, γ), g)`.
+type Link<const N: usize> = ((f64, f64), [f64; N]);
+
+fn one_geometry<const N: usize>(k: &[f64; N], c: &[f64; N], i: usize) -> Option<Link<N>> {
     let off = |row: &[f64; N]| {
         let mut g = *row;
         g[i] = 0.0;

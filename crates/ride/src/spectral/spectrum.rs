@@ -85,11 +85,16 @@ impl Coherence {
     /// width `d` (m).
     #[inline(always)]
     pub fn at(self, n: f64, d: f64) -> f64 {
+        self.at_argument(2.0 * std::f64::consts::PI * n * d)
+    }
+
+    /// The coherence at `x = 2π·n·d`.
+    #[inline(always)]
+    pub fn at_argument(self, x: f64) -> f64 {
         match self {
             Coherence::Independent => 0.0,
             Coherence::Identical => 1.0,
             Coherence::Isotropic => {
-                let x = 2.0 * std::f64::consts::PI * n * d;
                 if x < 1e-300 {
                     1.0
                 } else if x > 700.0 {

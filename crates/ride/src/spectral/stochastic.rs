@@ -29,7 +29,9 @@ pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL
 use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::Lanes;
 use crate::spectral::quadrature::Integral;
-use crate::spectral::spectrum::RandomRoad;
+#[cfg(doc)]
+use crate::spectral::spectrum::Coherence;
+use crate::spectral::spectrum::{RandomRoad, N0};
 use crate::spectral::weighting::Weighting;
 use crate::vehicle::{Design, Vehicle};
 
@@ -198,6 +200,11 @@ pub struct PreparedRoad {
     road: RandomRoad,
     delay: f64,
     track: f64,
+    /// The band in Hz, and `G_t(f) = scale·f^(−w)` inside it: `scale = G_d(n0)·(v·n0)^w / v`.
+    band_hz: (f64, f64),
+    psd_scale: f64,
+    /// `x = 2π·n·d = f·(2π·d/v)` of the coherence.
+    coherence_x: f64,
 }
 
 impl PreparedRoad {
@@ -205,11 +212,34 @@ impl PreparedRoad {
     pub fn new(vehicle: &Vehicle, road: &RandomRoad) -> Result<Self, RideError> {
         road.validate()?;
         vehicle.validate()?;
+        let (v, w) = (road.speed, road.spectrum.waviness);
         Ok(Self {
             road: *road,
-            delay: vehicle.wheelbase() / road.speed,
+            delay: vehicle.wheelbase() / v,
             track: vehicle.track_width,
+            band_hz: road.frequency_band(),
+            psd_scale: road.spectrum.gd0 * (v * N0).powf(w) / v,
+            coherence_x: 2.0 * std::f64::consts::PI * vehicle.track_width / v,
         })
+    }
+
+    /// [`RandomRoad::temporal_psd`] with no division but one (test: the same to rounding).
+    #[inline(always)]
+    pub fn temporal_psd(&self, f: f64) -> f64 {
+        let w = self.road.spectrum.waviness;
+        if f < self.band_hz.0 || f > self.band_hz.1 {
+            0.0
+        } else if w == 2.0 {
+            self.psd_scale / (f * f)
+        } else {
+            self.psd_scale * f.powf(-w)
+        }
+    }
+
+    /// The tracks' coherence at `f` (Hz): [`Coherence::at`] of `n = f/v`.
+    #[inline(always)]
+    pub fn coherence(&self, f: f64) -> f64 {
+        self.road.spectrum.coherence.at_argument(f * self.coherence_x)
     }
 
     /// The complex amplitudes at the four wheels of a unit harmonic on the right track
@@ -276,9 +306,9 @@ impl PreparedRoad {
         let delay = Lanes::unit_phasor(&omega.map(|w| -w * self.delay));
         let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
         let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
-        let gamma = f.map(|f| self.road.spectrum.coherence.at(f / self.road.speed, self.track));
+        let gamma = f.map(|f| self.coherence(f));
         let power = frf.coherent_power_lanes_inline(&omega, &inputs, &gamma);
-        let gt = f.map(|f| self.road.temporal_psd(f));
+        let gt = f.map(|f| self.temporal_psd(f));
         let (wk, we) = (f.map(|f| Weighting::Wk.power(f)), f.map(|f| Weighting::We.power(f)));
         // SA, aw SA, PA, aw PA, RA, aw RA, then the per-wheel outputs as they come.
         let mut g = [[0.0; L]; RIDE_OUTPUTS];

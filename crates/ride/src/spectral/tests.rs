@@ -341,3 +341,27 @@ fn a_core_too_large_to_condense_is_solved_densely_and_exactly() {
         }
     }
 }
+
+#[test]
+fn the_prepared_road_spectrum_and_coherence_equal_their_definitions() {
+    let v = Vehicle::default();
+    for (speed, waviness) in [(20.0, 2.0), (5.0, 1.5), (37.0, 3.0), (0.5, 2.0)] {
+        for coherence in [Coherence::Isotropic, Coherence::Independent, Coherence::Identical] {
+            let road = RandomRoad {
+                speed,
+                spectrum: RoadSpectrum { coherence, waviness, ..RoadSpectrum::class(RoadClass::D) },
+            };
+            let p = PreparedRoad::new(&v, &road).unwrap();
+            let (lo, hi) = road.frequency_band();
+            for i in 0..=1000 {
+                let f = lo * (hi / lo).powf(i as f64 / 1000.0) * (1.0 - 1e-12);
+                let (ours, def) = (p.temporal_psd(f), road.temporal_psd(f));
+                assert!((ours - def).abs() <= 8.0 * f64::EPSILON * def, "{f}: {ours} vs {def}");
+                let def = coherence.at(f / speed, v.track_width);
+                assert!((p.coherence(f) - def).abs() <= 1e-14, "{f}: {} vs {def}", p.coherence(f));
+            }
+            assert_eq!(p.temporal_psd(hi * 1.001), 0.0);
+            assert_eq!(p.temporal_psd(lo * 0.999), 0.0);
+        }
+    }
+}
