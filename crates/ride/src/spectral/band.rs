@@ -21,7 +21,7 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
     mech.assemble_into(c.as_flattened_mut(), |s| s.damping, |t| t.damping);
     let s: Vec<f64> = mech.coordinates.iter().map(|x| 1.0 / x.inertia.sqrt()).collect();
     let kt = DMatrix::<f64>::from_fn(N, N, |i, j| k[j][i] * s[i] * s[j]);
-    let ct = DMatrix::<f64>::from_fn(N, N, |i, j| c[j][i] * s[i] * s[j]);
+    let ct: [[f64; N]; N] = std::array::from_fn(|i| std::array::from_fn(|j| c[j][i] * s[i] * s[j]));
     let eig = SymmetricEigen::new(kt);
     let mut out = Vec::with_capacity(N);
     for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
@@ -32,7 +32,11 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
         }
         let v = eig.eigenvectors.column(m);
         let w = lambda.sqrt();
-        let zeta = (v.transpose() * &ct * v)[(0, 0)] / (2.0 * w);
+        let mut vcv = 0.0;
+        for (i, row) in ct.iter().enumerate() {
+            vcv += v[i] * row.iter().zip(v.iter()).map(|(c, v)| c * v).sum::<f64>();
+        }
+        let zeta = vcv / (2.0 * w);
         out.push((w / (2.0 * std::f64::consts::PI), zeta));
     }
     Ok(out)

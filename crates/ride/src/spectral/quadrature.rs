@@ -99,7 +99,7 @@ fn push_panels<const K: usize>(
     for &(a, b) in intervals {
         x.extend(abscissae(a, b));
     }
-    y.clear();
+    // (Every entry is written by `f`: only new ones are zeroed.)
     y.resize(x.len(), [0.0; K]);
     f(x, y);
     for (&(a, b), yi) in intervals.iter().zip(y.chunks_exact(NODES)) {
