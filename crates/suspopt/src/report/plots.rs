@@ -5,9 +5,9 @@
 //! Y orange; front points grey.
 
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::{Error, Result};
+pub use crate::report::front_figure::{front, MarkKind, Marked};
 
 /// Colour of design W.
 pub const W_COLOUR: RGBColor = RGBColor(214, 39, 40);
@@ -17,8 +17,6 @@ pub const Z_COLOUR: RGBColor = RGBColor(31, 119, 180);
 pub const X_COLOUR: RGBColor = RGBColor(44, 160, 44);
 /// Colour of Y.
 pub const Y_COLOUR: RGBColor = RGBColor(255, 127, 14);
-const FRONT_COLOUR: RGBColor = RGBColor(140, 140, 140);
-const OTHER_COLOUR: RGBColor = RGBColor(148, 103, 189);
 const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
@@ -29,34 +27,6 @@ const PALETTE: [RGBColor; 6] = [
 ];
 
 pub(crate) const SIZE: (u32, u32) = (720, 480);
-
-/// Marks sharing one label: (label, pixel position, data position).
-type LabelGroup = (String, (i32, i32), (f64, f64));
-
-/// A labelled marker on a front figure.
-pub struct Marked {
-    /// Label drawn beside it, e.g. `Z1`.
-    pub label: String,
-    /// Coordinates.
-    pub at: (f64, f64),
-    /// Which design class it is (sets colour and shape).
-    pub kind: MarkKind,
-}
-
-/// Marker classes.
-#[derive(Clone, Copy, PartialEq, Eq)]
-pub enum MarkKind {
-    /// Best first objective.
-    X,
-    /// Best second objective.
-    Y,
-    /// Trade-off point.
-    Z,
-    /// The reference design W.
-    W,
-    /// A point of another study (on the SNC-SNS figure).
-    Other,
-}
 
 /// The axis range of `values` with a margin: finite values only, and a valid range (start
 /// below end, both finite) whatever they are — none, one, all equal or extreme.
@@ -101,7 +71,7 @@ type Chart<'a, 'b> = ChartContext<
 >;
 
 /// The common frame of every figure: title, axes with names, ticks fitted to the span.
-fn axes<'a, 'b>(
+pub(crate) fn axes<'a, 'b>(
     root: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
     title: &str,
     x_label: &str,
@@ -198,132 +168,6 @@ pub(crate) fn category_labels(names: &[String]) -> impl Fn(&f64) -> String {
             String::new()
         }
     }
-}
-
-/// A Pareto front with its marked points.
-pub fn front(
-    title: &str,
-    x_label: &str,
-    y_label: &str,
-    points: &[(f64, f64)],
-    marks: &[Marked],
-) -> Result<String> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let all = points.iter().copied().chain(marks.iter().map(|m| m.at));
-        let xr = range(all.clone().map(|p| p.0));
-        let yr = range(all.map(|p| p.1));
-        let mut chart = axes(&root, title, x_label, y_label, xr, yr)?;
-        chart
-            .draw_series(points.iter().map(|&p| Circle::new(p, 3, FRONT_COLOUR.filled())))
-            .map_err(err)?
-            .label("front")
-            .legend(|(x, y)| Circle::new((x + 10, y), 3, FRONT_COLOUR.filled()));
-        let style = |k: MarkKind| match k {
-            MarkKind::X => X_COLOUR,
-            MarkKind::Y => Y_COLOUR,
-            MarkKind::Z => Z_COLOUR,
-            MarkKind::W => W_COLOUR,
-            MarkKind::Other => OTHER_COLOUR,
-        };
-        let mut legend_done = Vec::new();
-        for m in marks {
-            let c = style(m.kind);
-            let series = if m.kind == MarkKind::Other {
-                chart
-                    .draw_series(std::iter::once(TriangleMarker::new(m.at, 6, c.filled())))
-                    .map_err(err)?
-            } else {
-                chart.draw_series(std::iter::once(Circle::new(m.at, 6, c.filled()))).map_err(err)?
-            };
-            if !legend_done.contains(&(m.kind as u8)) {
-                legend_done.push(m.kind as u8);
-                let name = match m.kind {
-                    MarkKind::X => "X: best first objective",
-                    MarkKind::Y => "Y: best second objective",
-                    MarkKind::Z => "Z: trade-off (knee)",
-                    MarkKind::W => "W: Shirahatti et al. 2008",
-                    MarkKind::Other => "points of the two-objective studies",
-                };
-                if m.kind == MarkKind::Other {
-                    series
-                        .label(name)
-                        .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 5, c.filled()));
-                } else {
-                    series
-                        .label(name)
-                        .legend(move |(x, y)| Circle::new((x + 10, y), 5, c.filled()));
-                }
-            }
-        }
-        // Labels: marks that coincide on screen share one label ("X1, X2, X3"); each label
-        // takes the first of eight positions around its marker that overlaps no label
-        // already placed, no other marker and, if it can, no front point.
-        let px = |p: (f64, f64)| chart.backend_coord(&p);
-        // (label, pixel position, data position)
-        let mut groups: Vec<LabelGroup> = Vec::new();
-        for m in marks {
-            let at = px(m.at);
-            match groups
-                .iter_mut()
-                .find(|g| (g.1 .0 - at.0).abs() <= 6 && (g.1 .1 - at.1).abs() <= 6)
-            {
-                Some(g) => {
-                    g.0.push_str(", ");
-                    g.0.push_str(&m.label);
-                }
-                None => groups.push((m.label.clone(), at, m.at)),
-            }
-        }
-        let font = ("sans-serif", 15).into_font();
-        let markers: Vec<(i32, i32)> = groups.iter().map(|g| g.1).collect();
-        let front_px: Vec<(i32, i32)> = points.iter().map(|&p| px(p)).collect();
-        let mut placed: Vec<(i32, i32, i32, i32)> = Vec::new();
-        let overlaps = |a: (i32, i32, i32, i32), b: (i32, i32, i32, i32)| {
-            a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
-        };
-        for (label, at, data) in &groups {
-            let (w, h) = (8 * label.chars().count() as i32, 16);
-            let candidates = [
-                (9, 3),
-                (9, -h - 3),
-                (-w - 9, -h - 3),
-                (-w - 9, 3),
-                (-w / 2, -h - 9),
-                (-w / 2, 9),
-                (14, -h / 2),
-                (-w - 14, -h / 2),
-            ];
-            let boxes =
-                candidates.map(|(dx, dy)| (at.0 + dx, at.1 + dy, at.0 + dx + w, at.1 + dy + h));
-            let free = |b: &(i32, i32, i32, i32)| {
-                !placed.iter().any(|p| overlaps(*p, *b))
-                    && !markers
-                        .iter()
-                        .any(|m| m != at && overlaps((m.0 - 6, m.1 - 6, m.0 + 6, m.1 + 6), *b))
-            };
-            let clear = |b: &(i32, i32, i32, i32)| {
-                !front_px.iter().any(|q| overlaps((q.0 - 3, q.1 - 3, q.0 + 3, q.1 + 3), *b))
-            };
-            let k = (0..boxes.len())
-                .find(|&k| free(&boxes[k]) && clear(&boxes[k]))
-                .or_else(|| (0..boxes.len()).find(|&k| free(&boxes[k])))
-                .unwrap_or(0);
-            placed.push(boxes[k]);
-            let (dx, dy) = (candidates[k].0, candidates[k].1);
-            let style = font.color(&BLACK).pos(Pos::new(HPos::Left, VPos::Top));
-            chart
-                .draw_series(std::iter::once(
-                    EmptyElement::at(*data) + Text::new(label.clone(), (dx, dy), style),
-                ))
-                .map_err(err)?;
-        }
-        legend(&mut chart)?;
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
 }
 
 /// Lines against a shared x axis (time, generation).
