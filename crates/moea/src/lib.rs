@@ -8,7 +8,7 @@
 //! - [`survival`]: NSGA-II's rank-and-crowding survival;
 //! - [`state`]: the population and counters every algorithm shares, and its checkpoints;
 //! - [`nsga2`]: NSGA-II as one [`Algorithm`] step per generation;
-//! - [`reference`]: Das–Dennis and two-layer reference directions;
+//! - [`reference`](mod@reference): Das–Dennis and two-layer reference directions;
 //! - [`niching`]: NSGA-III's normalisation, association and niching;
 //! - [`nsga3`]: NSGA-III on the same state, operators and loop;
 //! - [`termination`]: [`run`], termination criteria and why a run stopped;

@@ -1,6 +1,6 @@
 //! Road inputs (SPEC §2): an ideal or ramped step, n cosine bumps, or a measured profile of
 //! one or two tracks, met by each wheel after its own delay; turned into per-wheel pieces
-//! in time ([`pieces`]); profiles read from CSV ([`file`]). Random roads, which have a
+//! in time ([`pieces`]); profiles read from CSV ([`file`](mod@file)). Random roads, which have a
 //! spectrum rather than a shape, are [`crate::spectral::RandomRoad`].
 
 pub mod file;

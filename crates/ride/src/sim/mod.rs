@@ -2,7 +2,7 @@
 //! continuous-time maxima of linear outputs.
 //!
 //! # Method
-//! Between two input events ([`segments`]) every road input is `α + βτ + γ cos ωτ + η sin ωτ`
+//! Between two input events ([`segments`](mod@segments)) every road input is `α + βτ + γ cos ωτ + η sin ωτ`
 //! ([`crate::road`]). On such a segment the response splits into an analytic particular
 //! solution ([`particular`]) and a homogeneous part `e = x − x_p` with `ė = A e`. Only `e` is
 //! stepped, by the exact transition matrix `Φ = e^{AΔt}` (one matrix exponential per design
@@ -281,7 +281,7 @@ impl<const N: usize, const S: usize, const O: usize, const W: usize> Simulator<N
     }
 
     /// The continuous-time maxima of |y| of every output over t ≥ 0, starting at rest
-    /// ([`peaks`]).
+    /// (`peaks`).
     #[inline(always)]
     pub fn peaks(&self, input: &RoadInput) -> Result<PeakResult<O>, RideError> {
         let mut search = peaks::PeakSearch::new(self, input)?;

@@ -1,6 +1,6 @@
 //! Random roads and frequency-domain ride: ISO 8608 road spectra ([`spectrum`]), the
 //! ISO 2631-1 weightings ([`weighting`]), the exact frequency response of the car
-//! ([`frf`]) and the stationary RMS metrics of SPEC §7 ([`stochastic`]), integrated over the band
+//! ([`frf`]) and the stationary RMS metrics of SPEC §7 ([`stochastic`](mod@stochastic)), integrated over the band
 //! ([`band`]) by adaptive Gauss–Kronrod quadrature ([`quadrature`]); and the synthesis of random
 //! two-track profiles ([`synthesis`]).
 

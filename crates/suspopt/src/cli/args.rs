@@ -332,7 +332,7 @@ pub struct ConfigArgs {
     /// Print the built-in configuration (the paper's car, bounds and road), commented.
     #[arg(long)]
     pub default: bool,
-    /// Print a study configuration: the above plus the [study] and [optimize] sections.
+    /// Print a study configuration: the above plus the `[study]` and `[optimize]` tables.
     #[arg(long)]
     pub default_study: bool,
 }

@@ -7,7 +7,7 @@ use crate::studydir::points::labels;
 use crate::studydir::Point;
 
 /// The chosen points of every study, in study order, labelled by
-/// [`labels`](crate::studydir::points::labels): the extremes of each objective, then the
+/// [`labels`]: the extremes of each objective, then the
 /// knee; with the values of the first `measured` columns (those every study of the run
 /// shares: the metrics of its scenarios).
 pub fn choose_points(results: &[StudyResult], measured: usize) -> Vec<Point> {
