@@ -8,7 +8,8 @@ use crate::error::{Error, Result};
 use crate::measure::column_value;
 use crate::objectives::{Objective, Weighting};
 use crate::output::sig;
-use crate::report::plots::{self, Line, MarkKind, Marked, W_COLOUR, X_COLOUR, Y_COLOUR, Z_COLOUR};
+use crate::report::front_figure::{self, MarkKind, Marked};
+use crate::report::plots::{self, Line, W_COLOUR, X_COLOUR, Y_COLOUR, Z_COLOUR};
 use crate::report::spectrum_plots::{self, ComfortMark};
 use crate::report::Study;
 use crate::spectra::comfort_reaction;
@@ -110,7 +111,7 @@ pub fn fronts(
         );
         out.push(Figure {
             file: format!("front-{}.svg", st.name),
-            svg: plots::front(&title, &a.label(), &b.label(), &pts, &marks)?,
+            svg: front_figure::front(&title, &a.label(), &b.label(), &pts, &marks)?,
             caption,
         });
     }

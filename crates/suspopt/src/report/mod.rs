@@ -6,7 +6,7 @@
 //! `summary.json` and `modes.csv`; only arithmetic on them (SNC, SNS) is done here.
 
 mod figures;
-mod front_figure;
+pub mod front_figure;
 mod html;
 mod many;
 pub mod plots;

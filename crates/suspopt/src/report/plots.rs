@@ -1,5 +1,6 @@
-//! SVG figures of a study (plotters): Pareto fronts with X, Y, Z and W (the paper's
-//! Figs. 3–8), time responses of Z1 against W (Figs. 9–14, 16, 18), and convergence.
+//! SVG figures of a study (plotters): the common frame, legend and colours, time responses
+//! of Z1 against W (Figs. 9–14, 16, 18) and convergence; the Pareto fronts (Figs. 3–8) are
+//! [`super::front_figure`]'s.
 //!
 //! One colour per design everywhere: W red, Z (and Z1 in the responses) blue, X green,
 //! Y orange; front points grey.
@@ -7,7 +8,6 @@
 use plotters::prelude::*;
 
 use crate::error::{Error, Result};
-pub use crate::report::front_figure::{front, MarkKind, Marked};
 
 /// Colour of design W.
 pub const W_COLOUR: RGBColor = RGBColor(214, 39, 40);
