@@ -11,7 +11,7 @@ use crate::output::sig;
 use crate::report::front_figure::{self, MarkKind, Marked};
 use crate::report::plots::{self, Line, W_COLOUR, X_COLOUR, Y_COLOUR, Z_COLOUR};
 use crate::report::spectrum_plots::{self, ComfortMark};
-use crate::report::Study;
+use crate::report::study::Study;
 use crate::spectra::comfort_reaction;
 use crate::studydir::summary::{BumpRoads, RandomRoadResponses};
 use crate::studydir::Summary;

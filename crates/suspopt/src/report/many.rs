@@ -8,7 +8,7 @@ use crate::error::{Error, Result};
 use crate::output::sig;
 use crate::report::figures::Figure;
 use crate::report::plots::{category_labels, err, legend_at, W_COLOUR, Z_COLOUR};
-use crate::report::Study;
+use crate::report::study::Study;
 use crate::studydir::{Point, PointLabel, Summary};
 
 const GREY: RGBColor = RGBColor(175, 175, 175);

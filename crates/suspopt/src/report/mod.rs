@@ -12,6 +12,7 @@ mod many;
 pub mod plots;
 mod scenarios;
 mod spectrum_plots;
+mod study;
 pub mod tables;
 
 use ride::Vehicle;
@@ -23,19 +24,8 @@ use crate::output::write_atomic;
 use crate::roads::is_paper_step;
 use crate::studydir::series::{study_road_columns, STUDY_ROAD};
 use crate::studydir::summary::RunKind;
-use crate::studydir::{self, Front, HistoryRow, Series, StudyDir, Summary};
-
-/// One study's files, read.
-pub struct Study {
-    /// Its name.
-    pub name: String,
-    /// Its objectives.
-    pub objectives: Vec<Objective>,
-    /// Its front.
-    pub front: Front,
-    /// Its history.
-    pub history: Vec<HistoryRow>,
-}
+use crate::studydir::{self, Front, Series, StudyDir, Summary};
+use study::Study;
 
 /// Whether the run is the paper's study under the paper's conditions: its car, its step
 /// road and its five pairs. Only then do Table 4 and the figures compare with and number
