@@ -16,8 +16,8 @@ use crate::models::{FullCar, FullCarSimulator};
 use crate::outputs::RideOutput;
 use crate::road::{Road, RoadInput};
 use crate::sim::SimOptions;
-use crate::spectral::Weighting;
 use crate::vehicle::{Design, Vehicle};
+use crate::weighting::Weighting;
 
 /// Time the run goes on after the road's last event, s.
 pub const COMFORT_TAIL: f64 = 3.0;

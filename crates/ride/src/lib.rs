@@ -24,6 +24,7 @@
 pub mod comfort;
 pub mod elements;
 pub mod error;
+pub mod linear;
 pub mod metrics;
 pub mod modal;
 pub mod models;
@@ -33,6 +34,7 @@ pub mod road;
 pub mod sim;
 pub mod spectral;
 pub mod vehicle;
+pub mod weighting;
 
 pub use error::RideError;
 pub use metrics::{

@@ -9,8 +9,8 @@
 use std::fmt;
 
 use crate::elements::Mechanism;
+use crate::linear::{row, Mat};
 use crate::names::{coord, Metric};
-use crate::sim::linear::{row, Mat};
 
 /// A wheel of the full car, in the order of SPEC §1: 1 front right, 2 front left, 3 rear
 /// right, 4 rear left.
@@ -240,7 +240,7 @@ impl<const S: usize, const W: usize> LinearOutput<S, W> {
 
     /// The value at state `x` and road `r`, `ṙ`.
     pub fn eval(&self, x: &[f64; S], r: &[f64; W], rd: &[f64; W]) -> f64 {
-        let mut y = crate::sim::linear::dot(&self.c, x);
+        let mut y = crate::linear::dot(&self.c, x);
         for i in 0..W {
             y += self.d_r[i] * r[i] + self.d_v[i] * rd[i];
         }

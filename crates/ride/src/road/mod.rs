@@ -1,17 +1,19 @@
 //! Road inputs (SPEC §2): an ideal or ramped step, n cosine bumps, or a measured profile of
 //! one or two tracks, met by each wheel after its own delay; turned into per-wheel pieces
 //! in time ([`pieces`]); profiles read from CSV ([`file`](mod@file)). Random roads, which have a
-//! spectrum rather than a shape, are [`crate::spectral::RandomRoad`].
+//! spectrum rather than a shape, are [`spectrum::RandomRoad`] (ISO 8608), whose responses
+//! [`crate::spectral`] computes.
 
 pub mod file;
 pub mod pieces;
+pub mod spectrum;
 
 pub use pieces::{Piece, RoadInput};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{in_range, shown, RideError};
-use crate::spectral::RandomRoad;
+use spectrum::RandomRoad;
 
 /// Plausible ranges of a road's parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]

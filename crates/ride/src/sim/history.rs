@@ -3,8 +3,8 @@
 //! remainders at input events).
 
 use crate::error::{shown, RideError};
+use crate::linear::{add, mul, sub};
 use crate::road::RoadInput;
-use crate::sim::linear::{add, mul, sub};
 use crate::sim::segments::segments;
 use crate::sim::Simulator;
 

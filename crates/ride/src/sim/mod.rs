@@ -33,7 +33,6 @@
 pub mod decay;
 pub mod hermite;
 mod history;
-pub mod linear;
 pub mod particular;
 mod peaks;
 pub mod scan;
@@ -46,6 +45,7 @@ pub use scan::Peak;
 
 use crate::elements::Mechanism;
 use crate::error::RideError;
+pub use crate::linear;
 use crate::outputs::{LinearOutput, Output};
 use crate::road::RoadInput;
 use decay::DecayBound;

@@ -10,8 +10,8 @@
 use num_complex::Complex64;
 
 use crate::error::RideError;
+use crate::linear::{add, mul, Mat};
 use crate::road::Piece;
-use crate::sim::linear::{add, mul, Mat};
 use crate::sim::system::System;
 
 /// The maps from a segment's road coefficients to its particular solution, for one design.
@@ -68,7 +68,7 @@ fn outputs_of<const S: usize, const O: usize, const W: usize>(
     e: &Mat<S, W>,
     d: &Mat<O, W>,
 ) -> Mat<O, W> {
-    let mut g = crate::sim::linear::mul_mat(c, e);
+    let mut g = crate::linear::mul_mat(c, e);
     for (gw, dw) in g.iter_mut().zip(d) {
         for (x, y) in gw.iter_mut().zip(dw) {
             *x += y;

@@ -9,8 +9,8 @@
 //! grow): it is no longer computed or refined.
 
 use crate::error::{shown, RideError};
+use crate::linear::{add, mul, sub, Mat};
 use crate::road::RoadInput;
-use crate::sim::linear::{add, mul, sub, Mat};
 use crate::sim::particular::Harmonic;
 use crate::sim::scan::{Peak, Scan, Window};
 use crate::sim::segments::Segment;

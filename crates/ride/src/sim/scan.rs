@@ -5,8 +5,8 @@
 //! degree-7 Hermite interpolant of the exact y and its first three derivatives
 //! ([`crate::sim::hermite`]). A [`Window`] holds the last three samples of the grid.
 
+use crate::linear::{mul, Mat};
 use crate::sim::hermite::hermite_peak;
-use crate::sim::linear::{mul, Mat};
 use crate::sim::particular::Particular;
 
 /// The largest absolute value of one output and when it occurs.

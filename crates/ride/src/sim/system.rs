@@ -11,7 +11,7 @@ use num_complex::Complex64;
 
 use crate::elements::Mechanism;
 use crate::error::RideError;
-use crate::sim::linear::{mul, Mat};
+use crate::linear::{mul, Mat};
 
 /// The system matrices of a mechanism with `N` coordinates, `S = 2N` states and `W` road
 /// inputs.

@@ -26,7 +26,7 @@ use crate::error::RideError;
 use crate::road::RoadInput;
 use crate::sim::segments::segments;
 use crate::sim::Simulator;
-use crate::spectral::weighting::FilterStateSpace;
+use crate::weighting::FilterStateSpace;
 
 /// Most distinct step lengths kept in the cache of exponentials.
 const CACHE: usize = 256;

@@ -9,10 +9,13 @@ pub mod frf;
 pub mod lanes;
 mod output_form;
 pub mod quadrature;
-pub mod spectrum;
 pub mod stochastic;
 pub mod synthesis;
-pub mod weighting;
+
+/// The road spectra and the weightings live below the models that both the time and the
+/// frequency domain use (`road::spectrum`, `weighting`); they are re-exported here, where
+/// the frequency-domain code has always named them.
+pub use crate::{road::spectrum, weighting};
 
 pub use frf::FrequencyResponse;
 pub use spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};

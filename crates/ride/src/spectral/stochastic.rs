@@ -25,15 +25,15 @@ use serde::{Deserialize, Serialize};
 use crate::error::RideError;
 use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
+#[cfg(doc)]
+use crate::road::spectrum::Coherence;
+use crate::road::spectrum::{RandomRoad, N0};
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
 use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::Lanes;
 use crate::spectral::quadrature::Integral;
-#[cfg(doc)]
-use crate::spectral::spectrum::Coherence;
-use crate::spectral::spectrum::{RandomRoad, N0};
-use crate::spectral::weighting::Weighting;
 use crate::vehicle::{Design, Vehicle};
+use crate::weighting::Weighting;
 
 /// The frequency response of the full car's fifteen ride outputs to its four wheels.
 pub type FullCarResponse = FrequencyResponse<8, RIDE_OUTPUTS, 4>;

@@ -16,7 +16,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::{in_range, shown, RideError};
-use crate::spectral::spectrum::RoadSpectrum;
+use crate::road::spectrum::RoadSpectrum;
 
 /// How a synthetic profile is laid out.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -6,12 +6,12 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
 use super::frf::FrequencyResponse;
-use super::spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
 use super::stochastic::{band_integral, resonances, stochastic, PreparedRoad};
-use super::weighting::Weighting;
 use crate::models::{quarter_car, FullCar};
 use crate::outputs::{LinearOutput, Output, RideOutput, RIDE_OUTPUTS};
+use crate::road::spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
 use crate::vehicle::{Design, DesignBounds, Vehicle};
+use crate::weighting::Weighting;
 
 fn random_designs(n: usize) -> Vec<Design> {
     use rand::{Rng, SeedableRng};
