@@ -415,12 +415,12 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     }
 }
 
-/// Whether coordinate `i`, of stiffness and damping rows `k` and `c`, is coupled to the
-/// others by elements of one geometry: its off-diagonal couplings `(β + jωγ)·g` for one
-/// real `g` (to rounding). Gives `(β, γ)` and `g` (zero at `i`).
 /// A coordinate's coupling to the others, `(β + jωγ)·g`: `((β, γ), g)`.
 type Link<const N: usize> = ((f64, f64), [f64; N]);
 
+/// Whether coordinate `i`, of stiffness and damping rows `k` and `c`, is coupled to the
+/// others by elements of one geometry: its off-diagonal couplings `(β + jωγ)·g` for one
+/// real `g` (to rounding). Gives `(β, γ)` and `g` (zero at `i`).
 fn one_geometry<const N: usize>(k: &[f64; N], c: &[f64; N], i: usize) -> Option<Link<N>> {
     let off = |row: &[f64; N]| {
         let mut g = *row;
@@ -428,14 +428,15 @@ fn one_geometry<const N: usize>(k: &[f64; N], c: &[f64; N], i: usize) -> Option<
         g
     };
     let (gk, gc) = (off(k), off(c));
-    let largest = |g: &[f64; N]| (0..N).max_by(|&a, &b| g[a].abs().total_cmp(&g[b].abs()));
-    let r = largest(&gk)?;
-    let (scale, g, other) =
-        if gk[r] != 0.0 { ((1.0, gc[r] / gk[r]), gk, gc) } else { ((0.0, 1.0), gc, gk) };
-    let ratio = if gk[r] != 0.0 { scale.1 } else { 0.0 };
+    let r = (0..N).max_by(|&a, &b| gk[a].abs().total_cmp(&gk[b].abs()))?;
+    if gk[r] == 0.0 {
+        // Coupled by dampers alone (or not at all): jω·c.
+        return Some(((0.0, 1.0), gc));
+    }
+    let gamma = gc[r] / gk[r];
     let proportional = (0..N).all(|j| {
-        let expected = ratio * g[j];
-        (other[j] - expected).abs() <= 1e-12 * (other[j].abs() + expected.abs())
+        let expected = gamma * gk[j];
+        (gc[j] - expected).abs() <= 1e-12 * (gc[j].abs() + expected.abs())
     });
-    proportional.then_some((scale, g))
+    proportional.then_some(((1.0, gamma), gk))
 }
