@@ -47,7 +47,7 @@ struct Panel<const K: usize> {
 }
 
 /// Nodes of one panel.
-pub const NODES: usize = 15;
+const NODES: usize = 15;
 
 /// The 15 Kronrod abscissae of `[a, b]`, in the order [`combine`] expects.
 #[inline(always)]

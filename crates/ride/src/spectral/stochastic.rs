@@ -13,7 +13,8 @@
 //! rational approximation. Weighted metrics multiply `G_y` by `|W(f)|²` (ISO 2631-1). The
 //! variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in `ln f` by adaptive
 //! Gauss–Kronrod ([`super::quadrature`]), from panels with an edge at every mode's undamped
-//! frequency and none spanning more than eight periods `1/τ` of the delay's cross term, until the embedded Gauss rule's error bound is 0.2 % of every variance
+//! frequency and none spanning more than eight periods `1/τ` of the delay's cross term,
+//! until the embedded Gauss rule's error bound is 0.2 % of every variance
 //! ([`VARIANCE_TOLERANCE`]: 0.1 % of an RMS value even for the cruder rule). The 15-point
 //! Kronrod estimate used is far better: within 10⁻⁴ of a brute-force integral of the
 //! definition over random designs and roads (test). The
