@@ -3,18 +3,14 @@
 //! stochastic metrics of SPEC §7 on a class C road.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use ride::{evaluate, Design, DesignBounds, Road, SimOptions, Vehicle};
 
 fn designs(n: usize) -> Vec<Design> {
-    let b = DesignBounds::default();
-    let (lo, hi) = (b.lower(), b.upper());
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    (0..n)
-        .map(|_| Design::from_array(std::array::from_fn(|i| rng.gen_range(lo[i]..=hi[i]))))
-        .collect()
+    (0..n).map(|_| DesignBounds::default().sample(&mut rng)).collect()
 }
 
 fn single(c: &mut Criterion) {

@@ -6,7 +6,7 @@
 
 use std::time::Instant;
 
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use ride::models::FullCar;
 use ride::spectral::{stochastic_on, PreparedRoad, RandomRoad, RoadClass};
@@ -15,12 +15,8 @@ use ride::{evaluate, Design, DesignBounds, Road, SimOptions, Vehicle};
 fn main() {
     let rounds: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(300);
     let v = Vehicle::default();
-    let b = DesignBounds::default();
-    let (lo, hi) = (b.lower(), b.upper());
     let mut rng = ChaCha8Rng::seed_from_u64(11);
-    let designs: Vec<Design> = (0..20)
-        .map(|_| Design::from_array(std::array::from_fn(|i| rng.gen_range(lo[i]..=hi[i]))))
-        .collect();
+    let designs: Vec<Design> = (0..20).map(|_| DesignBounds::default().sample(&mut rng)).collect();
     let road = PreparedRoad::new(&v, &RandomRoad::class(RoadClass::C, 20.0)).unwrap();
     let step = Road::paper_step();
     let (mut stochastic, mut simulation) = (Vec::new(), Vec::new());

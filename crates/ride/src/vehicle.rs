@@ -284,6 +284,13 @@ impl DesignBounds {
         self.to_array().map(|r| r.upper)
     }
 
+    /// A design drawn uniformly within the bounds, variable by variable in the order of
+    /// [`DESIGN_VARIABLES`] (for sweeps, tests and benchmarks over the design space).
+    pub fn sample(&self, rng: &mut impl rand::Rng) -> Design {
+        let (lo, hi) = (self.lower(), self.upper());
+        Design::from_array(std::array::from_fn(|i| rng.gen_range(lo[i]..=hi[i])))
+    }
+
     /// `(lower, upper)` per variable in the order of [`DESIGN_VARIABLES`], as an optimizer's
     /// problem states its bounds.
     pub fn pairs(&self) -> Vec<(f64, f64)> {

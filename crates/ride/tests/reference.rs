@@ -2,16 +2,14 @@
 //! step-size convergence, and roads described two ways.
 
 use nalgebra::DVector;
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use ride::models::{wheel_points, FullCar};
 use ride::road::RoadInput;
 use ride::{evaluate, Design, DesignBounds, Road, RoadProfile, SimOptions, Vehicle};
 
 fn random_design(rng: &mut ChaCha8Rng) -> Design {
-    let b = DesignBounds::default();
-    let (lo, hi) = (b.lower(), b.upper());
-    Design::from_array(std::array::from_fn(|i| rng.gen_range(lo[i]..=hi[i])))
+    DesignBounds::default().sample(rng)
 }
 
 /// The paper's Table 4: design W on the step road (SPEC §5).

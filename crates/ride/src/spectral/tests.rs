@@ -14,13 +14,9 @@ use crate::vehicle::{Design, DesignBounds, Vehicle};
 use crate::weighting::Weighting;
 
 fn random_designs(n: usize) -> Vec<Design> {
-    use rand::{Rng, SeedableRng};
-    let b = DesignBounds::default();
-    let (lo, hi) = (b.lower(), b.upper());
+    use rand::SeedableRng;
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
-    (0..n)
-        .map(|_| Design::from_array(std::array::from_fn(|i| rng.gen_range(lo[i]..=hi[i]))))
-        .collect()
+    (0..n).map(|_| DesignBounds::default().sample(&mut rng)).collect()
 }
 
 /// `C (jωI − A)⁻¹ (B_r + jω B_v) + D_r + jω D_v` by a dense complex LU of the state space.
