@@ -81,9 +81,14 @@ pub fn band_integral<const K: usize>(
 /// a converged integral over 120 random designs and roads (5–40 m/s, waviness 1.5–3).
 pub const MAX_PERIODS_PER_PANEL: f64 = 8.0;
 
+/// The widest starting panel, as a ratio of its end frequencies. With the error bound of
+/// [`crate::spectral::stochastic::VARIANCE_TOLERANCE`], 5 needs 17 % fewer frequencies than
+/// 3 for the same worst error over 1000 random designs and roads (docs/MODEL.md).
+pub const MAX_PANEL_RATIO: f64 = 5.0;
+
 /// The starting panels in `ln f`: the band's ends and each resonance inside it (points
 /// closer than a quarter of the narrowest peak's width merged), no panel wider than a
-/// factor 3 in frequency nor than [`MAX_PERIODS_PER_PANEL`] periods of `period` (Hz). A
+/// factor [`MAX_PANEL_RATIO`] in frequency nor than [`MAX_PERIODS_PER_PANEL`] periods of `period` (Hz). A
 /// peak then sits at a panel's edge, sampled densely by the Kronrod nodes of both
 /// neighbours, and the adaptive halving resolves it.
 fn breakpoints(band: (f64, f64), resonances: &[(f64, f64)], period: f64) -> Vec<f64> {
@@ -97,7 +102,7 @@ fn breakpoints(band: (f64, f64), resonances: &[(f64, f64)], period: f64) -> Vec<
         match out.last() {
             Some(&last) if x - last < 0.25 * narrowest && x < hi => {}
             Some(&last) => {
-                let pieces = ((x - last) / 3f64.ln()).ceil().max(1.0) as usize;
+                let pieces = ((x - last) / MAX_PANEL_RATIO.ln()).ceil().max(1.0) as usize;
                 for k in 1..pieces {
                     out.push(last + (x - last) * k as f64 / pieces as f64);
                 }

@@ -26,26 +26,26 @@ use crate::spectral::output_form::OutputForm;
 
 /// The largest core solved by the condensed LDLᵀ (the full car's body has three
 /// coordinates, the half car's two); a larger core is solved by the dense fallback.
-const MAX_CORE: usize = 3;
+pub(super) const MAX_CORE: usize = 3;
 
 /// The frequency response of `O` outputs of a mechanism with `N` coordinates to its `W`
 /// road inputs.
 #[derive(Debug, Clone)]
 pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
     /// M (diagonal), K and C in solve order: the leaves first, then the core.
-    m: [f64; N],
-    k: [[f64; N]; N],
-    c: [[f64; N]; N],
+    pub(super) m: [f64; N],
+    pub(super) k: [[f64; N]; N],
+    pub(super) c: [[f64; N]; N],
     /// `perm[p]` is the coordinate at position p.
     perm: [usize; N],
     /// Positions `0..leaves` are leaves: coordinates coupled to no other leaf.
-    leaves: usize,
+    pub(super) leaves: usize,
     /// Per leaf, its coupling to the core as `(β + jωγ)·g`: `g` per core coordinate (zero
     /// past the core: dense, so that the condensation runs unrolled) and `(β, γ)`. A leaf
     /// hangs on the core by elements of one geometry (a spring and a damper at one point),
     /// so that its condensation is a rank-one update by a real `g gᵀ`.
-    link_g: [[f64; MAX_CORE]; N],
-    link_scale: [(f64, f64); N],
+    pub(super) link_g: [[f64; MAX_CORE]; N],
+    pub(super) link_scale: [(f64, f64); N],
     /// Per road input, its tyre's coordinate (position), stiffness and damping: the road
     /// force `(k_t + jω c_t) r`.
     road: [(usize, f64, f64); W],

@@ -5,10 +5,14 @@
 //! two-track profiles ([`synthesis`]).
 
 pub mod band;
+mod coherence;
 pub mod frf;
 pub mod lanes;
+mod metrics;
 mod output_form;
+mod peaks;
 pub mod quadrature;
+mod reference;
 pub mod stochastic;
 pub mod synthesis;
 
@@ -18,6 +22,7 @@ pub mod synthesis;
 pub use crate::{road::spectrum, weighting};
 
 pub use frf::FrequencyResponse;
+pub use reference::stochastic_reference;
 pub use spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
 pub use stochastic::{
     stochastic, stochastic_on, FullCarResponse, PreparedRoad, StochasticEvaluation,
@@ -25,5 +30,7 @@ pub use stochastic::{
 };
 pub use weighting::Weighting;
 
+#[cfg(test)]
+mod accuracy_tests;
 #[cfg(test)]
 mod tests;

@@ -12,26 +12,28 @@
 //! exact for the linear model: the delay and the coherence enter as they are, with no
 //! rational approximation. Weighted metrics multiply `G_y` by `|W(f)|²` (ISO 2631-1). The
 //! variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in `ln f` by adaptive
-//! Gauss–Kronrod ([`super::quadrature`]), from panels with an edge at every mode's undamped
-//! frequency and none spanning more than eight periods `1/τ` of the delay's cross term,
-//! until the embedded Gauss rule's error bound is 0.2 % of every variance
-//! ([`VARIANCE_TOLERANCE`]: 0.1 % of an RMS value even for the cruder rule). The 15-point
-//! Kronrod estimate used is far better: within 10⁻⁴ of a brute-force integral of the
-//! definition over random designs and roads (test). The
-//! response is evaluated at four frequencies at once, in the lanes of a vector register.
+//! Gauss–Kronrod ([`super::quadrature`]), from panels with an edge near every peak of the
+//! response ([`FrequencyResponse::peaks`]) and none spanning more than eight periods `1/τ`
+//! of the delay's cross term, until the difference of the 7- and 15-point rules is 1 % of
+//! every variance ([`VARIANCE_TOLERANCE`]). The 15-point estimate returned is far better:
+//! within 1.1·10⁻⁴ of a converged integral for every RMS value over 1000 random designs and
+//! roads, within 10⁻⁴ of a brute-force integral of the definition (tests). The response is
+//! evaluated at four frequencies at once, in the lanes of a vector register.
 
 use num_complex::Complex64;
-use serde::{Deserialize, Serialize};
 
 use crate::error::RideError;
 use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
-#[cfg(doc)]
-use crate::road::spectrum::Coherence;
-use crate::road::spectrum::{RandomRoad, N0};
+use crate::road::spectrum::{Coherence, RandomRoad, N0};
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
+use crate::spectral::coherence::IsotropicTable;
 use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::Lanes;
+use crate::spectral::metrics::{integrands, K};
+pub use crate::spectral::metrics::{
+    StochasticMetric, StochasticMetrics, AV_FACTORS, STOCHASTIC_CODES, STOCHASTIC_UNITS,
+};
 use crate::spectral::quadrature::Integral;
 use crate::vehicle::{Design, Vehicle};
 use crate::weighting::Weighting;
@@ -47,132 +49,6 @@ impl FullCar {
     }
 }
 
-/// The codes of the ten stochastic metrics, in the order of [`StochasticMetrics::to_array`].
-pub const STOCHASTIC_CODES: [&str; 10] =
-    ["aw_SA", "aw_PA", "aw_RA", "av", "rms_SA", "rms_PA", "rms_RA", "rms_TF", "rms_TV", "rms_SD"];
-
-/// The units of the ten stochastic metrics, in the same order.
-pub const STOCHASTIC_UNITS: [&str; 10] =
-    ["m/s²", "rad/s²", "rad/s²", "m/s²", "m/s²", "rad/s²", "rad/s²", "N", "m/s", "m"];
-
-/// One of the ten stochastic metrics of SPEC §7, by its code.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct StochasticMetric(u8);
-
-impl StochasticMetric {
-    /// All ten, in the order of [`STOCHASTIC_CODES`].
-    pub const ALL: [StochasticMetric; 10] = {
-        let mut out = [StochasticMetric(0); 10];
-        let mut k = 0;
-        while k < 10 {
-            out[k] = StochasticMetric(k as u8);
-            k += 1;
-        }
-        out
-    };
-
-    /// Its code, e.g. `aw_SA`.
-    pub fn code(self) -> &'static str {
-        STOCHASTIC_CODES[self.0 as usize]
-    }
-
-    /// Its unit.
-    pub fn unit(self) -> &'static str {
-        STOCHASTIC_UNITS[self.0 as usize]
-    }
-
-    /// The metric of a code (exactly as written, e.g. `rms_TF`).
-    pub fn from_code(code: &str) -> Option<Self> {
-        STOCHASTIC_CODES.iter().position(|c| *c == code).map(|k| Self(k as u8))
-    }
-
-    /// A readable name.
-    pub fn name(self) -> &'static str {
-        [
-            "Wk-weighted RMS seat acceleration",
-            "We-weighted RMS pitch acceleration",
-            "We-weighted RMS roll acceleration",
-            "ISO 2631 comfort total",
-            "RMS seat acceleration",
-            "RMS pitch acceleration",
-            "RMS roll acceleration",
-            "RMS dynamic tyre force, worst wheel",
-            "RMS wheel velocity, worst wheel",
-            "RMS suspension deflection, worst wheel",
-        ][self.0 as usize]
-    }
-
-    /// Whether it belongs to ride comfort (the accelerations and `av`).
-    pub fn is_comfort(self) -> bool {
-        self.0 < 7
-    }
-}
-
-/// ISO 2631-1 factors of pitch (ry) and roll (rx) acceleration in the comfort total `av`.
-pub const AV_FACTORS: (f64, f64) = (0.40, 0.63);
-
-/// The ten metrics of SPEC §7 of one design on one random road.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[allow(non_snake_case, missing_docs)]
-pub struct StochasticMetrics {
-    /// Wk-weighted RMS seat acceleration, m/s².
-    pub aw_SA: f64,
-    /// We-weighted RMS pitch acceleration, rad/s².
-    pub aw_PA: f64,
-    /// We-weighted RMS roll acceleration, rad/s².
-    pub aw_RA: f64,
-    /// Comfort total `√(aw_SA² + (0.40 aw_PA)² + (0.63 aw_RA)²)`, m/s².
-    pub av: f64,
-    pub rms_SA: f64,
-    pub rms_PA: f64,
-    pub rms_RA: f64,
-    /// RMS dynamic tyre force of the worst wheel, N.
-    pub rms_TF: f64,
-    /// RMS wheel velocity of the worst wheel, m/s.
-    pub rms_TV: f64,
-    /// RMS suspension deflection of the worst wheel, m.
-    pub rms_SD: f64,
-}
-
-impl StochasticMetrics {
-    /// The values in the order of [`STOCHASTIC_CODES`].
-    pub fn to_array(&self) -> [f64; 10] {
-        [
-            self.aw_SA,
-            self.aw_PA,
-            self.aw_RA,
-            self.av,
-            self.rms_SA,
-            self.rms_PA,
-            self.rms_RA,
-            self.rms_TF,
-            self.rms_TV,
-            self.rms_SD,
-        ]
-    }
-
-    /// The value of one metric.
-    pub fn get(&self, m: StochasticMetric) -> f64 {
-        self.to_array()[m.0 as usize]
-    }
-
-    /// The metrics from values in the order of [`STOCHASTIC_CODES`].
-    pub fn from_array(v: [f64; 10]) -> Self {
-        Self {
-            aw_SA: v[0],
-            aw_PA: v[1],
-            aw_RA: v[2],
-            av: v[3],
-            rms_SA: v[4],
-            rms_PA: v[5],
-            rms_RA: v[6],
-            rms_TF: v[7],
-            rms_TV: v[8],
-            rms_SD: v[9],
-        }
-    }
-}
-
 /// The stochastic metrics with the quadrature's account.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StochasticEvaluation {
@@ -180,23 +56,23 @@ pub struct StochasticEvaluation {
     pub metrics: StochasticMetrics,
     /// Per ride output ([`RideOutput::ALL`]), the RMS value (unweighted).
     pub rms: [f64; RIDE_OUTPUTS],
-    /// The quadrature's error bound on the variances, relative (an RMS value's is half).
+    /// The quadrature's stopping measure, `|K15 − G7|` relative to each variance (the worst):
+    /// a bound on the cruder 7-point rule, not on the returned values (see
+    /// [`VARIANCE_TOLERANCE`]).
     pub relative_error: f64,
     /// Frequencies at which the response was evaluated.
     pub frequencies: usize,
 }
 
-/// The bound on the embedded Gauss rule's error that every variance is integrated to,
-/// relative: 10⁻³ (SPEC §7's 0.1 %) on an RMS value even if the Kronrod estimate used were
-/// no better. It is far better — within 10⁻⁴ of a brute-force integral over random designs
-/// and roads (test).
-pub const VARIANCE_TOLERANCE: f64 = 2e-3;
-
-/// Integrands: SA, aw SA, PA, aw PA, RA, aw RA, then TF1..4, TV1..4, SD1..4.
-const K: usize = 18;
+/// The quadrature's stopping rule: the summed `|K15 − G7|` of every variance at most this
+/// fraction of it. That bounds the 7-point Gauss estimate (0.5 % of an RMS value); the
+/// 15-point estimate returned is of far higher order, and its error is what the tests
+/// measure: at most 1.1·10⁻⁴ of an RMS value over 1000 random designs and roads (the
+/// `stochastic_accuracy` example; SPEC §7 asks 10⁻³).
+pub const VARIANCE_TOLERANCE: f64 = 1e-2;
 
 /// A random road prepared for one vehicle: the band, the delay, the track width.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct PreparedRoad {
     road: RandomRoad,
     delay: f64,
@@ -206,6 +82,8 @@ pub struct PreparedRoad {
     psd_scale: f64,
     /// `x = 2π·n·d = f·(2π·d/v)` of the coherence.
     coherence_x: f64,
+    /// The isotropic coherence over the band's arguments, tabulated.
+    isotropic: Option<IsotropicTable>,
 }
 
 impl PreparedRoad {
@@ -214,14 +92,24 @@ impl PreparedRoad {
         road.validate()?;
         vehicle.validate()?;
         let (v, w) = (road.speed, road.spectrum.waviness);
+        let band_hz = road.frequency_band();
+        let coherence_x = 2.0 * std::f64::consts::PI * vehicle.track_width / v;
+        let isotropic = (road.spectrum.coherence == Coherence::Isotropic)
+            .then(|| IsotropicTable::new(band_hz.0 * coherence_x, band_hz.1 * coherence_x));
         Ok(Self {
             road: *road,
             delay: vehicle.wheelbase() / v,
             track: vehicle.track_width,
-            band_hz: road.frequency_band(),
+            band_hz,
             psd_scale: road.spectrum.gd0 * (v * N0).powf(w) / v,
-            coherence_x: 2.0 * std::f64::consts::PI * vehicle.track_width / v,
+            coherence_x,
+            isotropic,
         })
+    }
+
+    /// The band in Hz, `[v·n_min, v·n_max]`.
+    pub fn band(&self) -> (f64, f64) {
+        self.band_hz
     }
 
     /// [`RandomRoad::temporal_psd`] with no division but one (test: the same to rounding).
@@ -237,10 +125,14 @@ impl PreparedRoad {
         }
     }
 
-    /// The tracks' coherence at `f` (Hz): [`Coherence::at`] of `n = f/v`.
+    /// The tracks' coherence at `f` (Hz): [`Coherence::at`] of `n = f/v` (the isotropic
+    /// one from its table, test: the same within 4·10⁻¹⁵).
     #[inline(always)]
     pub fn coherence(&self, f: f64) -> f64 {
-        self.road.spectrum.coherence.at_argument(f * self.coherence_x)
+        match &self.isotropic {
+            Some(table) => table.at(f * self.coherence_x),
+            None => self.road.spectrum.coherence.at_argument(f * self.coherence_x),
+        }
     }
 
     /// The complex amplitudes at the four wheels of a unit harmonic on the right track
@@ -311,27 +203,13 @@ impl PreparedRoad {
         let power = frf.coherent_power_lanes_inline(&omega, &inputs, &gamma);
         let gt = f.map(|f| self.temporal_psd(f));
         let (wk, we) = (f.map(|f| Weighting::Wk.power(f)), f.map(|f| Weighting::We.power(f)));
-        // SA, aw SA, PA, aw PA, RA, aw RA, then the per-wheel outputs as they come.
         let mut g = [[0.0; L]; RIDE_OUTPUTS];
         for (g, p) in g.iter_mut().zip(&power) {
             for l in 0..L {
                 g[l] = gt[l] * p[l];
             }
         }
-        let mut out = [[0.0; K]; L];
-        for l in 0..L {
-            let y = &mut out[l];
-            y[0] = g[0][l];
-            y[1] = g[0][l] * wk[l];
-            y[2] = g[1][l];
-            y[3] = g[1][l] * we[l];
-            y[4] = g[2][l];
-            y[5] = g[2][l] * we[l];
-            for o in 3..RIDE_OUTPUTS {
-                y[o + 3] = g[o][l];
-            }
-        }
-        out
+        std::array::from_fn(|l| integrands(|o| g[o][l], wk[l], we[l]))
     }
 }
 
@@ -342,7 +220,7 @@ impl PreparedRoad {
 /// use ride::{Design, Vehicle};
 /// let e = stochastic(&Vehicle::default(), &Design::W, &RandomRoad::class(RoadClass::C, 20.0))?;
 /// assert!(e.metrics.aw_SA > 0.1 && e.metrics.aw_SA < 2.0);
-/// assert!(e.relative_error <= 2e-3);
+/// assert!(e.relative_error <= 1e-2);
 /// # Ok::<(), ride::RideError>(())
 /// ```
 pub fn stochastic(
@@ -369,8 +247,11 @@ pub fn stochastic_on(
         }
     };
     let Integral { value, relative_error, evaluations } = band_integral(
-        road.road.frequency_band(),
-        &resonances::<8>(&car.mechanism)?,
+        road.band_hz,
+        &match frf.peaks() {
+            Some(peaks) => peaks,
+            None => resonances::<8>(&car.mechanism)?,
+        },
         1.0 / road.delay,
         VARIANCE_TOLERANCE,
         psd,
@@ -380,28 +261,6 @@ pub fn stochastic_on(
             "the response spectrum is not finite on the road's band".into(),
         ));
     }
-    let rms = |k: usize| value[k].sqrt();
-    let worst = |from: usize| (from..from + 4).map(rms).fold(0.0, f64::max);
-    let (aw_sa, aw_pa, aw_ra) = (rms(1), rms(3), rms(5));
-    let (fp, fr) = AV_FACTORS;
-    let metrics = StochasticMetrics {
-        aw_SA: aw_sa,
-        aw_PA: aw_pa,
-        aw_RA: aw_ra,
-        av: (aw_sa * aw_sa + (fp * aw_pa).powi(2) + (fr * aw_ra).powi(2)).sqrt(),
-        rms_SA: rms(0),
-        rms_PA: rms(2),
-        rms_RA: rms(4),
-        rms_TF: worst(6),
-        rms_TV: worst(10),
-        rms_SD: worst(14),
-    };
-    let mut per_output = [0.0; RIDE_OUTPUTS];
-    per_output[0] = rms(0);
-    per_output[1] = rms(2);
-    per_output[2] = rms(4);
-    for k in 3..RIDE_OUTPUTS {
-        per_output[k] = rms(k + 3);
-    }
+    let (metrics, per_output) = StochasticMetrics::from_variances(&value);
     Ok(StochasticEvaluation { metrics, rms: per_output, relative_error, frequencies: evaluations })
 }
