@@ -7,7 +7,8 @@ use nalgebra::{DMatrix, SymmetricEigen};
 
 use crate::elements::Mechanism;
 use crate::error::RideError;
-use crate::spectral::quadrature::{integrate, Integral};
+use crate::spectral::lanes::exp_lanes;
+use crate::spectral::quadrature::{integrate, Integral, NODES};
 
 /// Undamped natural frequencies (Hz) with their modal damping ratios `φᵀCφ/(2ω)` of the
 /// mass-normalised modes of a mechanism of `N` coordinates: where its response peaks, and
@@ -58,10 +59,13 @@ pub fn band_integral<const K: usize>(
 ) -> Integral<K> {
     let breaks = breakpoints(band, resonances, period);
     // d f = f d(ln f).
-    let mut f = Vec::new();
+    let mut f = Vec::with_capacity(NODES * breaks.len());
     let integrand = |u: &[f64], y: &mut [[f64; K]]| {
         f.clear();
-        f.extend(u.iter().map(|u| u.exp()));
+        for u in u.chunks(4) {
+            let e = exp_lanes::<4>(&std::array::from_fn(|l| u[l.min(u.len() - 1)]));
+            f.extend_from_slice(&e[..u.len()]);
+        }
         psd(&f, y);
         for (yi, fi) in y.iter_mut().zip(&f) {
             for v in yi.iter_mut() {

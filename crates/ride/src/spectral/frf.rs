@@ -72,9 +72,9 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         };
         // Leaves, fewest couplings first, each coupled to no leaf chosen before it and to
         // the rest by elements of one geometry.
-        let degree = |i: usize| (0..N).filter(|&j| coupled(i, j)).count();
-        let mut by_degree: Vec<usize> = (0..N).collect();
-        by_degree.sort_by_key(|&i| (degree(i), i));
+        let degree: [usize; N] = std::array::from_fn(|i| (0..N).filter(|&j| coupled(i, j)).count());
+        let mut by_degree: [usize; N] = std::array::from_fn(|i| i);
+        by_degree.sort_by_key(|&i| (degree[i], i));
         let geometry: [Option<Link<N>>; N] =
             std::array::from_fn(|i| one_geometry(&k0[i], &c0[i], i));
         let mut is_leaf = [false; N];

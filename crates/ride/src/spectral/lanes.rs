@@ -128,6 +128,44 @@ impl<const L: usize> Lanes<L> {
     }
 }
 
+/// `e^x` per lane, for `|x| ≤ 700`: `x = k·ln 2 + r` by Cody–Waite reduction to
+/// `|r| ≤ ln 2 / 2` and Cephes' rational approximation of `e^r`, scaled by `2^k` through the
+/// exponent bits — plain arithmetic that runs in the vector lanes, where `exp` is a call
+/// per number; within 2 ulp of `f64::exp` (test). A lane outside the range takes `f64::exp`.
+#[inline(always)]
+pub fn exp_lanes<const L: usize>(x: &[f64; L]) -> [f64; L] {
+    const LN2_HI: f64 = 6.93145751953125e-1;
+    const LN2_LO: f64 = 1.42860682030941723212e-6;
+    const P: [f64; 3] =
+        [1.26177193074810590878e-4, 3.02994407707441961300e-2, 9.99999999999999999910e-1];
+    const Q: [f64; 4] = [
+        3.00198505138664455042e-6,
+        2.52448340349684104192e-3,
+        2.27265548208155028766e-1,
+        2.00000000000000000009e0,
+    ];
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let mut out = [0.0; L];
+    for l in 0..L {
+        let shifted = x[l] * std::f64::consts::LOG2_E + SHIFT;
+        let k = shifted - SHIFT;
+        let r = (x[l] - k * LN2_HI) - k * LN2_LO;
+        let z = r * r;
+        let p = r * ((P[0] * z + P[1]) * z + P[2]);
+        let q = ((Q[0] * z + Q[1]) * z + Q[2]) * z + Q[3];
+        let e = 1.0 + 2.0 * (p / (q - p));
+        // 2^k: k is the low bits of `shifted`, as a two's-complement integer.
+        let scale = f64::from_bits(((shifted.to_bits() as i64).wrapping_add(1023) as u64) << 52);
+        out[l] = e * scale;
+    }
+    for l in 0..L {
+        if !(x[l].abs() <= 700.0) {
+            out[l] = x[l].exp();
+        }
+    }
+    out
+}
+
 impl<const L: usize> Add for Lanes<L> {
     type Output = Self;
     #[inline(always)]
@@ -182,6 +220,20 @@ impl<const L: usize> Mul for Lanes<L> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn exp_lanes_agrees_with_exp_to_two_ulp() {
+        let mut worst: u64 = 0;
+        for i in 0..=2_000_000 {
+            let x = -710.0 + i as f64 * 7.1e-4;
+            let (ours, libm) = (exp_lanes(&[x])[0], x.exp());
+            worst = worst.max(ours.to_bits().abs_diff(libm.to_bits()));
+        }
+        assert!(worst <= 2, "worst {worst} ulp");
+        let special = exp_lanes(&[0.0, f64::NEG_INFINITY, f64::INFINITY, f64::NAN]);
+        assert_eq!(special[..3], [1.0, 0.0, f64::INFINITY]);
+        assert!(special[3].is_nan());
+    }
 
     #[test]
     fn unit_phasors_agree_with_sin_cos_to_two_ulp() {

@@ -47,7 +47,7 @@ struct Panel<const K: usize> {
 }
 
 /// Nodes of one panel.
-const NODES: usize = 15;
+pub(crate) const NODES: usize = 15;
 
 /// The 15 Kronrod abscissae of `[a, b]`, in the order [`combine`] expects.
 #[inline(always)]
@@ -130,9 +130,10 @@ pub fn integrate<const K: usize>(
     floor: f64,
     max_panels: usize,
 ) -> Integral<K> {
-    let (mut x, mut y) = (Vec::new(), Vec::new());
     let start: Vec<(f64, f64)> =
         breaks.windows(2).filter(|w| w[1] > w[0]).map(|w| (w[0], w[1])).collect();
+    let nodes = NODES * start.len().max(2);
+    let (mut x, mut y) = (Vec::with_capacity(nodes), Vec::with_capacity(nodes));
     let mut panels: Vec<Panel<K>> = Vec::with_capacity(start.len() + 8);
     push_panels(&start, &mut f, &mut x, &mut y, &mut panels);
     let mut evaluations = NODES * panels.len();
