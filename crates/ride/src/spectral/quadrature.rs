@@ -85,9 +85,9 @@ fn combine<const K: usize>(a: f64, b: f64, y: &[[f64; K]]) -> Panel<K> {
     Panel { a, b, value: kron, error }
 }
 
-/// Integrates the panels `intervals` onto `out`: all their abscissae are given to `f` at
-/// once (so that it may evaluate them together, e.g. in vector lanes), which writes the
-/// integrands at each. `x` and `y` are scratch space.
+/// Integrates the panels `intervals` onto `out`: their abscissae are given to `f` four
+/// panels at a time (so that it may evaluate them together, e.g. in vector lanes), which
+/// writes the integrands at each. `x` and `y` are scratch space.
 fn push_panels<const K: usize>(
     intervals: &[(f64, f64)],
     f: &mut impl FnMut(&[f64], &mut [[f64; K]]),
@@ -95,15 +95,19 @@ fn push_panels<const K: usize>(
     y: &mut Vec<[f64; K]>,
     out: &mut Vec<Panel<K>>,
 ) {
-    x.clear();
-    for &(a, b) in intervals {
-        x.extend(abscissae(a, b));
-    }
-    // (Every entry is written by `f`: only new ones are zeroed.)
-    y.resize(x.len(), [0.0; K]);
-    f(x, y);
-    for (&(a, b), yi) in intervals.iter().zip(y.chunks_exact(NODES)) {
-        out.push(combine(a, b, yi));
+    // Four panels at a time: 60 abscissae fill vector lanes of 2 or 4 exactly, and the
+    // integrands at them stay in the first-level cache.
+    for group in intervals.chunks(4) {
+        x.clear();
+        for &(a, b) in group {
+            x.extend(abscissae(a, b));
+        }
+        // (Every entry is written by `f`: only new ones are zeroed.)
+        y.resize(x.len(), [0.0; K]);
+        f(x, y);
+        for (&(a, b), yi) in group.iter().zip(y.chunks_exact(NODES)) {
+            out.push(combine(a, b, yi));
+        }
     }
 }
 
