@@ -48,7 +48,7 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
 /// `period` (Hz) is the shortest period in f of an oscillating factor of the integrand
 /// (`1/τ` for the wheelbase delay's `e^{jωτ}`; `f64::INFINITY` if none): no starting
 /// panel spans more than [`MAX_PERIODS_PER_PANEL`] of them. `psd` is given many frequencies
-/// at once (all the starting panels', then two panels' at a time) and writes the PSDs at
+/// at once (four starting panels', then two halves' at a time) and writes the PSDs at
 /// each into its second argument.
 pub fn band_integral<const K: usize>(
     band: (f64, f64),
