@@ -1,7 +1,7 @@
-//! The band integral of response spectra: where a car's response peaks (its modes'
-//! undamped frequencies and damping ratios) and the adaptive Gauss–Kronrod integral over a
-//! road's band from panels placed on those peaks and short enough for the wheelbase
-//! delay's oscillating cross term (docs/MODEL.md, "The integral and its error").
+//! The band integral of response spectra: the adaptive Gauss–Kronrod integral over a road's
+//! band from panels placed on the response's peaks (estimated, or a mechanism's exact
+//! undamped modes by [`resonances`]) and short enough for the wheelbase delay's oscillating
+//! cross term (docs/MODEL.md, "The integral and its error").
 
 use nalgebra::{DMatrix, SymmetricEigen};
 
@@ -44,7 +44,8 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
 }
 
 /// `∫ psd(f) df` over `band` (Hz) for a vector of one-sided PSDs, in `ln f` from panels
-/// that bracket the `resonances`, to a relative error bound `tol` on every component.
+/// that bracket the `peaks` (frequency in Hz and damping ratio each, e.g.
+/// [`resonances`]), to a relative error bound `tol` on every component.
 /// `period` (Hz) is the shortest period in f of an oscillating factor of the integrand
 /// (`1/τ` for the wheelbase delay's `e^{jωτ}`; `f64::INFINITY` if none): no starting
 /// panel spans more than [`MAX_PERIODS_PER_PANEL`] of them. `psd` is given many frequencies
@@ -52,12 +53,12 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
 /// each into its second argument.
 pub fn band_integral<const K: usize>(
     band: (f64, f64),
-    resonances: &[(f64, f64)],
+    peaks: &[(f64, f64)],
     period: f64,
     tol: f64,
     mut psd: impl FnMut(&[f64], &mut [[f64; K]]),
 ) -> Integral<K> {
-    let breaks = breakpoints(band, resonances, period);
+    let breaks = breakpoints(band, peaks, period);
     // d f = f d(ln f).
     let mut f = Vec::with_capacity(NODES * breaks.len());
     let integrand = |u: &[f64], y: &mut [[f64; K]]| {
@@ -90,17 +91,17 @@ pub const MAX_PERIODS_PER_PANEL: f64 = 8.0;
 /// 3 for the same worst error over 1000 random designs and roads (docs/MODEL.md).
 pub const MAX_PANEL_RATIO: f64 = 5.0;
 
-/// The starting panels in `ln f`: the band's ends and each resonance inside it (points
-/// closer than a quarter of the narrowest peak's width merged), no panel wider than a
-/// factor [`MAX_PANEL_RATIO`] in frequency nor than [`MAX_PERIODS_PER_PANEL`] periods of `period` (Hz). A
-/// peak then sits at a panel's edge, sampled densely by the Kronrod nodes of both
+/// The starting panels in `ln f`: the band's ends and each peak inside it (points closer
+/// than a quarter of the narrowest peak's width merged), no panel wider than a factor
+/// [`MAX_PANEL_RATIO`] in frequency nor than [`MAX_PERIODS_PER_PANEL`] periods of `period`
+/// (Hz). A peak then sits at a panel's edge, sampled densely by the Kronrod nodes of both
 /// neighbours, and the adaptive halving resolves it.
-fn breakpoints(band: (f64, f64), resonances: &[(f64, f64)], period: f64) -> Vec<f64> {
+fn breakpoints(band: (f64, f64), peaks: &[(f64, f64)], period: f64) -> Vec<f64> {
     let (lo, hi) = (band.0.ln(), band.1.ln());
     let mut b = vec![lo, hi];
-    b.extend(resonances.iter().map(|r| r.0.ln()).filter(|x| *x > lo && *x < hi));
+    b.extend(peaks.iter().map(|r| r.0.ln()).filter(|x| *x > lo && *x < hi));
     b.sort_by(f64::total_cmp);
-    let narrowest = resonances.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min);
+    let narrowest = peaks.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min);
     let mut out: Vec<f64> = Vec::with_capacity(b.len() + 8);
     for x in b {
         match out.last() {
