@@ -240,7 +240,8 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         };
         let small = |z: &Lanes<L>, scale: &[f64; L]| {
             let n = z.norm_sqr();
-            (0..L).any(|l| !(n[l] > 1e-24 * scale[l] && n[l] > 0.0))
+            // Every lane at once (`&`, not `&&`: one vector compare, no branch per lane).
+            !(0..L).fold(true, |ok, l| ok & (n[l] > 1e-24 * scale[l]) & (n[l] > 0.0))
         };
         let nc = N - nl;
         if nc > MAX_CORE {

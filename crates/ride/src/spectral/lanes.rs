@@ -121,10 +121,11 @@ impl<const L: usize> Lanes<L> {
         }
     }
 
-    /// Whether every lane is zero.
+    /// Whether every lane is +0 (by the bits, so that the test is one vector OR; a −0 counts
+    /// as not zero, which only costs the work it would have skipped).
     #[inline(always)]
     pub fn is_zero(&self) -> bool {
-        (0..L).all(|l| self.re[l] == 0.0 && self.im[l] == 0.0)
+        (0..L).fold(0u64, |acc, l| acc | self.re[l].to_bits() | self.im[l].to_bits()) == 0
     }
 }
 
