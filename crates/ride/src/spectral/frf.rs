@@ -183,7 +183,8 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],
     ) -> [[Lanes<L>; P]; O] {
-        let q = self.coordinates_at(omega, inputs);
+        let mut q = [[Lanes::ZERO; N]; P];
+        self.coordinates_at(omega, inputs, &mut q);
         let mut h = [[Lanes::ZERO; P]; O];
         for (ho, t) in h.iter_mut().zip(&self.outputs) {
             let factor = t.factor(omega);
@@ -205,7 +206,8 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         inputs: &[[Lanes<L>; W]; 2],
         gamma: &[f64; L],
     ) -> [[f64; L]; O] {
-        let q = self.coordinates_at(omega, inputs);
+        let mut q = [[Lanes::ZERO; N]; 2];
+        self.coordinates_at(omega, inputs, &mut q);
         let mut out = [[0.0; L]; O];
         for (o, t) in out.iter_mut().zip(&self.outputs) {
             let (a, b) = (t.combination(&q[0], &inputs[0]), t.combination(&q[1], &inputs[1]));
@@ -218,15 +220,17 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         out
     }
 
-    /// The coordinates (solve order) for each combined input: the leaves are condensed
-    /// onto the core (a rank-one update each), the core is solved densely, and the leaves
-    /// follow from it.
+    /// The coordinates (solve order) for each combined input, into `out` (zero on entry):
+    /// the leaves are condensed onto the core (a rank-one update each), the core is solved
+    /// densely, and the leaves follow from it. (Written in place: returned, the 1 KB of
+    /// coordinates were a call to memcpy per four frequencies.)
     #[inline(always)]
     fn coordinates_at<const P: usize, const L: usize>(
         &self,
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],
-    ) -> [[Lanes<L>; N]; P] {
+        out: &mut [[Lanes<L>; N]; P],
+    ) {
         let w2: [f64; L] = omega.map(|w| w * w);
         let nl = self.leaves;
         let entry = |p: usize, q: usize| {
@@ -245,7 +249,8 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         };
         let nc = N - nl;
         if nc > MAX_CORE {
-            return self.dense_fallback(omega, inputs);
+            *out = self.dense_fallback(omega, inputs);
+            return;
         }
         // A leaf's coupling to the core is `λ·g`, `λ = β + jωγ`.
         let lambda = |l: usize| {
@@ -278,7 +283,8 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             let n = d.norm_sqr();
             let own: [f64; L] = std::array::from_fn(|i| scale[i].max(n[i]));
             if small(&d, &own) {
-                return self.dense_fallback(omega, inputs);
+                *out = self.dense_fallback(omega, inputs);
+                return;
             }
             inv[l] = d.inv();
             // link·linkᵀ/d = (λ²/d)·g gᵀ.
@@ -295,7 +301,8 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         let mut inv_core = [Lanes::ZERO; MAX_CORE];
         for a in 0..MAX_CORE {
             if a < nc && small(&s[a][a], &scale) {
-                return self.dense_fallback(omega, inputs);
+                *out = self.dense_fallback(omega, inputs);
+                return;
             }
             inv_core[a] = s[a][a].inv();
             for b in a + 1..MAX_CORE {
@@ -309,7 +316,6 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 s[a][b] = s[a][b] * inv_core[a];
             }
         }
-        let mut out = [[Lanes::ZERO; N]; P];
         for (x, input) in out.iter_mut().zip(inputs) {
             self.add_forces(omega, input, x);
             // (Element by element over the fixed MAX_CORE: a slice copy of run-time length
@@ -360,7 +366,6 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 x[l] = (x[l] - lambda(l) * t) * inv[l];
             }
         }
-        out
     }
 
     /// Adds the road forces `(k_t + jω c_t) r_w` on the coordinates (solve order) to `b`.
