@@ -4,9 +4,8 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use super::accuracy_over;
 use super::band::resonances;
-use super::{stochastic_on, stochastic_reference, Coherence, PreparedRoad, RandomRoad};
-use super::{RoadClass, RoadSpectrum};
 use crate::models::FullCar;
 use crate::{DesignBounds, Vehicle};
 
@@ -16,33 +15,15 @@ fn every_rms_value_is_within_3e_4_of_the_converged_reference_over_random_designs
     // cross term oscillates most over the band. The worst here is 5.7·10⁻⁵; without the
     // period cap on the starting panels this test fails (and the example stochastic_accuracy
     // finds 1.05·10⁻³ over 1000 cases; 1.1·10⁻⁴ with it).
-    let v = Vehicle::default();
-    let mut rng = ChaCha8Rng::seed_from_u64(17);
-    for case in 0..150 {
-        let design = DesignBounds::default().sample(&mut rng);
-        let (speed, waviness) = if case % 2 == 0 {
+    let a = accuracy_over(150, 17, |case, rng| {
+        if case % 2 == 0 {
             (rng.gen_range(5.0..10.0), rng.gen_range(1.5..1.8))
         } else {
             (rng.gen_range(5.0..40.0), rng.gen_range(1.5..3.0))
-        };
-        let coherence =
-            [Coherence::Isotropic, Coherence::Independent, Coherence::Identical][case % 3];
-        let spectrum = RoadSpectrum { coherence, waviness, ..RoadSpectrum::class(RoadClass::C) };
-        let road = PreparedRoad::new(&v, &RandomRoad { speed, spectrum }).unwrap();
-        let car = FullCar::new(&v, &design).unwrap();
-        let (ours, reference) =
-            (stochastic_on(&road, &car).unwrap(), stochastic_reference(&road, &car).unwrap());
-        assert!(reference.relative_error <= 1e-11, "the reference did not converge");
-        let values = ours.metrics.to_array().into_iter().chain(ours.rms);
-        let references = reference.metrics.to_array().into_iter().chain(reference.rms);
-        for (k, (a, b)) in values.zip(references).enumerate() {
-            assert!(
-                (a / b - 1.0).abs() <= 3e-4,
-                "value {k} of case {case} ({speed} m/s, waviness {waviness}, {coherence:?}): \
-                 {a} vs {b}"
-            );
         }
-    }
+    })
+    .unwrap();
+    assert!(a.worst <= 3e-4, "{a:?}");
 }
 
 #[test]

@@ -22,7 +22,7 @@ pub mod synthesis;
 pub use crate::{road::spectrum, weighting};
 
 pub use frf::FrequencyResponse;
-pub use reference::stochastic_reference;
+pub use reference::{accuracy_over, stochastic_reference, Accuracy};
 pub use spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
 pub use stochastic::{
     stochastic, stochastic_on, FullCarResponse, PreparedRoad, StochasticEvaluation,
