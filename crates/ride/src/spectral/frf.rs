@@ -15,7 +15,6 @@
 //! force `(k_t + c_t·jω)·(r − q)`), which is exact and needs no matrix A. Its power under
 //! two partially coherent inputs is then `|P|²` times a quadratic form of the two `z`.
 
-use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use crate::elements::Mechanism;
@@ -48,7 +47,7 @@ pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
     pub(super) link_scale: [(f64, f64); N],
     /// Per road input, its tyre's coordinate (position), stiffness and damping: the road
     /// force `(k_t + jω c_t) r`.
-    road: [(usize, f64, f64); W],
+    pub(super) road: [(usize, f64, f64); W],
     outputs: [OutputForm; O],
 }
 
@@ -381,38 +380,6 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             g.im = omega.map(|o| o * ct);
             b[p] += input[w] * g;
         }
-    }
-
-    /// The same by a dense LU with partial pivoting, lane by lane (a pivot was tiny).
-    #[cold]
-    fn dense_fallback<const P: usize, const L: usize>(
-        &self,
-        omega: &[f64; L],
-        inputs: &[[Lanes<L>; W]; P],
-    ) -> [[Lanes<L>; N]; P] {
-        let mut out = [[Lanes { re: [f64::NAN; L], im: [f64::NAN; L] }; N]; P];
-        for l in 0..L {
-            let w = omega[l];
-            let z = DMatrix::from_fn(N, N, |i, j| {
-                let m = if i == j { self.m[i] } else { 0.0 };
-                Complex64::new(self.k[j][i] - w * w * m, w * self.c[j][i])
-            });
-            let lu = z.lu();
-            for (x, input) in out.iter_mut().zip(inputs) {
-                let mut b = nalgebra::DVector::from_element(N, Complex64::new(0.0, 0.0));
-                for (wi, &(p, kt, ct)) in self.road.iter().enumerate() {
-                    let r = Complex64::new(input[wi].re[l], input[wi].im[l]);
-                    b[p] += r * Complex64::new(kt, w * ct);
-                }
-                if let Some(sol) = lu.solve(&b) {
-                    for i in 0..N {
-                        x[i].re[l] = sol[i].re;
-                        x[i].im[l] = sol[i].im;
-                    }
-                }
-            }
-        }
-        out
     }
 
     /// The coordinates in solve order, and how many of them (the first) are leaves.

@@ -6,6 +6,7 @@
 
 pub mod band;
 mod coherence;
+mod dense;
 pub mod frf;
 pub mod lanes;
 mod metrics;
