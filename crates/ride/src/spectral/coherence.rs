@@ -1,9 +1,19 @@
 //! The isotropic coherence `γ = x·K₁(x)` of SPEC §7 on the hot path: a piecewise Chebyshev
-//! interpolant over the arguments a road's band can reach, built once per prepared road,
-//! four pieces per octave of x, found from the bits of x (no logarithm, no Bessel function
-//! per frequency). Within 4·10⁻¹⁵ (a few ulp of γ ≤ 1) of the definition (test).
+//! interpolant over `10⁻⁸ ≤ x < 40`, built once per process (1 536 Bessel evaluations, the
+//! first time it is asked for), four pieces per octave of x, found from the bits of x (no
+//! logarithm, no Bessel function per frequency). Within 4·10⁻¹⁵ (a few ulp of γ ≤ 1) of the
+//! definition (test).
+
+use std::sync::OnceLock;
 
 use crate::road::spectrum::Coherence;
+
+/// The isotropic coherence at `x = 2π·n·d` from the table.
+#[inline(always)]
+pub(crate) fn isotropic(x: f64) -> f64 {
+    static TABLE: OnceLock<IsotropicTable> = OnceLock::new();
+    TABLE.get_or_init(|| IsotropicTable::new(X_SMALLEST, X_ZERO)).at(x)
+}
 
 /// Interpolation points per piece (degree 11: ten points leave 10⁻¹³, twelve only rounding).
 const POINTS: usize = 12;
@@ -74,10 +84,12 @@ fn bounds(first: i64, p: usize) -> (f64, f64) {
 fn chebyshev(a: f64, b: f64, f: impl Fn(f64) -> f64) -> [f64; POINTS] {
     let n = POINTS as f64;
     let theta = |j: usize| std::f64::consts::PI * (j as f64 + 0.5) / n;
+    let cos: [[f64; POINTS]; POINTS] =
+        std::array::from_fn(|k| std::array::from_fn(|j| (k as f64 * theta(j)).cos()));
     let values: [f64; POINTS] =
-        std::array::from_fn(|j| f(0.5 * (a + b) + 0.5 * (b - a) * theta(j).cos()));
+        std::array::from_fn(|j| f(0.5 * (a + b) + 0.5 * (b - a) * cos[1][j]));
     std::array::from_fn(|k| {
-        let s: f64 = (0..POINTS).map(|j| values[j] * (k as f64 * theta(j)).cos()).sum();
+        let s: f64 = (0..POINTS).map(|j| values[j] * cos[k][j]).sum();
         s * 2.0 / n
     })
 }

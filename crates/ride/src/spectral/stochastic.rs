@@ -27,7 +27,7 @@ use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
 use crate::road::spectrum::{Coherence, RandomRoad, N0};
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
-use crate::spectral::coherence::IsotropicTable;
+use crate::spectral::coherence::isotropic;
 use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::Lanes;
 use crate::spectral::metrics::{integrands, K};
@@ -72,7 +72,7 @@ pub struct StochasticEvaluation {
 pub const VARIANCE_TOLERANCE: f64 = 1e-2;
 
 /// A random road prepared for one vehicle: the band, the delay, the track width.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PreparedRoad {
     road: RandomRoad,
     delay: f64,
@@ -82,8 +82,6 @@ pub struct PreparedRoad {
     psd_scale: f64,
     /// `x = 2π·n·d = f·(2π·d/v)` of the coherence.
     coherence_x: f64,
-    /// The isotropic coherence over the band's arguments, tabulated.
-    isotropic: Option<IsotropicTable>,
 }
 
 impl PreparedRoad {
@@ -92,18 +90,13 @@ impl PreparedRoad {
         road.validate()?;
         vehicle.validate()?;
         let (v, w) = (road.speed, road.spectrum.waviness);
-        let band_hz = road.frequency_band();
-        let coherence_x = 2.0 * std::f64::consts::PI * vehicle.track_width / v;
-        let isotropic = (road.spectrum.coherence == Coherence::Isotropic)
-            .then(|| IsotropicTable::new(band_hz.0 * coherence_x, band_hz.1 * coherence_x));
         Ok(Self {
             road: *road,
             delay: vehicle.wheelbase() / v,
             track: vehicle.track_width,
-            band_hz,
+            band_hz: road.frequency_band(),
             psd_scale: road.spectrum.gd0 * (v * N0).powf(w) / v,
-            coherence_x,
-            isotropic,
+            coherence_x: 2.0 * std::f64::consts::PI * vehicle.track_width / v,
         })
     }
 
@@ -129,9 +122,10 @@ impl PreparedRoad {
     /// one from its table, test: the same within 4·10⁻¹⁵).
     #[inline(always)]
     pub fn coherence(&self, f: f64) -> f64 {
-        match &self.isotropic {
-            Some(table) => table.at(f * self.coherence_x),
-            None => self.road.spectrum.coherence.at_argument(f * self.coherence_x),
+        let x = f * self.coherence_x;
+        match self.road.spectrum.coherence {
+            Coherence::Isotropic => isotropic(x),
+            other => other.at_argument(x),
         }
     }
 
