@@ -8,11 +8,10 @@ use std::sync::OnceLock;
 
 use crate::road::spectrum::Coherence;
 
-/// The isotropic coherence at `x = 2π·n·d` from the table.
-#[inline(always)]
-pub(crate) fn isotropic(x: f64) -> f64 {
+/// The table of the isotropic coherence over `10⁻⁸ ≤ x < 40` (built on first use).
+pub(crate) fn isotropic_table() -> &'static IsotropicTable {
     static TABLE: OnceLock<IsotropicTable> = OnceLock::new();
-    TABLE.get_or_init(|| IsotropicTable::new(X_SMALLEST, X_ZERO)).at(x)
+    TABLE.get_or_init(|| IsotropicTable::new(X_SMALLEST, X_ZERO))
 }
 
 /// Interpolation points per piece (degree 11: ten points leave 10⁻¹³, twelve only rounding).

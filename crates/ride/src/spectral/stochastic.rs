@@ -27,7 +27,7 @@ use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
 use crate::road::spectrum::{Coherence, RandomRoad, N0};
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
-use crate::spectral::coherence::isotropic;
+use crate::spectral::coherence::{isotropic_table, IsotropicTable};
 use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::Lanes;
 use crate::spectral::metrics::{integrands, K};
@@ -82,6 +82,8 @@ pub struct PreparedRoad {
     psd_scale: f64,
     /// `x = 2π·n·d = f·(2π·d/v)` of the coherence.
     coherence_x: f64,
+    /// The isotropic coherence's table, for a road of that coherence.
+    isotropic: Option<&'static IsotropicTable>,
 }
 
 impl PreparedRoad {
@@ -97,6 +99,7 @@ impl PreparedRoad {
             band_hz: road.frequency_band(),
             psd_scale: road.spectrum.gd0 * (v * N0).powf(w) / v,
             coherence_x: 2.0 * std::f64::consts::PI * vehicle.track_width / v,
+            isotropic: (road.spectrum.coherence == Coherence::Isotropic).then(isotropic_table),
         })
     }
 
@@ -122,10 +125,9 @@ impl PreparedRoad {
     /// one from its table, test: the same within 4·10⁻¹⁵).
     #[inline(always)]
     pub fn coherence(&self, f: f64) -> f64 {
-        let x = f * self.coherence_x;
-        match self.road.spectrum.coherence {
-            Coherence::Isotropic => isotropic(x),
-            other => other.at_argument(x),
+        match self.isotropic {
+            Some(table) => table.at(f * self.coherence_x),
+            None => self.road.spectrum.coherence.at_argument(f * self.coherence_x),
         }
     }
 
