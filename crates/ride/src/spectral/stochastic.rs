@@ -159,20 +159,21 @@ impl PreparedRoad {
     }
 
     /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at `L`
-    /// frequencies at once: [`PreparedRoad::response_psd`] and the ISO 2631 weightings in
+    /// frequencies at once, into `out`: [`PreparedRoad::response_psd`] and the ISO 2631 weightings in
     /// one piece of vector code (compiled for AVX2 where the CPU has it; the same bits
     /// either way).
     fn integrands_lanes<const L: usize>(
         &self,
         frf: &FullCarResponse,
         f: &[f64; L],
-    ) -> [[f64; K]; L] {
+        out: &mut [[f64; K]; L],
+    ) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            return unsafe { self.integrands_lanes_avx2(frf, f) };
+            return unsafe { self.integrands_lanes_avx2(frf, f, out) };
         }
-        self.integrands_lanes_inline(frf, f)
+        self.integrands_lanes_inline(frf, f, out)
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -181,8 +182,9 @@ impl PreparedRoad {
         &self,
         frf: &FullCarResponse,
         f: &[f64; L],
-    ) -> [[f64; K]; L] {
-        self.integrands_lanes_inline(frf, f)
+        out: &mut [[f64; K]; L],
+    ) {
+        self.integrands_lanes_inline(frf, f, out)
     }
 
     #[inline(always)]
@@ -190,7 +192,8 @@ impl PreparedRoad {
         &self,
         frf: &FullCarResponse,
         f: &[f64; L],
-    ) -> [[f64; K]; L] {
+        out: &mut [[f64; K]; L],
+    ) {
         let omega = f.map(|f| 2.0 * std::f64::consts::PI * f);
         let delay = Lanes::unit_phasor(&omega.map(|w| -w * self.delay));
         let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
@@ -205,7 +208,9 @@ impl PreparedRoad {
                 g[l] = gt[l] * p[l];
             }
         }
-        std::array::from_fn(|l| integrands(|o| g[o][l], wk[l], we[l]))
+        for (l, out) in out.iter_mut().enumerate() {
+            *out = integrands(|o| g[o][l], wk[l], we[l]);
+        }
     }
 }
 
@@ -238,8 +243,14 @@ pub fn stochastic_on(
         for (f, out) in f.chunks(4).zip(out.chunks_mut(4)) {
             // Four frequencies at a time (a short last chunk repeats its final one).
             let lanes: [f64; 4] = std::array::from_fn(|l| f[l.min(f.len() - 1)]);
-            let y = road.integrands_lanes(&frf, &lanes);
-            out.copy_from_slice(&y[..out.len()]);
+            match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
+                Ok(full) => road.integrands_lanes(&frf, &lanes, full),
+                Err(_) => {
+                    let mut y = [[0.0; K]; 4];
+                    road.integrands_lanes(&frf, &lanes, &mut y);
+                    out.copy_from_slice(&y[..out.len()]);
+                }
+            }
         }
     };
     let Integral { value, relative_error, evaluations } = band_integral(
