@@ -159,9 +159,9 @@ impl PreparedRoad {
     }
 
     /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at `L`
-    /// frequencies at once, into `out`: [`PreparedRoad::response_psd`] and the ISO 2631 weightings in
-    /// one piece of vector code (compiled for AVX2 where the CPU has it; the same bits
-    /// either way).
+    /// frequencies at once, into `out`: [`PreparedRoad::response_psd`] and the ISO 2631
+    /// weightings in one piece of vector code (compiled for AVX2 where the CPU has it; the
+    /// same bits either way).
     fn integrands_lanes<const L: usize>(
         &self,
         frf: &FullCarResponse,
