@@ -4,8 +4,8 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::accuracy_over;
 use super::band::resonances;
+use super::{accuracy_over, Coherence, PreparedRoad, RandomRoad, RoadClass, RoadSpectrum};
 use crate::models::FullCar;
 use crate::{DesignBounds, Vehicle};
 
@@ -24,6 +24,26 @@ fn every_rms_value_is_within_3e_4_of_the_converged_reference_over_random_designs
     })
     .unwrap();
     assert!(a.worst <= 3e-4, "{a:?}");
+}
+
+#[test]
+fn the_vector_unit_and_the_baseline_instruction_set_give_the_same_bits() {
+    // On a CPU with AVX2 `integrate` runs the quadrature and the integrands compiled for it;
+    // the portable build of the same code must agree bit for bit (no fused multiply-add).
+    let v = Vehicle::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(23);
+    for coherence in [Coherence::Isotropic, Coherence::Independent, Coherence::Identical] {
+        let spectrum = RoadSpectrum { coherence, ..RoadSpectrum::class(RoadClass::C) };
+        let road = PreparedRoad::new(&v, &RandomRoad { speed: 17.0, spectrum }).unwrap();
+        for _ in 0..10 {
+            let car = FullCar::new(&v, &DesignBounds::default().sample(&mut rng)).unwrap();
+            let frf = car.frequency_response().unwrap();
+            let peaks = frf.peaks().unwrap();
+            let (a, b) = (road.integrate(&frf, &peaks), road.integrate_portable(&frf, &peaks));
+            assert_eq!(a.value.map(f64::to_bits), b.value.map(f64::to_bits));
+            assert_eq!(a.evaluations, b.evaluations);
+        }
+    }
 }
 
 #[test]

@@ -50,7 +50,8 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
 /// (`1/τ` for the wheelbase delay's `e^{jωτ}`; `f64::INFINITY` if none): no starting
 /// panel spans more than [`MAX_PERIODS_PER_PANEL`] of them. `psd` is given many frequencies
 /// at once (four starting panels', then two halves' at a time) and writes the PSDs at
-/// each into its second argument.
+/// each into its second argument. (Always inlined, like [`integrate`].)
+#[inline(always)]
 pub fn band_integral<const K: usize>(
     band: (f64, f64),
     peaks: &[(f64, f64)],

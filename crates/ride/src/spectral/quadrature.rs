@@ -88,6 +88,7 @@ fn combine<const K: usize>(a: f64, b: f64, y: &[[f64; K]]) -> Panel<K> {
 /// Integrates the panels `intervals` onto `out`: their abscissae are given to `f` four
 /// panels at a time (so that it may evaluate them together, e.g. in vector lanes), which
 /// writes the integrands at each. `x` and `y` are scratch space.
+#[inline(always)]
 fn push_panels<const K: usize>(
     intervals: &[(f64, f64)],
     f: &mut impl FnMut(&[f64], &mut [[f64; K]]),
@@ -126,7 +127,9 @@ pub struct Integral<const K: usize> {
 /// (sorted, inside [a, b]), until every component's error bound is at most `tol` of its
 /// integral (components below `floor` times the largest one are not refined for), using
 /// at most `max_panels` panels. `f` is given the abscissae of all the panels it is to
-/// evaluate at once, and writes the integrands at each into its second argument.
+/// evaluate at once, and writes the integrands at each into its second argument. (Always
+/// inlined, so that a caller compiled for a vector unit has its loop compiled so.)
+#[inline(always)]
 pub fn integrate<const K: usize>(
     mut f: impl FnMut(&[f64], &mut [[f64; K]]),
     breaks: &[f64],

@@ -158,24 +158,65 @@ impl PreparedRoad {
         self.output_psd(&frf.combined(omega, &self.track_inputs(omega)), f)
     }
 
-    /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at `L`
-    /// frequencies at once, into `out`: [`PreparedRoad::response_psd`] and the ISO 2631
-    /// weightings in one piece of vector code (compiled for AVX2 where the CPU has it; the
-    /// same bits either way).
-    fn integrands_lanes<const L: usize>(
-        &self,
-        frf: &FullCarResponse,
-        f: &[f64; L],
-        out: &mut [[f64; K]; L],
-    ) {
+    /// The band integral of the [`K`] integrands for a car's response with panels on its
+    /// `peaks`, the quadrature's own arithmetic compiled for AVX2 too where the CPU has it
+    /// (dispatched once per design; the same bits either way).
+    pub(crate) fn integrate(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            return unsafe { self.integrands_lanes_avx2(frf, f, out) };
+            return unsafe { self.integrate_avx2(frf, peaks) };
         }
-        self.integrands_lanes_inline(frf, f, out)
+        self.integrate_portable(frf, peaks)
     }
 
+    /// [`PreparedRoad::integrate`] compiled for the baseline instruction set.
+    pub(crate) fn integrate_portable(
+        &self,
+        frf: &FullCarResponse,
+        peaks: &[(f64, f64)],
+    ) -> Integral<K> {
+        self.integrate_with(peaks, |road, lanes, out| road.integrands_lanes_inline(frf, lanes, out))
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn integrate_avx2(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
+        // SAFETY (of the kernel's call): this function runs only where AVX2 is.
+        self.integrate_with(peaks, |road, lanes, out| unsafe {
+            road.integrands_lanes_avx2(frf, lanes, out)
+        })
+    }
+
+    /// The quadrature over the band with `kernel` for the integrands at four frequencies.
+    #[inline(always)]
+    fn integrate_with(
+        &self,
+        peaks: &[(f64, f64)],
+        kernel: impl Fn(&Self, &[f64; 4], &mut [[f64; K]; 4]),
+    ) -> Integral<K> {
+        let psd = |f: &[f64], out: &mut [[f64; K]]| {
+            for (f, out) in f.chunks(4).zip(out.chunks_mut(4)) {
+                // Four frequencies at a time (a short last chunk repeats its final one).
+                let lanes: [f64; 4] = std::array::from_fn(|l| f[l.min(f.len() - 1)]);
+                match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
+                    Ok(full) => kernel(self, &lanes, full),
+                    Err(_) => {
+                        let mut y = [[0.0; K]; 4];
+                        kernel(self, &lanes, &mut y);
+                        out.copy_from_slice(&y[..out.len()]);
+                    }
+                }
+            }
+        };
+        band_integral(self.band_hz, peaks, 1.0 / self.delay, VARIANCE_TOLERANCE, psd)
+    }
+
+    /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at four
+    /// frequencies at once, into `out`: [`PreparedRoad::response_psd`] and the ISO 2631
+    /// weightings in one piece of vector code. The quadrature calls it through this entry
+    /// (its body always inlined into the quadrature's loop compiled to 45 % more
+    /// instructions; marked never to inline, 2 % more).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn integrands_lanes_avx2<const L: usize>(
@@ -239,30 +280,11 @@ pub fn stochastic_on(
     car: &FullCar,
 ) -> Result<StochasticEvaluation, RideError> {
     let frf = car.frequency_response()?;
-    let psd = |f: &[f64], out: &mut [[f64; K]]| {
-        for (f, out) in f.chunks(4).zip(out.chunks_mut(4)) {
-            // Four frequencies at a time (a short last chunk repeats its final one).
-            let lanes: [f64; 4] = std::array::from_fn(|l| f[l.min(f.len() - 1)]);
-            match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
-                Ok(full) => road.integrands_lanes(&frf, &lanes, full),
-                Err(_) => {
-                    let mut y = [[0.0; K]; 4];
-                    road.integrands_lanes(&frf, &lanes, &mut y);
-                    out.copy_from_slice(&y[..out.len()]);
-                }
-            }
-        }
+    let peaks = match frf.peaks() {
+        Some(peaks) => peaks,
+        None => resonances::<8>(&car.mechanism)?,
     };
-    let Integral { value, relative_error, evaluations } = band_integral(
-        road.band_hz,
-        &match frf.peaks() {
-            Some(peaks) => peaks,
-            None => resonances::<8>(&car.mechanism)?,
-        },
-        1.0 / road.delay,
-        VARIANCE_TOLERANCE,
-        psd,
-    );
+    let Integral { value, relative_error, evaluations } = road.integrate(&frf, &peaks);
     if !value.iter().all(|v| v.is_finite() && *v >= 0.0) {
         return Err(RideError::InvalidModel(
             "the response spectrum is not finite on the road's band".into(),
