@@ -7,8 +7,8 @@ use nalgebra::{DMatrix, SymmetricEigen};
 
 use crate::elements::Mechanism;
 use crate::error::RideError;
-use crate::spectral::lanes::exp_lanes;
-use crate::spectral::quadrature::{integrate, Integral, NODES};
+use crate::spectral::lanes::{exp_lanes, padded};
+use crate::spectral::quadrature::{integrate, Integral, NODES, PANELS_AT_ONCE};
 
 /// Undamped natural frequencies (Hz) with their modal damping ratios `φᵀCφ/(2ω)` of the
 /// mass-normalised modes of a mechanism of `N` coordinates: where its response peaks, and
@@ -61,11 +61,11 @@ pub fn band_integral<const K: usize>(
 ) -> Integral<K> {
     let breaks = breakpoints(band, peaks, period);
     // d f = f d(ln f).
-    let mut f = Vec::with_capacity(NODES * breaks.len());
+    let mut f = Vec::with_capacity(NODES * PANELS_AT_ONCE);
     let integrand = |u: &[f64], y: &mut [[f64; K]]| {
         f.clear();
         for u in u.chunks(4) {
-            let e = exp_lanes::<4>(&std::array::from_fn(|l| u[l.min(u.len() - 1)]));
+            let e = exp_lanes::<4>(&padded(u));
             f.extend_from_slice(&e[..u.len()]);
         }
         psd(&f, y);

@@ -129,6 +129,13 @@ impl<const L: usize> Lanes<L> {
     }
 }
 
+/// The first `L` values of `x` as lanes, a short `x` (1 to `L` values) padded with its
+/// last: a whole register's work for the tail of a batch.
+#[inline(always)]
+pub fn padded<const L: usize>(x: &[f64]) -> [f64; L] {
+    std::array::from_fn(|l| x[l.min(x.len() - 1)])
+}
+
 /// `e^x` per lane, for `|x| ≤ 700`: `x = k·ln 2 + r` by Cody–Waite reduction to
 /// `|r| ≤ ln 2 / 2` and Cephes' rational approximation of `e^r`, scaled by `2^k` through the
 /// exponent bits — plain arithmetic that runs in the vector lanes, where `exp` is a call

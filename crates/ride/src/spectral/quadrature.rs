@@ -49,6 +49,10 @@ struct Panel<const K: usize> {
 /// Nodes of one panel.
 pub(crate) const NODES: usize = 15;
 
+/// Panels whose abscissae go to the integrand at once: 60 abscissae fill vector lanes of 2
+/// or 4 exactly, and the integrands at them stay in the first-level cache.
+pub(crate) const PANELS_AT_ONCE: usize = 4;
+
 /// The 15 Kronrod abscissae of `[a, b]`, in the order [`combine`] expects.
 #[inline(always)]
 fn abscissae(a: f64, b: f64) -> [f64; NODES] {
@@ -85,9 +89,9 @@ fn combine<const K: usize>(a: f64, b: f64, y: &[[f64; K]]) -> Panel<K> {
     Panel { a, b, value: kron, error }
 }
 
-/// Integrates the panels `intervals` onto `out`: their abscissae are given to `f` four
-/// panels at a time (so that it may evaluate them together, e.g. in vector lanes), which
-/// writes the integrands at each. `x` and `y` are scratch space.
+/// Integrates the panels `intervals` onto `out`: their abscissae are given to `f`
+/// [`PANELS_AT_ONCE`] panels at a time (so that it may evaluate them together, e.g. in
+/// vector lanes), which writes the integrands at each. `x` and `y` are scratch space.
 #[inline(always)]
 fn push_panels<const K: usize>(
     intervals: &[(f64, f64)],
@@ -96,9 +100,7 @@ fn push_panels<const K: usize>(
     y: &mut Vec<[f64; K]>,
     out: &mut Vec<Panel<K>>,
 ) {
-    // Four panels at a time: 60 abscissae fill vector lanes of 2 or 4 exactly, and the
-    // integrands at them stay in the first-level cache.
-    for group in intervals.chunks(4) {
+    for group in intervals.chunks(PANELS_AT_ONCE) {
         x.clear();
         for &(a, b) in group {
             x.extend(abscissae(a, b));
@@ -139,7 +141,7 @@ pub fn integrate<const K: usize>(
 ) -> Integral<K> {
     let start: Vec<(f64, f64)> =
         breaks.windows(2).filter(|w| w[1] > w[0]).map(|w| (w[0], w[1])).collect();
-    let nodes = NODES * start.len().max(2);
+    let nodes = NODES * PANELS_AT_ONCE;
     let (mut x, mut y) = (Vec::with_capacity(nodes), Vec::with_capacity(nodes));
     let mut panels: Vec<Panel<K>> = Vec::with_capacity(start.len() + 8);
     push_panels(&start, &mut f, &mut x, &mut y, &mut panels);

@@ -29,7 +29,7 @@ use crate::road::spectrum::{Coherence, RandomRoad, N0};
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
 use crate::spectral::coherence::{isotropic_table, IsotropicTable};
 use crate::spectral::frf::FrequencyResponse;
-use crate::spectral::lanes::Lanes;
+use crate::spectral::lanes::{padded, Lanes};
 use crate::spectral::metrics::{integrands, K};
 pub use crate::spectral::metrics::{
     StochasticMetric, StochasticMetrics, AV_FACTORS, STOCHASTIC_CODES, STOCHASTIC_UNITS,
@@ -176,15 +176,15 @@ impl PreparedRoad {
         frf: &FullCarResponse,
         peaks: &[(f64, f64)],
     ) -> Integral<K> {
-        self.integrate_with(peaks, |road, lanes, out| road.integrands_lanes_inline(frf, lanes, out))
+        self.integrate_with(peaks, |lanes, out| self.integrands_lanes_inline(frf, lanes, out))
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn integrate_avx2(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
         // SAFETY (of the kernel's call): this function runs only where AVX2 is.
-        self.integrate_with(peaks, |road, lanes, out| unsafe {
-            road.integrands_lanes_avx2(frf, lanes, out)
+        self.integrate_with(peaks, |lanes, out| unsafe {
+            self.integrands_lanes_avx2(frf, lanes, out)
         })
     }
 
@@ -193,17 +193,17 @@ impl PreparedRoad {
     fn integrate_with(
         &self,
         peaks: &[(f64, f64)],
-        kernel: impl Fn(&Self, &[f64; 4], &mut [[f64; K]; 4]),
+        kernel: impl Fn(&[f64; 4], &mut [[f64; K]; 4]),
     ) -> Integral<K> {
         let psd = |f: &[f64], out: &mut [[f64; K]]| {
             for (f, out) in f.chunks(4).zip(out.chunks_mut(4)) {
-                // Four frequencies at a time (a short last chunk repeats its final one).
-                let lanes: [f64; 4] = std::array::from_fn(|l| f[l.min(f.len() - 1)]);
+                // Four frequencies at a time.
+                let lanes = padded::<4>(f);
                 match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
-                    Ok(full) => kernel(self, &lanes, full),
+                    Ok(full) => kernel(&lanes, full),
                     Err(_) => {
                         let mut y = [[0.0; K]; 4];
-                        kernel(self, &lanes, &mut y);
+                        kernel(&lanes, &mut y);
                         out.copy_from_slice(&y[..out.len()]);
                     }
                 }
