@@ -4,6 +4,11 @@
 
 use std::ops::{Add, AddAssign, Mul, Sub, SubAssign};
 
+/// 1.5·2⁵²: `x + SHIFT − SHIFT` rounds x (|x| < 2⁵¹) to the nearest integer, which is then
+/// the low bits of `x + SHIFT` — the argument reduction of [`Lanes::unit_phasor`] and
+/// [`exp_lanes`], without a conversion per lane.
+const SHIFT: f64 = 6_755_399_441_055_744.0;
+
 /// `L` complex numbers: their real parts and their imaginary parts.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Lanes<const L: usize> {
@@ -55,8 +60,7 @@ impl<const L: usize> Lanes<L> {
             -0.0013888888888873056,
             0.041666666666666595,
         ];
-        // Round to nearest by the 1.5·2⁵² trick: the quadrant is the low bits of `shifted`.
-        const SHIFT: f64 = 6_755_399_441_055_744.0;
+        // Rounded to nearest by SHIFT: the quadrant is the low bits of `shifted`.
         let mut out = Self::ZERO;
         for l in 0..L {
             let shifted = theta[l] * std::f64::consts::FRAC_2_PI + SHIFT;
@@ -146,7 +150,6 @@ pub fn exp_lanes<const L: usize>(x: &[f64; L]) -> [f64; L] {
     const LN2_LO: f64 = 1.4286068203094173e-06;
     const P: [f64; 3] = [0.00012617719307481058, 0.030299440770744195, 1.0];
     const Q: [f64; 4] = [3.0019850513866446e-06, 0.002524483403496841, 0.22726554820815503, 2.0];
-    const SHIFT: f64 = 6_755_399_441_055_744.0;
     let mut out = [0.0; L];
     for l in 0..L {
         let shifted = x[l] * std::f64::consts::LOG2_E + SHIFT;
