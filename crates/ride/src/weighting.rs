@@ -32,6 +32,39 @@ struct Filters {
     step: Option<(f64, f64, f64, f64)>,
 }
 
+/// `|H(j2πf)|²` of a weighting from its second-order sections, computed once
+/// ([`Weighting::power_form`]): per frequency, plain arithmetic with no set-up, also in the
+/// lanes of a vector register ([`PowerForm::lanes`], the same bits per lane).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PowerForm {
+    sections: [Section; 4],
+    n: usize,
+}
+
+impl PowerForm {
+    /// `|H(j2πf)|²` at frequency `f` (Hz).
+    #[inline(always)]
+    pub fn at(&self, f: f64) -> f64 {
+        self.lanes(&[f])[0]
+    }
+
+    /// [`PowerForm::at`] at `L` frequencies at once.
+    #[inline(always)]
+    pub fn lanes<const L: usize>(&self, f: &[f64; L]) -> [f64; L] {
+        let w = f.map(|f| 2.0 * std::f64::consts::PI * f);
+        let w2 = w.map(|w| w * w);
+        let mut p = [1.0; L];
+        for s in &self.sections[..self.n] {
+            for l in 0..L {
+                let num = (s.b[0] - s.b[2] * w2[l]).powi(2) + (s.b[1] * w[l]).powi(2);
+                let den = (s.a[0] - w2[l]).powi(2) + (s.a[1] * w[l]).powi(2);
+                p[l] *= num / den;
+            }
+        }
+        p
+    }
+}
+
 impl Weighting {
     fn filters(self) -> Filters {
         match self {
@@ -79,16 +112,13 @@ impl Weighting {
     /// stochastic metrics use at every frequency).
     #[inline(always)]
     pub fn power(self, f: f64) -> f64 {
-        let w = 2.0 * std::f64::consts::PI * f;
-        let w2 = w * w;
+        self.power_form().at(f)
+    }
+
+    /// The weighting's sections prepared once, for [`PowerForm::at`] at many frequencies.
+    pub fn power_form(self) -> PowerForm {
         let (sections, n) = self.sections();
-        let mut p = 1.0;
-        for s in &sections[..n] {
-            let num = (s.b[0] - s.b[2] * w2).powi(2) + (s.b[1] * w).powi(2);
-            let den = (s.a[0] - w2).powi(2) + (s.a[1] * w).powi(2);
-            p *= num / den;
-        }
-        p
+        PowerForm { sections, n }
     }
 
     /// The weighting as second-order sections `(b0 + b1 s + b2 s²)/(a0 + a1 s + s²)`.
@@ -128,7 +158,7 @@ impl Weighting {
 }
 
 /// One second-order section `(b0 + b1 s + b2 s²)/(a0 + a1 s + s²)`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct Section {
     b: [f64; 3],
     a: [f64; 2],

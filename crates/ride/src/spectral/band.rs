@@ -59,8 +59,6 @@ pub fn band_integral<const K: usize>(
     tol: f64,
     mut psd: impl FnMut(&[f64], &mut [[f64; K]]),
 ) -> Integral<K> {
-    let breaks = breakpoints(band, peaks, period);
-    // d f = f d(ln f).
     let mut f = Vec::with_capacity(NODES * PANELS_AT_ONCE);
     let integrand = |u: &[f64], y: &mut [[f64; K]]| {
         f.clear();
@@ -70,12 +68,33 @@ pub fn band_integral<const K: usize>(
         }
         psd(&f, y);
         for (yi, fi) in y.iter_mut().zip(&f) {
-            for v in yi.iter_mut() {
-                *v *= fi;
-            }
+            scale_by(yi, *fi);
         }
     };
+    band_integral_ln(band, peaks, period, tol, integrand)
+}
+
+/// [`band_integral`] with the integrand in `ln f`: given abscissae `u`, `integrand` writes
+/// `f·G(f)` at `f = e^u` (`d f = f d(ln f)`; [`exp_lanes`] and [`scale_by`] are the form
+/// [`band_integral`] uses). For a caller that computes `e^u` itself, e.g. in vector code.
+#[inline(always)]
+pub fn band_integral_ln<const K: usize>(
+    band: (f64, f64),
+    peaks: &[(f64, f64)],
+    period: f64,
+    tol: f64,
+    integrand: impl FnMut(&[f64], &mut [[f64; K]]),
+) -> Integral<K> {
+    let breaks = breakpoints(band, peaks, period);
     integrate(integrand, &breaks, tol, 1e-12, 400)
+}
+
+/// The change of variable's factor: `y ← f·y`, component by component.
+#[inline(always)]
+pub fn scale_by<const K: usize>(y: &mut [f64; K], f: f64) {
+    for v in y.iter_mut() {
+        *v *= f;
+    }
 }
 
 /// Periods of an oscillating factor one starting panel may span. Fifteen Kronrod nodes

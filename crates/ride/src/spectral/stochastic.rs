@@ -27,16 +27,17 @@ use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
 use crate::road::spectrum::{Coherence, RandomRoad, N0};
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
+use crate::spectral::band::{band_integral_ln, scale_by};
 use crate::spectral::coherence::{isotropic_table, IsotropicTable};
 use crate::spectral::frf::FrequencyResponse;
-use crate::spectral::lanes::{padded, Lanes};
+use crate::spectral::lanes::{exp_lanes, padded, Lanes};
 use crate::spectral::metrics::{integrands, K};
 pub use crate::spectral::metrics::{
     StochasticMetric, StochasticMetrics, AV_FACTORS, STOCHASTIC_CODES, STOCHASTIC_UNITS,
 };
 use crate::spectral::quadrature::Integral;
 use crate::vehicle::{Design, Vehicle};
-use crate::weighting::Weighting;
+use crate::weighting::{PowerForm, Weighting};
 
 /// The frequency response of the full car's fifteen ride outputs to its four wheels.
 pub type FullCarResponse = FrequencyResponse<8, RIDE_OUTPUTS, 4>;
@@ -84,6 +85,9 @@ pub struct PreparedRoad {
     coherence_x: f64,
     /// The isotropic coherence's table, for a road of that coherence.
     isotropic: Option<&'static IsotropicTable>,
+    /// The ISO 2631 weightings' powers: Wk (seat), We (pitch, roll).
+    wk: PowerForm,
+    we: PowerForm,
 }
 
 impl PreparedRoad {
@@ -100,6 +104,8 @@ impl PreparedRoad {
             psd_scale: road.spectrum.gd0 * (v * N0).powf(w) / v,
             coherence_x: 2.0 * std::f64::consts::PI * vehicle.track_width / v,
             isotropic: (road.spectrum.coherence == Coherence::Isotropic).then(isotropic_table),
+            wk: Weighting::Wk.power_form(),
+            we: Weighting::We.power_form(),
         })
     }
 
@@ -176,40 +182,62 @@ impl PreparedRoad {
         frf: &FullCarResponse,
         peaks: &[(f64, f64)],
     ) -> Integral<K> {
-        self.integrate_with(peaks, |lanes, out| self.integrands_lanes_inline(frf, lanes, out))
+        self.integrate_with(peaks, |u, out| {
+            self.integrands_ln(u, out, |f, y| self.integrands_lanes_inline(frf, f, y))
+        })
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn integrate_avx2(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
-        // SAFETY (of the kernel's call): this function runs only where AVX2 is.
-        self.integrate_with(peaks, |lanes, out| unsafe {
-            self.integrands_lanes_avx2(frf, lanes, out)
-        })
+        // SAFETY (of the call): this function runs only where AVX2 is.
+        self.integrate_with(peaks, |u, out| unsafe { self.integrands_ln_avx2(frf, u, out) })
     }
 
-    /// The quadrature over the band with `kernel` for the integrands at four frequencies.
+    /// The quadrature over the band in `ln f` with `integrand` for `f·G(f)` at `f = e^u`.
     #[inline(always)]
     fn integrate_with(
         &self,
         peaks: &[(f64, f64)],
-        kernel: impl Fn(&[f64; 4], &mut [[f64; K]; 4]),
+        integrand: impl FnMut(&[f64], &mut [[f64; K]]),
     ) -> Integral<K> {
-        let psd = |f: &[f64], out: &mut [[f64; K]]| {
-            for (f, out) in f.chunks(4).zip(out.chunks_mut(4)) {
-                // Four frequencies at a time.
-                let lanes = padded::<4>(f);
-                match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
-                    Ok(full) => kernel(&lanes, full),
-                    Err(_) => {
-                        let mut y = [[0.0; K]; 4];
-                        kernel(&lanes, &mut y);
-                        out.copy_from_slice(&y[..out.len()]);
-                    }
+        band_integral_ln(self.band_hz, peaks, 1.0 / self.delay, VARIANCE_TOLERANCE, integrand)
+    }
+
+    /// The integrands in `ln f` at the abscissae `u`, into `out`, compiled for AVX2: the
+    /// frequencies `e^u`, the kernel four at a time, the factor `f` of `d f = f d(ln f)`.
+    /// (Its own function so that this loop, too, is vector code: as a closure of the
+    /// quadrature it was compiled for the baseline.)
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn integrands_ln_avx2(&self, frf: &FullCarResponse, u: &[f64], out: &mut [[f64; K]]) {
+        // SAFETY (of the kernel's call): this function runs only where AVX2 is.
+        self.integrands_ln(u, out, |f, y| unsafe { self.integrands_lanes_avx2(frf, f, y) })
+    }
+
+    /// `f·G(f)` at `f = e^u` from `kernel`, the integrands at four frequencies.
+    #[inline(always)]
+    fn integrands_ln(
+        &self,
+        u: &[f64],
+        out: &mut [[f64; K]],
+        kernel: impl Fn(&[f64; 4], &mut [[f64; K]; 4]),
+    ) {
+        for (u, out) in u.chunks(4).zip(out.chunks_mut(4)) {
+            // Four frequencies at a time (a short chunk padded with its last).
+            let f = exp_lanes::<4>(&padded(u));
+            match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
+                Ok(full) => kernel(&f, full),
+                Err(_) => {
+                    let mut y = [[0.0; K]; 4];
+                    kernel(&f, &mut y);
+                    out.copy_from_slice(&y[..out.len()]);
                 }
             }
-        };
-        band_integral(self.band_hz, peaks, 1.0 / self.delay, VARIANCE_TOLERANCE, psd)
+            for (y, f) in out.iter_mut().zip(f) {
+                scale_by(y, f);
+            }
+        }
     }
 
     /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at four
@@ -242,7 +270,7 @@ impl PreparedRoad {
         let gamma = f.map(|f| self.coherence(f));
         let power = frf.coherent_power_lanes_inline(&omega, &inputs, &gamma);
         let gt = f.map(|f| self.temporal_psd(f));
-        let (wk, we) = (f.map(|f| Weighting::Wk.power(f)), f.map(|f| Weighting::We.power(f)));
+        let (wk, we) = (self.wk.lanes(f), self.we.lanes(f));
         let mut g = [[0.0; L]; RIDE_OUTPUTS];
         for (g, p) in g.iter_mut().zip(&power) {
             for l in 0..L {
