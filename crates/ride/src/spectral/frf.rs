@@ -49,6 +49,11 @@ pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
     /// force `(k_t + jω c_t) r`.
     pub(super) road: [(usize, f64, f64); W],
     outputs: [OutputForm; O],
+    /// The distinct polynomials `P(jω)` of the outputs (the first `kinds`; outputs of one
+    /// kind share theirs), and each output's.
+    factors: [[f64; 3]; O],
+    kinds: usize,
+    kind: [usize; O],
 }
 
 impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> {
@@ -124,7 +129,32 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 term.0 = pos[term.0];
             }
         }
-        Ok(Self { m, k, c, perm, leaves, link_g, link_scale, road, outputs: terms })
+        let (mut factors, mut kinds, mut kind) = ([[0.0; 3]; O], 0, [0; O]);
+        for (t, kind) in terms.iter().zip(&mut kind) {
+            let p = t.polynomial();
+            *kind = match factors[..kinds].iter().position(|f| *f == p) {
+                Some(i) => i,
+                None => {
+                    factors[kinds] = p;
+                    kinds += 1;
+                    kinds - 1
+                }
+            };
+        }
+        Ok(Self {
+            m,
+            k,
+            c,
+            perm,
+            leaves,
+            link_g,
+            link_scale,
+            road,
+            outputs: terms,
+            factors,
+            kinds,
+            kind,
+        })
     }
 
     /// `H(jω)`: per output, its response to a unit harmonic input at each road input.
@@ -207,11 +237,15 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     ) -> [[f64; L]; O] {
         let mut q = [[Lanes::ZERO; N]; 2];
         self.coordinates_at(omega, inputs, &mut q);
+        // |P|² once per kind of output.
+        let mut powers = [[0.0; L]; O];
+        for (pw, p) in powers.iter_mut().zip(&self.factors[..self.kinds]) {
+            *pw = OutputForm::factor_of(p, omega).norm_sqr();
+        }
         let mut out = [[0.0; L]; O];
-        for (o, t) in out.iter_mut().zip(&self.outputs) {
-            let (a, b) = (t.combination(&q[0], &inputs[0]), t.combination(&q[1], &inputs[1]));
-            let (a2, b2, x, pw) =
-                (a.norm_sqr(), b.norm_sqr(), a.dot_conj_re(&b), t.factor_power(omega));
+        for ((o, t), &kind) in out.iter_mut().zip(&self.outputs).zip(&self.kind) {
+            let [a, b] = t.combination_pair(&q, inputs);
+            let (a2, b2, x, pw) = (a.norm_sqr(), b.norm_sqr(), a.dot_conj_re(&b), &powers[kind]);
             for l in 0..L {
                 o[l] = pw[l] * (a2[l] + b2[l] + 2.0 * gamma[l] * x[l]);
             }

@@ -60,14 +60,39 @@ impl OutputForm {
     /// `P(jω)` per lane.
     #[inline(always)]
     pub(crate) fn factor<const L: usize>(&self, omega: &[f64; L]) -> Lanes<L> {
-        let [p0, p1, p2] = self.p;
+        Self::factor_of(&self.p, omega)
+    }
+
+    /// The coefficients `p₀, p₁, p₂` of `P(jω)`: outputs of one kind share them.
+    pub(crate) fn polynomial(&self) -> [f64; 3] {
+        self.p
+    }
+
+    /// `P(jω)` per lane, of the coefficients `p`.
+    #[inline(always)]
+    pub(crate) fn factor_of<const L: usize>(p: &[f64; 3], omega: &[f64; L]) -> Lanes<L> {
+        let [p0, p1, p2] = *p;
         Lanes::new(omega.map(|w| p0 - p2 * (w * w)), omega.map(|w| p1 * w))
     }
 
-    /// `|P(jω)|²` per lane.
+    /// `z` for two sets of coordinates and road inputs at once (one pass over the terms;
+    /// each the same arithmetic as [`OutputForm::combination`]).
     #[inline(always)]
-    pub(crate) fn factor_power<const L: usize>(&self, omega: &[f64; L]) -> [f64; L] {
-        self.factor(omega).norm_sqr()
+    pub(crate) fn combination_pair<const L: usize, const N: usize, const W: usize>(
+        &self,
+        q: &[[Lanes<L>; N]; 2],
+        input: &[[Lanes<L>; W]; 2],
+    ) -> [Lanes<L>; 2] {
+        let mut z = [Lanes::ZERO; 2];
+        for &(j, c) in &self.q[..self.nq] {
+            z[0].add_scaled(&q[0][j], c);
+            z[1].add_scaled(&q[1][j], c);
+        }
+        if let Some((w, d)) = self.r {
+            z[0].add_scaled(&input[0][w], d);
+            z[1].add_scaled(&input[1][w], d);
+        }
+        z
     }
 
     /// `z` from the coordinates (solve order) and the road inputs.
