@@ -49,18 +49,39 @@ impl IsotropicTable {
         Self { first, pieces }
     }
 
-    /// γ at `x`.
+    /// γ at `L` arguments at once: each lane's piece found from its bits, the recurrence
+    /// in the lanes of a vector register.
     #[inline(always)]
-    pub(crate) fn at(&self, x: f64) -> f64 {
-        let p = (exponent(x) - self.first) * PER_OCTAVE + ((x.to_bits() >> 50) & 3) as i64;
-        if x >= X_ZERO {
-            0.0
-        } else if p < 0 || p as usize >= self.pieces.len() {
-            Coherence::Isotropic.at_argument(x)
-        } else {
-            let (a, b) = bounds(self.first, p as usize);
-            clenshaw(&self.pieces[p as usize], (2.0 * x - (a + b)) / (b - a))
+    pub(crate) fn at_lanes<const L: usize>(&self, x: &[f64; L]) -> [f64; L] {
+        const NONE: [f64; POINTS] = [0.0; POINTS];
+        let mut inside = [false; L];
+        let mut coefficients = [[0.0; L]; POINTS];
+        let (mut middle, mut width) = ([0.0; L], [1.0; L]);
+        for l in 0..L {
+            let p =
+                (exponent(x[l]) - self.first) * PER_OCTAVE + ((x[l].to_bits() >> 50) & 3) as i64;
+            inside[l] = x[l] < X_ZERO && p >= 0 && (p as usize) < self.pieces.len();
+            let c = if inside[l] {
+                let (a, b) = bounds(self.first, p as usize);
+                (middle[l], width[l]) = (a + b, b - a);
+                &self.pieces[p as usize]
+            } else {
+                &NONE
+            };
+            for (k, ck) in c.iter().enumerate() {
+                coefficients[k][l] = *ck;
+            }
         }
+        let t: [f64; L] = std::array::from_fn(|l| (2.0 * x[l] - middle[l]) / width[l]);
+        let mut out = clenshaw(&coefficients, &t);
+        for l in 0..L {
+            if x[l] >= X_ZERO {
+                out[l] = 0.0;
+            } else if !inside[l] {
+                out[l] = Coherence::Isotropic.at_argument(x[l]);
+            }
+        }
+        out
     }
 }
 
@@ -93,16 +114,18 @@ fn chebyshev(a: f64, b: f64, f: impl Fn(f64) -> f64) -> [f64; POINTS] {
     })
 }
 
-/// `Σ' c_k T_k(t)` (the first term halved) by Clenshaw's recurrence.
+/// `Σ' c_k T_k(t)` (the first term halved) by Clenshaw's recurrence, per lane.
 #[inline(always)]
-fn clenshaw(c: &[f64; POINTS], t: f64) -> f64 {
-    let (mut b1, mut b2) = (0.0, 0.0);
-    for &ck in c[1..].iter().rev() {
-        let b0 = 2.0 * t * b1 - b2 + ck;
-        b2 = b1;
-        b1 = b0;
+fn clenshaw<const L: usize>(c: &[[f64; L]; POINTS], t: &[f64; L]) -> [f64; L] {
+    let (mut b1, mut b2) = ([0.0; L], [0.0; L]);
+    for ck in c[1..].iter().rev() {
+        for l in 0..L {
+            let b0 = 2.0 * t[l] * b1[l] - b2[l] + ck[l];
+            b2[l] = b1[l];
+            b1[l] = b0;
+        }
     }
-    t * b1 - b2 + 0.5 * c[0]
+    std::array::from_fn(|l| t[l] * b1[l] - b2[l] + 0.5 * c[0][l])
 }
 
 #[cfg(test)]
@@ -117,7 +140,7 @@ mod tests {
             for i in 0..=20_000 {
                 let x = lo * (hi / lo).powf(i as f64 / 20_000.0);
                 let def = Coherence::Isotropic.at_argument(x);
-                worst = worst.max((t.at(x) - def).abs());
+                worst = worst.max((t.at_lanes(&[x])[0] - def).abs());
             }
             assert!(worst <= 4e-15, "[{lo}, {hi}]: worst {worst:e}");
         }

@@ -117,24 +117,41 @@ impl PreparedRoad {
     /// [`RandomRoad::temporal_psd`] with no division but one (test: the same to rounding).
     #[inline(always)]
     pub fn temporal_psd(&self, f: f64) -> f64 {
-        let w = self.road.spectrum.waviness;
-        if f < self.band_hz.0 || f > self.band_hz.1 {
-            0.0
-        } else if w == 2.0 {
-            self.psd_scale / (f * f)
-        } else {
-            self.psd_scale * f.powf(-w)
-        }
+        self.temporal_psd_lanes(&[f])[0]
     }
 
     /// The tracks' coherence at `f` (Hz): [`Coherence::at`] of `n = f/v` (the isotropic
     /// one from its table, test: the same within 4·10⁻¹⁵).
     #[inline(always)]
     pub fn coherence(&self, f: f64) -> f64 {
+        self.coherence_lanes(&[f])[0]
+    }
+
+    /// [`PreparedRoad::coherence`] at `L` frequencies at once (the same bits).
+    #[inline(always)]
+    fn coherence_lanes<const L: usize>(&self, f: &[f64; L]) -> [f64; L] {
+        let x = f.map(|f| f * self.coherence_x);
         match self.isotropic {
-            Some(table) => table.at(f * self.coherence_x),
-            None => self.road.spectrum.coherence.at_argument(f * self.coherence_x),
+            Some(table) => table.at_lanes(&x),
+            None => x.map(|x| self.road.spectrum.coherence.at_argument(x)),
         }
+    }
+
+    /// [`PreparedRoad::temporal_psd`] at `L` frequencies at once (the same bits).
+    #[inline(always)]
+    fn temporal_psd_lanes<const L: usize>(&self, f: &[f64; L]) -> [f64; L] {
+        let (w, (lo, hi)) = (self.road.spectrum.waviness, self.band_hz);
+        let mut g = if w == 2.0 {
+            f.map(|f| self.psd_scale / (f * f))
+        } else {
+            f.map(|f| self.psd_scale * f.powf(-w))
+        };
+        for (g, f) in g.iter_mut().zip(f) {
+            if *f < lo || *f > hi {
+                *g = 0.0;
+            }
+        }
+        g
     }
 
     /// The complex amplitudes at the four wheels of a unit harmonic on the right track
@@ -267,9 +284,9 @@ impl PreparedRoad {
         let delay = Lanes::unit_phasor(&omega.map(|w| -w * self.delay));
         let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
         let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
-        let gamma = f.map(|f| self.coherence(f));
+        let gamma = self.coherence_lanes(f);
         let power = frf.coherent_power_lanes_inline(&omega, &inputs, &gamma);
-        let gt = f.map(|f| self.temporal_psd(f));
+        let gt = self.temporal_psd_lanes(f);
         let (wk, we) = (self.wk.lanes(f), self.we.lanes(f));
         let mut g = [[0.0; L]; RIDE_OUTPUTS];
         for (g, p) in g.iter_mut().zip(&power) {
