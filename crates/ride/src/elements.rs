@@ -181,6 +181,25 @@ impl Mechanism {
         spring: impl Fn(&SpringDamper) -> f64,
         tyre: impl Fn(&Tyre) -> f64,
     ) {
+        self.assemble_many_into([out], |s| [spring(s)], |t| [tyre(t)]);
+    }
+
+    /// The stiffness matrix K into `k` and the damping matrix C into `c` (column-major,
+    /// added to what is there): [`Mechanism::assemble_into`] of both, each element's
+    /// deflection row found once.
+    pub(crate) fn assemble_stiffness_damping_into(&self, k: &mut [f64], c: &mut [f64]) {
+        self.assemble_many_into([k, c], |s| [s.stiffness, s.damping], |t| [t.stiffness, t.damping]);
+    }
+
+    /// [`Mechanism::assemble_into`] of `V` element values into `V` matrices at once. (Zero
+    /// entries of a deflection row are skipped: their terms are zeros, which leave every
+    /// sum's bits as they are.)
+    fn assemble_many_into<const V: usize>(
+        &self,
+        mut out: [&mut [f64]; V],
+        spring: impl Fn(&SpringDamper) -> [f64; V],
+        tyre: impl Fn(&Tyre) -> [f64; V],
+    ) {
         let n = self.dof();
         // A deflection row on the stack for the models of this crate, on the heap beyond.
         let mut stack = [0.0; 16];
@@ -192,18 +211,20 @@ impl Mechanism {
             &mut heap
         };
         for s in &self.springs {
-            let value = spring(s);
+            let values = spring(s);
             s.deflection_into(g);
-            for j in 0..n {
-                if g[j] != 0.0 {
-                    for i in 0..n {
-                        out[j * n + i] += value * g[i] * g[j];
+            for j in (0..n).filter(|&j| g[j] != 0.0) {
+                for i in (0..n).filter(|&i| g[i] != 0.0) {
+                    for (m, value) in out.iter_mut().zip(values) {
+                        m[j * n + i] += value * g[i] * g[j];
                     }
                 }
             }
         }
         for t in &self.tyres {
-            out[t.wheel * n + t.wheel] += tyre(t);
+            for (m, value) in out.iter_mut().zip(tyre(t)) {
+                m[t.wheel * n + t.wheel] += value;
+            }
         }
     }
 

@@ -77,8 +77,7 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
         }
         let mut k = [[0.0; N]; N];
         let mut c = [[0.0; N]; N];
-        mech.assemble_into(k.as_flattened_mut(), |s| s.stiffness, |t| t.stiffness);
-        mech.assemble_into(c.as_flattened_mut(), |s| s.damping, |t| t.damping);
+        mech.assemble_stiffness_damping_into(k.as_flattened_mut(), c.as_flattened_mut());
         let k_chol = cholesky(&k).ok_or_else(|| {
             RideError::InvalidModel(
                 "the stiffness matrix is not positive definite: some coordinate is not held by \

@@ -18,8 +18,7 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
         return Err(RideError::InvalidModel(format!("{} coordinates, expected {N}", mech.dof())));
     }
     let (mut k, mut c) = ([[0.0; N]; N], [[0.0; N]; N]);
-    mech.assemble_into(k.as_flattened_mut(), |s| s.stiffness, |t| t.stiffness);
-    mech.assemble_into(c.as_flattened_mut(), |s| s.damping, |t| t.damping);
+    mech.assemble_stiffness_damping_into(k.as_flattened_mut(), c.as_flattened_mut());
     let s: [f64; N] = std::array::from_fn(|i| 1.0 / mech.coordinates[i].inertia.sqrt());
     let kt = DMatrix::<f64>::from_fn(N, N, |i, j| k[j][i] * s[i] * s[j]);
     let ct: [[f64; N]; N] = std::array::from_fn(|i| std::array::from_fn(|j| c[j][i] * s[i] * s[j]));
