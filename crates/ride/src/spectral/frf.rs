@@ -69,8 +69,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             )));
         }
         let (mut k0, mut c0) = ([[0.0; N]; N], [[0.0; N]; N]);
-        mech.assemble_into(k0.as_flattened_mut(), |s| s.stiffness, |t| t.stiffness);
-        mech.assemble_into(c0.as_flattened_mut(), |s| s.damping, |t| t.damping);
+        mech.assemble_stiffness_damping_into(k0.as_flattened_mut(), c0.as_flattened_mut());
         let coupled = |i: usize, j: usize| {
             i != j && (k0[j][i] != 0.0 || c0[j][i] != 0.0 || k0[i][j] != 0.0 || c0[i][j] != 0.0)
         };
@@ -264,8 +263,25 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         inputs: &[[Lanes<L>; W]; P],
         out: &mut [[Lanes<L>; N]; P],
     ) {
+        // The vehicle's case, a core of three under the rest, with the leaf count a
+        // constant: its loops unrolled, no branch on the core's size (the same arithmetic).
+        if N >= MAX_CORE && self.leaves == N - MAX_CORE {
+            self.coordinates_with(omega, inputs, out, N - MAX_CORE)
+        } else {
+            self.coordinates_with(omega, inputs, out, self.leaves)
+        }
+    }
+
+    /// [`FrequencyResponse::coordinates_at`] with `nl` leaves (`self.leaves`).
+    #[inline(always)]
+    fn coordinates_with<const P: usize, const L: usize>(
+        &self,
+        omega: &[f64; L],
+        inputs: &[[Lanes<L>; W]; P],
+        out: &mut [[Lanes<L>; N]; P],
+        nl: usize,
+    ) {
         let w2: [f64; L] = omega.map(|w| w * w);
-        let nl = self.leaves;
         let entry = |p: usize, q: usize| {
             let m = if p == q { self.m[p] } else { 0.0 };
             let mut z = Lanes::ZERO;
