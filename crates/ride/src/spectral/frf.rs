@@ -223,16 +223,17 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         h
     }
 
-    /// Per output, its power `|y₁|² + |y₂|² + 2γ·Re(y₁ ȳ₂)` under two inputs of coherence
-    /// γ (per lane), each a combination of the road inputs as in
+    /// Per output, its PSD `G·(|y₁|² + |y₂|² + 2γ·Re(y₁ ȳ₂))` under two inputs of PSD G
+    /// and coherence γ (per lane), each a combination of the road inputs as in
     /// [`FrequencyResponse::combined`]: `|P(jω)|²` times that form of the two `z`, with no
     /// complex product per output. Inlined into a caller compiled for the vector unit.
     #[inline(always)]
-    pub(crate) fn coherent_power_lanes_inline<const L: usize>(
+    pub(crate) fn coherent_psd_lanes_inline<const L: usize>(
         &self,
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; 2],
         gamma: &[f64; L],
+        psd: &[f64; L],
     ) -> [[f64; L]; O] {
         let mut q = [[Lanes::ZERO; N]; 2];
         self.coordinates_at(omega, inputs, &mut q);
@@ -246,7 +247,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             let [a, b] = t.combination_pair(&q, inputs);
             let (a2, b2, x, pw) = (a.norm_sqr(), b.norm_sqr(), a.dot_conj_re(&b), &powers[kind]);
             for l in 0..L {
-                o[l] = pw[l] * (a2[l] + b2[l] + 2.0 * gamma[l] * x[l]);
+                o[l] = psd[l] * (pw[l] * (a2[l] + b2[l] + 2.0 * gamma[l] * x[l]));
             }
         }
         out

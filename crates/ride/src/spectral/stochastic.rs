@@ -285,15 +285,9 @@ impl PreparedRoad {
         let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
         let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
         let gamma = self.coherence_lanes(f);
-        let power = frf.coherent_power_lanes_inline(&omega, &inputs, &gamma);
         let gt = self.temporal_psd_lanes(f);
+        let g = frf.coherent_psd_lanes_inline(&omega, &inputs, &gamma, &gt);
         let (wk, we) = (self.wk.lanes(f), self.we.lanes(f));
-        let mut g = [[0.0; L]; RIDE_OUTPUTS];
-        for (g, p) in g.iter_mut().zip(&power) {
-            for l in 0..L {
-                g[l] = gt[l] * p[l];
-            }
-        }
         for (l, out) in out.iter_mut().enumerate() {
             *out = integrands(|o| g[o][l], wk[l], we[l]);
         }
