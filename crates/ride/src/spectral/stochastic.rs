@@ -14,7 +14,7 @@
 //! variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in `ln f` by adaptive
 //! Gauss–Kronrod ([`super::quadrature`]), from panels with an edge near every peak of the
 //! response ([`FrequencyResponse::peaks`]) and none spanning more than eight periods `1/τ`
-//! of the delay's cross term, until the difference of the 7- and 15-point rules is 1 % of
+//! of the delay's cross term, until the difference of the 7- and 15-point rules is 1.5 % of
 //! every variance ([`VARIANCE_TOLERANCE`]). The 15-point estimate returned is far better:
 //! within 1.1·10⁻⁴ of a converged integral for every RMS value over 1000 random designs and
 //! roads, within 10⁻⁴ of a brute-force integral of the definition (tests). The response is
@@ -66,11 +66,13 @@ pub struct StochasticEvaluation {
 }
 
 /// The quadrature's stopping rule: the summed `|K15 − G7|` of every variance at most this
-/// fraction of it. That bounds the 7-point Gauss estimate (0.5 % of an RMS value); the
+/// fraction of it. That bounds the 7-point Gauss estimate (0.75 % of an RMS value); the
 /// 15-point estimate returned is of far higher order, and its error is what the tests
 /// measure: at most 1.1·10⁻⁴ of an RMS value over 1000 random designs and roads (the
-/// `stochastic_accuracy` example; SPEC §7 asks 10⁻³).
-pub const VARIANCE_TOLERANCE: f64 = 1e-2;
+/// `stochastic_accuracy` example; SPEC §7 asks 10⁻³), the same at 1 % (which made 39 % of
+/// the designs on a class-C front split the panel above the wheel hop for the roll
+/// acceleration's 1.1–1.4 %: 177 instead of 165 frequencies per design).
+pub const VARIANCE_TOLERANCE: f64 = 1.5e-2;
 
 /// A random road prepared for one vehicle: the band, the delay, the track width.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -301,7 +303,7 @@ impl PreparedRoad {
 /// use ride::{Design, Vehicle};
 /// let e = stochastic(&Vehicle::default(), &Design::W, &RandomRoad::class(RoadClass::C, 20.0))?;
 /// assert!(e.metrics.aw_SA > 0.1 && e.metrics.aw_SA < 2.0);
-/// assert!(e.relative_error <= 1e-2);
+/// assert!(e.relative_error <= 1.5e-2);
 /// # Ok::<(), ride::RideError>(())
 /// ```
 pub fn stochastic(
