@@ -85,7 +85,18 @@ pub fn band_integral_ln<const K: usize>(
     integrand: impl FnMut(&[f64], &mut [[f64; K]]),
 ) -> Integral<K> {
     let breaks = breakpoints(band, peaks, period);
-    integrate(integrand, &breaks, tol, 1e-12, 400)
+    // A panel narrower (in ln f) than the narrowest peak's half-width ζ and than half a
+    // period of the oscillating factor is smooth on its scale — a pole of the response
+    // lies at least ζ off the real axis, and the cross term turns by at most π — so the
+    // 7-point Kronrod rule is as exact there as the 15-point one elsewhere (docs/MODEL.md).
+    let narrowest = narrowest(peaks);
+    let short = |a: f64, b: f64| b - a <= narrowest && b.exp() - a.exp() <= 0.5 * period;
+    integrate(integrand, &breaks, tol, 1e-12, 400, short)
+}
+
+/// The narrowest peak's damping ratio (its half-width in `ln f`), within [10⁻³, 0.5].
+fn narrowest(peaks: &[(f64, f64)]) -> f64 {
+    peaks.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min)
 }
 
 /// The change of variable's factor: `y ← f·y`, component by component.
@@ -120,7 +131,7 @@ fn breakpoints(band: (f64, f64), peaks: &[(f64, f64)], period: f64) -> Vec<f64> 
     let mut b = vec![lo, hi];
     b.extend(peaks.iter().map(|r| r.0.ln()).filter(|x| *x > lo && *x < hi));
     b.sort_by(f64::total_cmp);
-    let narrowest = peaks.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min);
+    let narrowest = narrowest(peaks);
     let mut out: Vec<f64> = Vec::with_capacity(b.len() + 8);
     for x in b {
         match out.last() {

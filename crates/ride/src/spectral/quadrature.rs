@@ -1,43 +1,77 @@
-//! Adaptive Gauss–Kronrod (7, 15) quadrature of a vector of integrands at once.
+//! Adaptive Gauss–Kronrod quadrature of a vector of integrands at once.
 //!
-//! Every panel is integrated by the 15-point Kronrod rule; the embedded 7-point Gauss rule
-//! on the same nodes gives `|K15 − G7|`, a bound on the error of G7 and so, for smooth
-//! integrands, a generous one on K15's (whose error is of far higher order). The panel with
-//! the largest error relative to its component's total is halved until every component's
-//! summed error bound is within the relative tolerance, or the panel budget is spent.
-//! Nodes and weights are those of QUADPACK's `qk15` (Piessens et al. 1983).
+//! Every panel is integrated by the 15-point Kronrod rule, or, where the caller knows the
+//! integrand to be smooth on the panel's scale (a panel much shorter than the narrowest
+//! feature), by the 7-point one; the embedded Gauss rule (7 or 3 points) on the same
+//! nodes gives `|K − G|`, a bound on the error of G and so, for smooth integrands, a
+//! generous one on K's (whose error is of far higher order). The panel with the largest
+//! error relative to its component's total is halved until every component's summed
+//! error bound is within the relative tolerance, or the panel budget is spent. The
+//! 15-point nodes and weights are those of QUADPACK's `qk15` (Piessens et al. 1983); the
+//! 7-point Kronrod extension of the 3-point Gauss rule was solved here from its moment
+//! conditions (exact to degree 10) to 50 digits.
 
-/// Kronrod nodes on [−1, 1] (the positive half; x = 0 last).
-const XGK: [f64; 8] = [
-    0.991_455_371_120_812_6,
-    0.949_107_912_342_758_5,
-    0.864_864_423_359_769_1,
-    0.741_531_185_599_394_4,
-    0.586_087_235_467_691_1,
-    0.405_845_151_377_397_2,
-    0.207_784_955_007_898_5,
-    0.0,
-];
-/// Kronrod weights.
-const WGK: [f64; 8] = [
-    0.022_935_322_010_529_22,
-    0.063_092_092_629_978_55,
-    0.104_790_010_322_250_2,
-    0.140_653_259_715_525_9,
-    0.169_004_726_639_267_9,
-    0.190_350_578_064_785_4,
-    0.204_432_940_075_298_9,
-    0.209_482_141_084_727_8,
-];
-/// Gauss weights of the 7-point rule, at the Kronrod nodes 1, 3, 5, 7.
-const WG: [f64; 4] = [
-    0.129_484_966_168_869_7,
-    0.279_705_391_489_276_7,
-    0.381_830_050_505_118_9,
-    0.417_959_183_673_469_4,
-];
+/// A Kronrod rule with its embedded Gauss rule: the positive half of the nodes on
+/// [−1, 1] (x = 0 last), the Kronrod weights, and the Gauss weights at the nodes of odd
+/// index (1, 3, …, the centre last).
+#[derive(Debug, PartialEq)]
+pub(crate) struct Rule {
+    x: &'static [f64],
+    wk: &'static [f64],
+    wg: &'static [f64],
+}
 
-/// One integrated panel: its interval, the K15 estimate and the error bound per component.
+impl Rule {
+    /// Nodes per panel.
+    pub(crate) const fn nodes(&self) -> usize {
+        2 * self.x.len() - 1
+    }
+}
+
+/// Gauss–Kronrod (7, 15).
+pub(crate) const K15: Rule = Rule {
+    x: &[
+        0.991_455_371_120_812_6,
+        0.949_107_912_342_758_5,
+        0.864_864_423_359_769_1,
+        0.741_531_185_599_394_4,
+        0.586_087_235_467_691_1,
+        0.405_845_151_377_397_2,
+        0.207_784_955_007_898_5,
+        0.0,
+    ],
+    wk: &[
+        0.022_935_322_010_529_22,
+        0.063_092_092_629_978_55,
+        0.104_790_010_322_250_2,
+        0.140_653_259_715_525_9,
+        0.169_004_726_639_267_9,
+        0.190_350_578_064_785_4,
+        0.204_432_940_075_298_9,
+        0.209_482_141_084_727_8,
+    ],
+    wg: &[
+        0.129_484_966_168_869_7,
+        0.279_705_391_489_276_7,
+        0.381_830_050_505_118_9,
+        0.417_959_183_673_469_4,
+    ],
+};
+
+/// Gauss–Kronrod (3, 7).
+pub(crate) const K7: Rule = Rule {
+    x: &[0.960_491_268_708_020_3, 0.774_596_669_241_483_4, 0.434_243_749_346_802_54, 0.0],
+    wk: &[
+        0.104_656_226_026_467_26,
+        0.268_488_089_868_333_45,
+        0.401_397_414_775_962_25,
+        0.450_916_538_658_474_14,
+    ],
+    wg: &[5.0 / 9.0, 8.0 / 9.0],
+};
+
+/// One integrated panel: its interval, the Kronrod estimate and the error bound per
+/// component.
 #[derive(Debug, Clone, Copy)]
 struct Panel<const K: usize> {
     a: f64,
@@ -46,37 +80,38 @@ struct Panel<const K: usize> {
     error: [f64; K],
 }
 
-/// Nodes of one panel.
+/// Nodes of a 15-point panel, the most of any.
 pub(crate) const NODES: usize = 15;
 
 /// Panels whose abscissae go to the integrand at once: 60 abscissae fill vector lanes of 2
 /// or 4 exactly, and the integrands at them stay in the first-level cache.
 pub(crate) const PANELS_AT_ONCE: usize = 4;
 
-/// The 15 Kronrod abscissae of `[a, b]`, in the order [`combine`] expects.
+/// The Kronrod abscissae of `[a, b]` by `rule`, in the order [`combine`] expects, onto `x`.
 #[inline(always)]
-fn abscissae(a: f64, b: f64) -> [f64; NODES] {
+fn abscissae(a: f64, b: f64, rule: &Rule, x: &mut Vec<f64>) {
     let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
-    let mut x = [c; NODES];
-    for j in 0..7 {
-        x[2 * j] = c - h * XGK[j];
-        x[2 * j + 1] = c + h * XGK[j];
+    let mut out = [c; NODES];
+    for (j, &xj) in rule.x[..rule.x.len() - 1].iter().enumerate() {
+        out[2 * j] = c - h * xj;
+        out[2 * j + 1] = c + h * xj;
     }
-    x
+    x.extend_from_slice(&out[..rule.nodes()]);
 }
 
-/// The K15 and G7 estimates of a panel from its integrand values.
+/// The Kronrod and Gauss estimates of a panel from its integrand values.
 #[inline(always)]
-fn combine<const K: usize>(a: f64, b: f64, y: &[[f64; K]]) -> Panel<K> {
+fn combine<const K: usize>(a: f64, b: f64, rule: &Rule, y: &[[f64; K]]) -> Panel<K> {
     let h = 0.5 * (b - a);
+    let centre = rule.x.len() - 1;
     let mut kron = [0.0; K];
     let mut gauss = [0.0; K];
     for (i, yi) in y.iter().enumerate() {
-        let j = if i == 14 { 7 } else { i / 2 };
+        let j = if i == 2 * centre { centre } else { i / 2 };
         for k in 0..K {
-            kron[k] += WGK[j] * yi[k];
+            kron[k] += rule.wk[j] * yi[k];
             if j % 2 == 1 {
-                gauss[k] += WG[j / 2] * yi[k];
+                gauss[k] += rule.wg[j / 2] * yi[k];
             }
         }
     }
@@ -91,27 +126,39 @@ fn combine<const K: usize>(a: f64, b: f64, y: &[[f64; K]]) -> Panel<K> {
 
 /// Integrates the panels `intervals` onto `out`: their abscissae are given to `f`
 /// [`PANELS_AT_ONCE`] panels at a time (so that it may evaluate them together, e.g. in
-/// vector lanes), which writes the integrands at each. `x` and `y` are scratch space.
+/// vector lanes), which writes the integrands at each; a panel for which `short` holds
+/// takes [`K7`], the others [`K15`]. `x` and `y` are scratch space. Gives the evaluations.
 #[inline(always)]
 fn push_panels<const K: usize>(
     intervals: &[(f64, f64)],
     f: &mut impl FnMut(&[f64], &mut [[f64; K]]),
+    short: &impl Fn(f64, f64) -> bool,
     x: &mut Vec<f64>,
     y: &mut Vec<[f64; K]>,
     out: &mut Vec<Panel<K>>,
-) {
+) -> usize {
+    let mut evaluations = 0;
     for group in intervals.chunks(PANELS_AT_ONCE) {
         x.clear();
-        for &(a, b) in group {
-            x.extend(abscissae(a, b));
+        // (Each rule a constant at its calls, so that their loops unroll with its weights.)
+        let mut seven = [false; PANELS_AT_ONCE];
+        for (&(a, b), seven) in group.iter().zip(&mut seven) {
+            *seven = short(a, b);
+            abscissae(a, b, if *seven { &K7 } else { &K15 }, x);
         }
         // (Every entry is written by `f`: only new ones are zeroed.)
         y.resize(x.len(), [0.0; K]);
-        f(x, y);
-        for (&(a, b), yi) in group.iter().zip(y.chunks_exact(NODES)) {
-            out.push(combine(a, b, yi));
+        f(x, &mut y[..x.len()]);
+        let mut at = 0;
+        for (&(a, b), seven) in group.iter().zip(seven) {
+            let n = if seven { K7.nodes() } else { K15.nodes() };
+            let y = &y[at..at + n];
+            out.push(if seven { combine(a, b, &K7, y) } else { combine(a, b, &K15, y) });
+            at += n;
         }
+        evaluations += x.len();
     }
+    evaluations
 }
 
 /// The result of [`integrate`].
@@ -128,9 +175,11 @@ pub struct Integral<const K: usize> {
 /// Integrates `f` over `[a, b]`, starting from the panels between consecutive `breaks`
 /// (sorted, inside [a, b]), until every component's error bound is at most `tol` of its
 /// integral (components below `floor` times the largest one are not refined for), using
-/// at most `max_panels` panels. `f` is given the abscissae of all the panels it is to
-/// evaluate at once, and writes the integrands at each into its second argument. (Always
-/// inlined, so that a caller compiled for a vector unit has its loop compiled so.)
+/// at most `max_panels` panels. A panel `[a, b]` for which `short(a, b)` holds is
+/// integrated by the 7-point rule (the caller vouches that the integrand is smooth on its
+/// scale), every other by the 15-point one. `f` is given the abscissae of all the panels
+/// it is to evaluate at once, and writes the integrands at each into its second argument.
+/// (Always inlined, so that a caller compiled for a vector unit has its loop compiled so.)
 #[inline(always)]
 pub fn integrate<const K: usize>(
     mut f: impl FnMut(&[f64], &mut [[f64; K]]),
@@ -138,14 +187,14 @@ pub fn integrate<const K: usize>(
     tol: f64,
     floor: f64,
     max_panels: usize,
+    short: impl Fn(f64, f64) -> bool,
 ) -> Integral<K> {
     let start: Vec<(f64, f64)> =
         breaks.windows(2).filter(|w| w[1] > w[0]).map(|w| (w[0], w[1])).collect();
     let nodes = NODES * PANELS_AT_ONCE;
     let (mut x, mut y) = (Vec::with_capacity(nodes), Vec::with_capacity(nodes));
     let mut panels: Vec<Panel<K>> = Vec::with_capacity(start.len() + 8);
-    push_panels(&start, &mut f, &mut x, &mut y, &mut panels);
-    let mut evaluations = NODES * panels.len();
+    let mut evaluations = push_panels(&start, &mut f, &short, &mut x, &mut y, &mut panels);
     loop {
         let mut total = [0.0; K];
         let mut error = [0.0; K];
@@ -171,8 +220,8 @@ pub fn integrate<const K: usize>(
             .expect("at least one panel");
         let p = panels.swap_remove(worst);
         let mid = 0.5 * (p.a + p.b);
-        push_panels(&[(p.a, mid), (mid, p.b)], &mut f, &mut x, &mut y, &mut panels);
-        evaluations += 2 * NODES;
+        evaluations +=
+            push_panels(&[(p.a, mid), (mid, p.b)], &mut f, &short, &mut x, &mut y, &mut panels);
     }
 }
 
@@ -189,7 +238,7 @@ pub fn integrate_each<const K: usize>(
             *yi = f(*xi);
         }
     };
-    integrate(each, breaks, tol, floor, max_panels)
+    integrate(each, breaks, tol, floor, max_panels, |_, _| false)
 }
 
 #[cfg(test)]
@@ -213,5 +262,59 @@ mod tests {
         );
         assert!(r.relative_error <= 1e-9, "{r:?}");
         assert!((r.value[0] / exact - 1.0).abs() < 1e-10, "{} vs {exact}", r.value[0]);
+    }
+
+    #[test]
+    fn the_seven_point_rule_is_exact_to_degree_ten_and_its_gauss_rule_to_five() {
+        let f = |x: &[f64], y: &mut [[f64; 3]]| {
+            for (x, y) in x.iter().zip(y) {
+                *y = [x.powi(10), x.powi(5) + 1.0, x.powi(12)];
+            }
+        };
+        let r = integrate(f, &[0.0, 1.0], 1.0, 0.0, 1, |_, _| true);
+        assert_eq!(r.evaluations, 7);
+        assert!((r.value[0] - 1.0 / 11.0).abs() < 1e-15, "{}", r.value[0]);
+        assert!((r.value[1] - 7.0 / 6.0).abs() < 1e-15, "{}", r.value[1]);
+        // Degree 12 is beyond it.
+        assert!((r.value[2] - 1.0 / 13.0).abs() > 1e-9, "{}", r.value[2]);
+        // The embedded 3-point Gauss rule is exact to degree 5: no error estimate for x⁵ + 1,
+        // and one for x¹⁰ (its error).
+        let g = |x: &[f64], y: &mut [[f64; 2]]| {
+            for (x, y) in x.iter().zip(y) {
+                *y = [x.powi(5) + 1.0, x.powi(10)];
+            }
+        };
+        let r = integrate(g, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| true);
+        assert!(r.relative_error > 1e-3, "{r:?}");
+        let only_quintic = integrate(
+            |x: &[f64], y: &mut [[f64; 1]]| {
+                for (x, y) in x.iter().zip(y) {
+                    *y = [x.powi(5) + 1.0];
+                }
+            },
+            &[0.0, 1.0],
+            0.0,
+            0.0,
+            1,
+            |_, _| true,
+        );
+        assert!(only_quintic.relative_error < 1e-15, "{only_quintic:?}");
+    }
+
+    #[test]
+    fn short_panels_take_seven_points_and_the_rest_fifteen() {
+        // Panels [0, 0.1], [0.1, 1]: the first short.
+        let r = integrate_mixed(&[0.0, 0.1, 1.0]);
+        assert_eq!(r.evaluations, 7 + 15);
+        assert!((r.value[0] - (1.0f64.exp() - 1.0)).abs() < 1e-14, "{r:?}");
+    }
+
+    fn integrate_mixed(breaks: &[f64]) -> Integral<1> {
+        let f = |x: &[f64], y: &mut [[f64; 1]]| {
+            for (x, y) in x.iter().zip(y) {
+                *y = [x.exp()];
+            }
+        };
+        integrate(f, breaks, 1e-3, 0.0, 10, |a, b| b - a <= 0.2)
     }
 }
