@@ -48,6 +48,15 @@ impl PowerForm {
         self.lanes(&[f])[0]
     }
 
+    /// The poles of the weighting, as natural frequency (Hz) and damping ratio each: its
+    /// sections' denominators `s² + a₁ s + a₀`.
+    pub fn poles(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.sections[..self.n].iter().filter(|s| s.a[0] > 0.0).map(|s| {
+            let w0 = s.a[0].sqrt();
+            (w0 / (2.0 * std::f64::consts::PI), s.a[1] / (2.0 * w0))
+        })
+    }
+
     /// [`PowerForm::at`] at `L` frequencies at once.
     #[inline(always)]
     pub fn lanes<const L: usize>(&self, f: &[f64; L]) -> [f64; L] {

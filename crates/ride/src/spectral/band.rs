@@ -49,7 +49,8 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
 /// (`1/τ` for the wheelbase delay's `e^{jωτ}`; `f64::INFINITY` if none): no starting
 /// panel spans more than [`MAX_PERIODS_PER_PANEL`] of them. `psd` is given many frequencies
 /// at once (four starting panels', then two halves' at a time) and writes the PSDs at
-/// each into its second argument. (Always inlined, like [`integrate`].)
+/// each into its second argument. The `peaks` are taken as all the integrand's poles (see
+/// [`band_integral_ln`] for others). (Always inlined, like [`integrate`].)
 #[inline(always)]
 pub fn band_integral<const K: usize>(
     band: (f64, f64),
@@ -70,28 +71,55 @@ pub fn band_integral<const K: usize>(
             scale_by(yi, *fi);
         }
     };
-    band_integral_ln(band, peaks, period, tol, integrand)
+    band_integral_ln(band, peaks, &[], period, tol, integrand)
 }
 
 /// [`band_integral`] with the integrand in `ln f`: given abscissae `u`, `integrand` writes
 /// `f·G(f)` at `f = e^u` (`d f = f d(ln f)`; [`exp_lanes`] and [`scale_by`] are the form
 /// [`band_integral`] uses). For a caller that computes `e^u` itself, e.g. in vector code.
+/// `poles` are the integrand's poles besides the `peaks` (frequency and damping ratio
+/// each, e.g. a weighting filter's): with the peaks they decide which panels are far
+/// enough from every pole for the 7-point rule ([`SEVEN_POINT_RHO`]).
 #[inline(always)]
 pub fn band_integral_ln<const K: usize>(
     band: (f64, f64),
     peaks: &[(f64, f64)],
+    poles: &[(f64, f64)],
     period: f64,
     tol: f64,
     integrand: impl FnMut(&[f64], &mut [[f64; K]]),
 ) -> Integral<K> {
     let breaks = breakpoints(band, peaks, period);
-    // A panel narrower (in ln f) than the narrowest peak's half-width ζ and than half a
-    // period of the oscillating factor is smooth on its scale — a pole of the response
-    // lies at least ζ off the real axis, and the cross term turns by at most π — so the
-    // 7-point Kronrod rule is as exact there as the 15-point one elsewhere (docs/MODEL.md).
-    let narrowest = narrowest(peaks);
-    let short = |a: f64, b: f64| b - a <= narrowest && b.exp() - a.exp() <= 0.5 * period;
+    // The 7-point rule where the integrand is smooth on the panel's scale: every pole far
+    // enough (`ρ ≥ SEVEN_POINT_RHO`) and the oscillating factor turning by at most π.
+    let short = |a: f64, b: f64| {
+        b.exp() - a.exp() <= 0.5 * period
+            && nearest_pole(a, b, peaks.iter().chain(poles)) >= SEVEN_POINT_RHO
+    };
     integrate(integrand, &breaks, tol, 1e-12, 400, short)
+}
+
+/// The Bernstein-ellipse parameter ρ of its nearest pole above which a panel takes the
+/// 7-point Kronrod rule: its error, like `ρ^−11`, is then ~10⁻⁷ of the panel's share, as
+/// the 15-point rule's is on the panels beside a peak. (A panel no wider than the
+/// narrowest damping ratio ζ has `ρ ≥ 2 + √5` from every pole ζ off the axis.)
+pub const SEVEN_POINT_RHO: f64 = 4.0;
+
+/// The smallest Bernstein-ellipse parameter of the panel `[a, b]` (in `ln f`) over the
+/// poles `(f, ζ)`, each at `ln f + i·asin ζ` and taken 10 % nearer in f than given (the
+/// peaks are estimates): a rule of degree d on the panel errs like `ρ^−(d+1)`.
+fn nearest_pole<'a>(a: f64, b: f64, poles: impl Iterator<Item = &'a (f64, f64)>) -> f64 {
+    let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
+    let mut worst = f64::INFINITY;
+    for &(f, zeta) in poles {
+        let d = f.ln() - c;
+        let re = d.signum() * (d.abs() - 0.1f64.ln_1p()).max(0.0);
+        let z = num_complex::Complex64::new(re / h, zeta.clamp(0.0, 1.0).asin() / h);
+        let w = z + (z * z - 1.0).sqrt();
+        let r = w.norm();
+        worst = worst.min(r.max(1.0 / r));
+    }
+    worst
 }
 
 /// The narrowest peak's damping ratio (its half-width in `ln f`), within [10⁻³, 0.5].
@@ -162,4 +190,25 @@ fn breakpoints(band: (f64, f64), peaks: &[(f64, f64)], period: f64) -> Vec<f64> 
         capped.push(w[1]);
     }
     capped
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_nearest_pole_is_measured_by_its_bernstein_ellipse() {
+        // A pole 0.2 above the centre of a panel of half-width 0.1 (within the 10 % margin
+        // of it in f): z = 2i, ρ = 2 + √5.
+        let (a, b) = (-0.1, 0.1);
+        let above = [(1.0, 0.2f64.sin())];
+        assert!((nearest_pole(a, b, above.iter()) - (2.0 + 5f64.sqrt())).abs() < 1e-12);
+        // On the real axis beyond the margin: z = 3 (half-widths past the centre), ρ = 3 + √8.
+        let beyond = [((0.3 + 0.1f64.ln_1p()).exp(), 0.0)];
+        assert!((nearest_pole(a, b, beyond.iter()) - (3.0 + 8f64.sqrt())).abs() < 1e-9);
+        // The nearest of several decides; none gives no bound.
+        let both = [above[0], beyond[0]];
+        assert_eq!(nearest_pole(a, b, both.iter()), nearest_pole(a, b, above.iter()));
+        assert_eq!(nearest_pole(a, b, [].iter()), f64::INFINITY);
+    }
 }

@@ -90,6 +90,9 @@ pub struct PreparedRoad {
     /// The ISO 2631 weightings' powers: Wk (seat), We (pitch, roll).
     wk: PowerForm,
     we: PowerForm,
+    /// The weightings' poles (frequency, damping ratio), for the quadrature's choice of rule:
+    /// at most four sections each, so eight at most.
+    weighting_poles: ([(f64, f64); 8], usize),
 }
 
 impl PreparedRoad {
@@ -108,6 +111,15 @@ impl PreparedRoad {
             isotropic: (road.spectrum.coherence == Coherence::Isotropic).then(isotropic_table),
             wk: Weighting::Wk.power_form(),
             we: Weighting::We.power_form(),
+            weighting_poles: {
+                let mut poles = ([(0.0, 0.0); 8], 0);
+                let (wk, we) = (Weighting::Wk.power_form(), Weighting::We.power_form());
+                for (slot, pole) in poles.0.iter_mut().zip(wk.poles().chain(we.poles())) {
+                    *slot = pole;
+                    poles.1 += 1;
+                }
+                poles
+            },
         })
     }
 
@@ -220,7 +232,9 @@ impl PreparedRoad {
         peaks: &[(f64, f64)],
         integrand: impl FnMut(&[f64], &mut [[f64; K]]),
     ) -> Integral<K> {
-        band_integral_ln(self.band_hz, peaks, 1.0 / self.delay, VARIANCE_TOLERANCE, integrand)
+        let (poles, count) = &self.weighting_poles;
+        let (band, period) = (self.band_hz, 1.0 / self.delay);
+        band_integral_ln(band, peaks, &poles[..*count], period, VARIANCE_TOLERANCE, integrand)
     }
 
     /// The integrands in `ln f` at the abscissae `u`, into `out`, compiled for AVX2: the
