@@ -1,9 +1,8 @@
 //! Adaptive Gauss–Kronrod quadrature of a vector of integrands at once.
 //!
 //! Every panel is integrated by the 15-point Kronrod rule, or, where the caller knows the
-//! integrand to be smooth on the panel's scale (a panel much shorter than the narrowest
-//! feature, far from every pole), by the 7-point one; the embedded Gauss rule (7 or 3 points) on the same
-//! nodes gives `|K − G|`, a bound on the error of G and so, for smooth integrands, a
+//! integrand to be smooth on the panel's scale (every pole far from it), by the 7-point
+//! one; the embedded Gauss rule (7 or 3 points) on the same nodes gives `|K − G|`, a bound on the error of G and so, for smooth integrands, a
 //! generous one on K's (whose error is of far higher order). The panel with the largest
 //! error relative to its component's total is halved until every component's summed
 //! error bound is within the relative tolerance, or the panel budget is spent. The
