@@ -77,9 +77,9 @@ pub fn band_integral<const K: usize>(
 /// [`band_integral`] with the integrand in `ln f`: given abscissae `u`, `integrand` writes
 /// `f·G(f)` at `f = e^u` (`d f = f d(ln f)`; [`exp_lanes`] and [`scale_by`] are the form
 /// [`band_integral`] uses). For a caller that computes `e^u` itself, e.g. in vector code.
-/// `poles` are the integrand's poles besides the `peaks` (frequency and damping ratio
-/// each, e.g. a weighting filter's): with the peaks they decide which panels are far
-/// enough from every pole for the 7-point rule ([`SEVEN_POINT_RHO`]).
+/// `poles` are the integrand's poles besides the `peaks` (e.g. a weighting filter's), in
+/// `ln f` ([`pole_in_ln_f`]): with the peaks they decide which panels are far enough from
+/// every pole for the 7-point rule ([`SEVEN_POINT_RHO`]).
 #[inline(always)]
 pub fn band_integral_ln<const K: usize>(
     band: (f64, f64),
@@ -92,9 +92,11 @@ pub fn band_integral_ln<const K: usize>(
     let breaks = breakpoints(band, peaks, period);
     // The 7-point rule where the integrand is smooth on the panel's scale: every pole far
     // enough (`ρ ≥ SEVEN_POINT_RHO`) and the oscillating factor turning by at most π.
+    let peaks_ln: Vec<(f64, f64)> = peaks.iter().map(|&p| pole_in_ln_f(p)).collect();
     let short = |a: f64, b: f64| {
         b.exp() - a.exp() <= 0.5 * period
-            && nearest_pole(a, b, peaks.iter().chain(poles)) >= SEVEN_POINT_RHO
+            && nearest_pole(a, b, &peaks_ln) >= SEVEN_POINT_RHO
+            && nearest_pole(a, b, poles) >= SEVEN_POINT_RHO
     };
     integrate(integrand, &breaks, tol, 1e-12, 400, short)
 }
@@ -105,21 +107,27 @@ pub fn band_integral_ln<const K: usize>(
 /// narrowest damping ratio ζ has `ρ ≥ 2 + √5` from every pole ζ off the axis.)
 pub const SEVEN_POINT_RHO: f64 = 4.0;
 
+/// A pole of natural frequency f (Hz) and damping ratio ζ in `ln f`, `ln f + i·asin ζ`:
+/// `(ln f, asin ζ)`.
+pub fn pole_in_ln_f((f, zeta): (f64, f64)) -> (f64, f64) {
+    (f.ln(), zeta.clamp(0.0, 1.0).asin())
+}
+
 /// The smallest Bernstein-ellipse parameter of the panel `[a, b]` (in `ln f`) over the
-/// poles `(f, ζ)`, each at `ln f + i·asin ζ` and taken 10 % nearer in f than given (the
-/// peaks are estimates): a rule of degree d on the panel errs like `ρ^−(d+1)`.
-fn nearest_pole<'a>(a: f64, b: f64, poles: impl Iterator<Item = &'a (f64, f64)>) -> f64 {
+/// poles `(re, im)` ([`pole_in_ln_f`]), each taken 10 % nearer in f than given (the peaks are
+/// estimates): a rule of degree d on the panel errs like `ρ^−(d+1)`. (The ellipse through
+/// z has foci ±1 and `ρ + 1/ρ = |z − 1| + |z + 1|`.)
+fn nearest_pole(a: f64, b: f64, poles: &[(f64, f64)]) -> f64 {
     let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
-    let mut worst = f64::INFINITY;
-    for &(f, zeta) in poles {
-        let d = f.ln() - c;
-        let re = d.signum() * (d.abs() - 0.1f64.ln_1p()).max(0.0);
-        let z = num_complex::Complex64::new(re / h, zeta.clamp(0.0, 1.0).asin() / h);
-        let w = z + (z * z - 1.0).sqrt();
-        let r = w.norm();
-        worst = worst.min(r.max(1.0 / r));
+    let margin = 0.1f64.ln_1p();
+    let mut sum = f64::INFINITY;
+    for &(re, im) in poles {
+        let d = re - c;
+        let (x, y) = ((d.abs() - margin).max(0.0) / h, im / h);
+        sum = sum.min(((x - 1.0).powi(2) + y * y).sqrt() + ((x + 1.0).powi(2) + y * y).sqrt());
     }
-    worst
+    let semi = 0.5 * sum;
+    semi + (semi * semi - 1.0).sqrt()
 }
 
 /// The narrowest peak's damping ratio (its half-width in `ln f`), within [10⁻³, 0.5].
@@ -201,14 +209,14 @@ mod tests {
         // A pole 0.2 above the centre of a panel of half-width 0.1 (within the 10 % margin
         // of it in f): z = 2i, ρ = 2 + √5.
         let (a, b) = (-0.1, 0.1);
-        let above = [(1.0, 0.2f64.sin())];
-        assert!((nearest_pole(a, b, above.iter()) - (2.0 + 5f64.sqrt())).abs() < 1e-12);
+        let above = [pole_in_ln_f((1.0, 0.2f64.sin()))];
+        assert!((nearest_pole(a, b, &above) - (2.0 + 5f64.sqrt())).abs() < 1e-12);
         // On the real axis beyond the margin: z = 3 (half-widths past the centre), ρ = 3 + √8.
-        let beyond = [((0.3 + 0.1f64.ln_1p()).exp(), 0.0)];
-        assert!((nearest_pole(a, b, beyond.iter()) - (3.0 + 8f64.sqrt())).abs() < 1e-9);
+        let beyond = [pole_in_ln_f(((0.3 + 0.1f64.ln_1p()).exp(), 0.0))];
+        assert!((nearest_pole(a, b, &beyond) - (3.0 + 8f64.sqrt())).abs() < 1e-9);
         // The nearest of several decides; none gives no bound.
         let both = [above[0], beyond[0]];
-        assert_eq!(nearest_pole(a, b, both.iter()), nearest_pole(a, b, above.iter()));
-        assert_eq!(nearest_pole(a, b, [].iter()), f64::INFINITY);
+        assert_eq!(nearest_pole(a, b, &both), nearest_pole(a, b, &above));
+        assert_eq!(nearest_pole(a, b, &[]), f64::INFINITY);
     }
 }

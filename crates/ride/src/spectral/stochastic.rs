@@ -27,7 +27,7 @@ use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
 use crate::road::spectrum::{Coherence, RandomRoad, N0};
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
-use crate::spectral::band::{band_integral_ln, scale_by};
+use crate::spectral::band::{band_integral_ln, pole_in_ln_f, scale_by};
 use crate::spectral::coherence::{isotropic_table, IsotropicTable};
 use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::{exp_lanes, padded, Lanes};
@@ -90,7 +90,7 @@ pub struct PreparedRoad {
     /// The ISO 2631 weightings' powers: Wk (seat), We (pitch, roll).
     wk: PowerForm,
     we: PowerForm,
-    /// The weightings' poles (frequency, damping ratio), for the quadrature's choice of rule:
+    /// The weightings' poles in `ln f` ([`pole_in_ln_f`]), for the quadrature's choice of rule:
     /// at most four sections each, so eight at most.
     weighting_poles: ([(f64, f64); 8], usize),
 }
@@ -115,7 +115,7 @@ impl PreparedRoad {
                 let mut poles = ([(0.0, 0.0); 8], 0);
                 let (wk, we) = (Weighting::Wk.power_form(), Weighting::We.power_form());
                 for (slot, pole) in poles.0.iter_mut().zip(wk.poles().chain(we.poles())) {
-                    *slot = pole;
+                    *slot = pole_in_ln_f(pole);
                     poles.1 += 1;
                 }
                 poles
