@@ -8,7 +8,7 @@ use nalgebra::{DMatrix, SymmetricEigen};
 use crate::elements::Mechanism;
 use crate::error::RideError;
 use crate::spectral::lanes::{exp_lanes, padded};
-use crate::spectral::quadrature::{integrate, Integral, NODES, PANELS_AT_ONCE};
+use crate::spectral::quadrature::{integrate, Integral, Points, NODES, PANELS_AT_ONCE};
 
 /// Undamped natural frequencies (Hz) with their modal damping ratios `φᵀCφ/(2ω)` of the
 /// mass-normalised modes of a mechanism of `N` coordinates: where its response peaks, and
@@ -90,15 +90,24 @@ pub fn band_integral_ln<const K: usize>(
     integrand: impl FnMut(&[f64], &mut [[f64; K]]),
 ) -> Integral<K> {
     let breaks = breakpoints(band, peaks, period);
-    // The 7-point rule where the integrand is smooth on the panel's scale: every pole far
-    // enough (`ρ ≥ SEVEN_POINT_RHO`) and the oscillating factor turning by at most π.
+    // A shorter rule where the integrand is smooth on the panel's scale: every pole far
+    // enough (`ρ ≥ SEVEN_POINT_RHO`, `ELEVEN_POINT_RHO`) and the oscillating factor
+    // turning by at most π.
     let peaks_ln: Vec<(f64, f64)> = peaks.iter().map(|&p| pole_in_ln_f(p)).collect();
-    let short = |a: f64, b: f64| {
-        b.exp() - a.exp() <= 0.5 * period
-            && nearest_pole(a, b, &peaks_ln) >= SEVEN_POINT_RHO
-            && nearest_pole(a, b, poles) >= SEVEN_POINT_RHO
+    let points = |a: f64, b: f64| {
+        if b.exp() - a.exp() > 0.5 * period {
+            return Points::Fifteen;
+        }
+        let rho = nearest_pole(a, b, &peaks_ln).min(nearest_pole(a, b, poles));
+        if rho >= SEVEN_POINT_RHO {
+            Points::Seven
+        } else if rho >= ELEVEN_POINT_RHO {
+            Points::Eleven
+        } else {
+            Points::Fifteen
+        }
     };
-    integrate(integrand, &breaks, tol, 1e-12, 400, short)
+    integrate(integrand, &breaks, tol, 1e-12, 400, points)
 }
 
 /// The Bernstein-ellipse parameter ρ of its nearest pole above which a panel takes the
@@ -106,6 +115,9 @@ pub fn band_integral_ln<const K: usize>(
 /// the 15-point rule's is on the panels beside a peak. (A panel no wider than the
 /// narrowest damping ratio ζ has `ρ ≥ 2 + √5` from every pole ζ off the axis.)
 pub const SEVEN_POINT_RHO: f64 = 4.0;
+
+/// The same for the 11-point rule, which errs like `ρ^−17`: as small at 2.5.
+pub const ELEVEN_POINT_RHO: f64 = 2.5;
 
 /// A pole of natural frequency f (Hz) and damping ratio ζ in `ln f`, `ln f + i·asin ζ`:
 /// `(ln f, asin ζ)`.

@@ -2,13 +2,13 @@
 //!
 //! Every panel is integrated by the 15-point Kronrod rule, or, where the caller knows the
 //! integrand to be smooth on the panel's scale (every pole far from it), by the 7-point
-//! one; the embedded Gauss rule (7 or 3 points) on the same nodes gives `|K − G|`, a bound on the error of G and so, for smooth integrands, a
+//! or 11-point one; the embedded Gauss rule (7, 5 or 3 points) on the same nodes gives `|K − G|`, a bound on the error of G and so, for smooth integrands, a
 //! generous one on K's (whose error is of far higher order). The panel with the largest
 //! error relative to its component's total is halved until every component's summed
 //! error bound is within the relative tolerance, or the panel budget is spent. The
 //! 15-point nodes and weights are those of QUADPACK's `qk15` (Piessens et al. 1983); the
-//! 7-point Kronrod extension of the 3-point Gauss rule was solved here from its moment
-//! conditions (exact to degree 10) to 50 digits.
+//! Kronrod extensions of the 3- and 5-point Gauss rules were solved here from their moment
+//! conditions (exact to degrees 10 and 16) to 50 digits.
 
 /// A Kronrod rule with its embedded Gauss rule: the positive half of the nodes on
 /// [−1, 1] (x = 0 last), the Kronrod weights, and the Gauss weights at the nodes of odd
@@ -69,6 +69,48 @@ pub(crate) const K7: Rule = Rule {
     wg: &[5.0 / 9.0, 8.0 / 9.0],
 };
 
+/// Gauss–Kronrod (5, 11).
+pub(crate) const K11: Rule = Rule {
+    x: &[
+        0.984_085_360_094_842_5,
+        0.906_179_845_938_664,
+        0.754_166_726_570_849_3,
+        0.538_469_310_105_683_1,
+        0.279_630_413_161_783_2,
+        0.0,
+    ],
+    wk: &[
+        0.042_582_036_751_081_83,
+        0.115_233_316_622_473_4,
+        0.186_800_796_556_492_65,
+        0.241_040_339_228_647_6,
+        0.272_849_801_912_558_9,
+        0.282_987_417_857_491_2,
+    ],
+    wg: &[0.236_926_885_056_189_08, 0.478_628_670_499_366_47, 0.568_888_888_888_888_9],
+};
+
+/// Which rule a panel takes: the caller's judgement of how smooth the integrand is on it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Points {
+    /// [`K15`]: exact to degree 22.
+    Fifteen,
+    /// [`K11`]: exact to degree 16.
+    Eleven,
+    /// [`K7`]: exact to degree 10.
+    Seven,
+}
+
+impl Points {
+    fn rule(self) -> &'static Rule {
+        match self {
+            Points::Fifteen => &K15,
+            Points::Eleven => &K11,
+            Points::Seven => &K7,
+        }
+    }
+}
+
 /// One integrated panel: its interval, the Kronrod estimate and the error bound per
 /// component.
 #[derive(Debug, Clone, Copy)]
@@ -125,13 +167,13 @@ fn combine<const K: usize>(a: f64, b: f64, rule: &Rule, y: &[[f64; K]]) -> Panel
 
 /// Integrates the panels `intervals` onto `out`: their abscissae are given to `f`
 /// [`PANELS_AT_ONCE`] panels at a time (so that it may evaluate them together, e.g. in
-/// vector lanes), which writes the integrands at each; a panel for which `short` holds
-/// takes [`K7`], the others [`K15`]. `x` and `y` are scratch space. Gives the evaluations.
+/// vector lanes), which writes the integrands at each; a panel `[a, b]` takes the rule
+/// `points(a, b)`. `x` and `y` are scratch space. Gives the evaluations.
 #[inline(always)]
 fn push_panels<const K: usize>(
     intervals: &[(f64, f64)],
     f: &mut impl FnMut(&[f64], &mut [[f64; K]]),
-    short: &impl Fn(f64, f64) -> bool,
+    points: &impl Fn(f64, f64) -> Points,
     x: &mut Vec<f64>,
     y: &mut Vec<[f64; K]>,
     out: &mut Vec<Panel<K>>,
@@ -139,21 +181,24 @@ fn push_panels<const K: usize>(
     let mut evaluations = 0;
     for group in intervals.chunks(PANELS_AT_ONCE) {
         x.clear();
-        // (Each rule a constant at its calls, so that their loops unroll with its weights.)
-        let mut seven = [false; PANELS_AT_ONCE];
-        for (&(a, b), seven) in group.iter().zip(&mut seven) {
-            *seven = short(a, b);
-            abscissae(a, b, if *seven { &K7 } else { &K15 }, x);
+        let mut rules = [Points::Fifteen; PANELS_AT_ONCE];
+        for (&(a, b), rule) in group.iter().zip(&mut rules) {
+            *rule = points(a, b);
+            abscissae(a, b, rule.rule(), x);
         }
         // (Every entry is written by `f`: only new ones are zeroed.)
         y.resize(x.len(), [0.0; K]);
         f(x, &mut y[..x.len()]);
         let mut at = 0;
-        for (&(a, b), seven) in group.iter().zip(seven) {
-            let n = if seven { K7.nodes() } else { K15.nodes() };
-            let y = &y[at..at + n];
-            out.push(if seven { combine(a, b, &K7, y) } else { combine(a, b, &K15, y) });
-            at += n;
+        for (&(a, b), rule) in group.iter().zip(rules) {
+            let y = &y[at..at + rule.rule().nodes()];
+            // (Each rule a constant at its call, so that the loops unroll with its weights.)
+            out.push(match rule {
+                Points::Fifteen => combine(a, b, &K15, y),
+                Points::Eleven => combine(a, b, &K11, y),
+                Points::Seven => combine(a, b, &K7, y),
+            });
+            at += rule.rule().nodes();
         }
         evaluations += x.len();
     }
@@ -174,9 +219,8 @@ pub struct Integral<const K: usize> {
 /// Integrates `f` over `[a, b]`, starting from the panels between consecutive `breaks`
 /// (sorted, inside [a, b]), until every component's error bound is at most `tol` of its
 /// integral (components below `floor` times the largest one are not refined for), using
-/// at most `max_panels` panels. A panel `[a, b]` for which `short(a, b)` holds is
-/// integrated by the 7-point rule (the caller vouches that the integrand is smooth on its
-/// scale), every other by the 15-point one. `f` is given the abscissae of all the panels
+/// at most `max_panels` panels. A panel `[a, b]` takes the rule `points(a, b)` (the
+/// caller vouches for the integrand's smoothness on it where that is not [`K15`]). `f` is given the abscissae of all the panels
 /// it is to evaluate at once, and writes the integrands at each into its second argument.
 /// (Always inlined, so that a caller compiled for a vector unit has its loop compiled so.)
 #[inline(always)]
@@ -186,14 +230,14 @@ pub fn integrate<const K: usize>(
     tol: f64,
     floor: f64,
     max_panels: usize,
-    short: impl Fn(f64, f64) -> bool,
+    points: impl Fn(f64, f64) -> Points,
 ) -> Integral<K> {
     let start: Vec<(f64, f64)> =
         breaks.windows(2).filter(|w| w[1] > w[0]).map(|w| (w[0], w[1])).collect();
     let nodes = NODES * PANELS_AT_ONCE;
     let (mut x, mut y) = (Vec::with_capacity(nodes), Vec::with_capacity(nodes));
     let mut panels: Vec<Panel<K>> = Vec::with_capacity(start.len() + 8);
-    let mut evaluations = push_panels(&start, &mut f, &short, &mut x, &mut y, &mut panels);
+    let mut evaluations = push_panels(&start, &mut f, &points, &mut x, &mut y, &mut panels);
     loop {
         let mut total = [0.0; K];
         let mut error = [0.0; K];
@@ -220,7 +264,7 @@ pub fn integrate<const K: usize>(
         let p = panels.swap_remove(worst);
         let mid = 0.5 * (p.a + p.b);
         evaluations +=
-            push_panels(&[(p.a, mid), (mid, p.b)], &mut f, &short, &mut x, &mut y, &mut panels);
+            push_panels(&[(p.a, mid), (mid, p.b)], &mut f, &points, &mut x, &mut y, &mut panels);
     }
 }
 
@@ -237,7 +281,7 @@ pub fn integrate_each<const K: usize>(
             *yi = f(*xi);
         }
     };
-    integrate(each, breaks, tol, floor, max_panels, |_, _| false)
+    integrate(each, breaks, tol, floor, max_panels, |_, _| Points::Fifteen)
 }
 
 #[cfg(test)]
@@ -270,7 +314,7 @@ mod tests {
                 *y = [x.powi(10), x.powi(5) + 1.0, x.powi(12)];
             }
         };
-        let r = integrate(f, &[0.0, 1.0], 1.0, 0.0, 1, |_, _| true);
+        let r = integrate(f, &[0.0, 1.0], 1.0, 0.0, 1, |_, _| Points::Seven);
         assert_eq!(r.evaluations, 7);
         assert!((r.value[0] - 1.0 / 11.0).abs() < 1e-15, "{}", r.value[0]);
         assert!((r.value[1] - 7.0 / 6.0).abs() < 1e-15, "{}", r.value[1]);
@@ -283,7 +327,7 @@ mod tests {
                 *y = [x.powi(5) + 1.0, x.powi(10)];
             }
         };
-        let r = integrate(g, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| true);
+        let r = integrate(g, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Seven);
         assert!(r.relative_error > 1e-3, "{r:?}");
         let only_quintic = integrate(
             |x: &[f64], y: &mut [[f64; 1]]| {
@@ -295,9 +339,30 @@ mod tests {
             0.0,
             0.0,
             1,
-            |_, _| true,
+            |_, _| Points::Seven,
         );
         assert!(only_quintic.relative_error < 1e-15, "{only_quintic:?}");
+    }
+
+    #[test]
+    fn the_eleven_point_rule_is_exact_to_degree_sixteen_and_its_gauss_rule_to_nine() {
+        let f = |x: &[f64], y: &mut [[f64; 3]]| {
+            for (x, y) in x.iter().zip(y) {
+                *y = [x.powi(16), x.powi(9) + 1.0, x.powi(18)];
+            }
+        };
+        let r = integrate(f, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Eleven);
+        assert_eq!(r.evaluations, 11);
+        assert!((r.value[0] - 1.0 / 17.0).abs() < 1e-15, "{}", r.value[0]);
+        assert!((r.value[1] - 1.1).abs() < 1e-15, "{}", r.value[1]);
+        assert!((r.value[2] - 1.0 / 19.0).abs() > 1e-12, "{}", r.value[2]);
+        let g = |x: &[f64], y: &mut [[f64; 1]]| {
+            for (x, y) in x.iter().zip(y) {
+                *y = [x.powi(9) + 1.0];
+            }
+        };
+        let r = integrate(g, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Eleven);
+        assert!(r.relative_error < 1e-15, "{r:?}");
     }
 
     #[test]
@@ -314,6 +379,12 @@ mod tests {
                 *y = [x.exp()];
             }
         };
-        integrate(f, breaks, 1e-3, 0.0, 10, |a, b| b - a <= 0.2)
+        integrate(f, breaks, 1e-3, 0.0, 10, |a, b| {
+            if b - a <= 0.2 {
+                Points::Seven
+            } else {
+                Points::Fifteen
+            }
+        })
     }
 }
