@@ -44,6 +44,8 @@ pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
     /// hangs on the core by elements of one geometry (a spring and a damper at one point),
     /// so that its condensation is a rank-one update by a real `g gᵀ`.
     pub(super) link_g: [[f64; MAX_CORE]; N],
+    /// Per leaf, `−g gᵀ` (its condensation's pattern, formed once).
+    link_gg: [[[f64; MAX_CORE]; MAX_CORE]; N],
     pub(super) link_scale: [(f64, f64); N],
     /// Per road input, its tyre's coordinate (position), stiffness and damping: the road
     /// force `(k_t + jω c_t) r`.
@@ -117,6 +119,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 }
             }
         }
+        let link_gg = link_g.map(|g| g.map(|ga| g.map(|gb| -(ga * gb))));
         let mut road = [(0, 0.0, 0.0); W];
         for t in &mech.tyres {
             road[t.road] = (pos[t.wheel], t.stiffness, t.damping);
@@ -147,6 +150,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             perm,
             leaves,
             link_g,
+            link_gg,
             link_scale,
             road,
             outputs: terms,
@@ -340,10 +344,10 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             // link·linkᵀ/d = (λ²/d)·g gᵀ.
             let lam = lambda(l);
             let sigma = lam * lam * inv[l];
-            let g = &self.link_g[l];
+            let gg = &self.link_gg[l];
             for a in 0..MAX_CORE {
                 for b in a..MAX_CORE {
-                    s[a][b].add_scaled(&sigma, -(g[a] * g[b]));
+                    s[a][b].add_scaled(&sigma, gg[a][b]);
                 }
             }
         }
