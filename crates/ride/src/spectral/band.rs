@@ -1,7 +1,8 @@
 //! The band integral of response spectra: the adaptive Gauss–Kronrod integral over a road's
 //! band from panels placed on the response's peaks (estimated, or a mechanism's exact
 //! undamped modes by [`resonances`]) and short enough for the wheelbase delay's oscillating
-//! cross term (docs/MODEL.md, "The integral and its error").
+//! cross term, each by the shortest Kronrod rule its distance from the integrand's poles
+//! allows (docs/MODEL.md, "The integral and its error").
 
 use nalgebra::{DMatrix, SymmetricEigen};
 

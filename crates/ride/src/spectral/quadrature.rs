@@ -93,11 +93,11 @@ pub(crate) const K11: Rule = Rule {
 /// Which rule a panel takes: the caller's judgement of how smooth the integrand is on it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Points {
-    /// [`K15`]: exact to degree 22.
+    /// The 15-point Kronrod rule (7-point Gauss embedded): exact to degree 22.
     Fifteen,
-    /// [`K11`]: exact to degree 16.
+    /// The 11-point Kronrod rule (5-point Gauss embedded): exact to degree 16.
     Eleven,
-    /// [`K7`]: exact to degree 10.
+    /// The 7-point Kronrod rule (3-point Gauss embedded): exact to degree 10.
     Seven,
 }
 
@@ -220,7 +220,7 @@ pub struct Integral<const K: usize> {
 /// (sorted, inside [a, b]), until every component's error bound is at most `tol` of its
 /// integral (components below `floor` times the largest one are not refined for), using
 /// at most `max_panels` panels. A panel `[a, b]` takes the rule `points(a, b)` (the
-/// caller vouches for the integrand's smoothness on it where that is not [`K15`]). `f` is given the abscissae of all the panels
+/// caller vouches for the integrand's smoothness on it where that is not the 15-point rule). `f` is given the abscissae of all the panels
 /// it is to evaluate at once, and writes the integrands at each into its second argument.
 /// (Always inlined, so that a caller compiled for a vector unit has its loop compiled so.)
 #[inline(always)]

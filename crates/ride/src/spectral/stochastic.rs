@@ -14,11 +14,12 @@
 //! variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in `ln f` by adaptive
 //! Gauss–Kronrod ([`super::quadrature`]), from panels with an edge near every peak of the
 //! response ([`FrequencyResponse::peaks`]) and none spanning more than eight periods `1/τ`
-//! of the delay's cross term, until the difference of the 7- and 15-point rules is 1.5 % of
-//! every variance ([`VARIANCE_TOLERANCE`]). The 15-point estimate returned is far better:
-//! within 1.1·10⁻⁴ of a converged integral for every RMS value over 1000 random designs and
-//! roads, within 10⁻⁴ of a brute-force integral of the definition (tests). The response is
-//! evaluated at four frequencies at once, in the lanes of a vector register.
+//! of the delay's cross term — a 7- or 11-point rule where every pole is far from a panel,
+//! the 15-point one elsewhere — until the difference of each panel's Kronrod and Gauss rules
+//! is 1.5 % of every variance ([`VARIANCE_TOLERANCE`]). The Kronrod estimate returned is far
+//! better: within 1.1·10⁻⁴ of a converged integral for every RMS value over 1000 random
+//! designs and roads, within 10⁻⁴ of a brute-force integral of the definition (tests). The
+//! response is evaluated at four frequencies at once, in the lanes of a vector register.
 
 use num_complex::Complex64;
 
@@ -57,17 +58,17 @@ pub struct StochasticEvaluation {
     pub metrics: StochasticMetrics,
     /// Per ride output ([`RideOutput::ALL`]), the RMS value (unweighted).
     pub rms: [f64; RIDE_OUTPUTS],
-    /// The quadrature's stopping measure, `|K15 − G7|` relative to each variance (the worst):
-    /// a bound on the cruder 7-point rule, not on the returned values (see
+    /// The quadrature's stopping measure, `|K − G|` relative to each variance (the worst):
+    /// a bound on the cruder Gauss rules, not on the returned values (see
     /// [`VARIANCE_TOLERANCE`]).
     pub relative_error: f64,
     /// Frequencies at which the response was evaluated.
     pub frequencies: usize,
 }
 
-/// The quadrature's stopping rule: the summed `|K15 − G7|` of every variance at most this
-/// fraction of it. That bounds the 7-point Gauss estimate (0.75 % of an RMS value); the
-/// 15-point estimate returned is of far higher order, and its error is what the tests
+/// The quadrature's stopping rule: the summed `|K − G|` of every variance at most this
+/// fraction of it. That bounds the Gauss estimates (0.75 % of an RMS value); the Kronrod
+/// estimate returned is of far higher order, and its error is what the tests
 /// measure: at most 1.1·10⁻⁴ of an RMS value over 1000 random designs and roads (the
 /// `stochastic_accuracy` example; SPEC §7 asks 10⁻³), the same at 1 % (which made 39 % of
 /// the designs on a class-C front split the panel above the wheel hop for the roll
