@@ -14,6 +14,7 @@ mod output_form;
 mod peaks;
 pub mod quadrature;
 mod reference;
+mod solve;
 pub mod stochastic;
 pub mod synthesis;
 
