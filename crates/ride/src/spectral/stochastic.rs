@@ -102,6 +102,12 @@ impl PreparedRoad {
         road.validate()?;
         vehicle.validate()?;
         let (v, w) = (road.speed, road.spectrum.waviness);
+        let (wk, we) = (Weighting::Wk.power_form(), Weighting::We.power_form());
+        let mut weighting_poles = ([(0.0, 0.0); 8], 0);
+        for (slot, pole) in weighting_poles.0.iter_mut().zip(wk.poles().chain(we.poles())) {
+            *slot = pole_in_ln_f(pole);
+            weighting_poles.1 += 1;
+        }
         Ok(Self {
             road: *road,
             delay: vehicle.wheelbase() / v,
@@ -110,17 +116,9 @@ impl PreparedRoad {
             psd_scale: road.spectrum.gd0 * (v * N0).powf(w) / v,
             coherence_x: 2.0 * std::f64::consts::PI * vehicle.track_width / v,
             isotropic: (road.spectrum.coherence == Coherence::Isotropic).then(isotropic_table),
-            wk: Weighting::Wk.power_form(),
-            we: Weighting::We.power_form(),
-            weighting_poles: {
-                let mut poles = ([(0.0, 0.0); 8], 0);
-                let (wk, we) = (Weighting::Wk.power_form(), Weighting::We.power_form());
-                for (slot, pole) in poles.0.iter_mut().zip(wk.poles().chain(we.poles())) {
-                    *slot = pole_in_ln_f(pole);
-                    poles.1 += 1;
-                }
-                poles
-            },
+            wk,
+            we,
+            weighting_poles,
         })
     }
 
@@ -276,9 +274,9 @@ impl PreparedRoad {
 
     /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at four
     /// frequencies at once, into `out`: [`PreparedRoad::response_psd`] and the ISO 2631
-    /// weightings in one piece of vector code. The quadrature calls it through this entry
-    /// (its body always inlined into the quadrature's loop compiled to 45 % more
-    /// instructions; marked never to inline, 2 % more).
+    /// weightings in one piece of vector code, the entry that [`PreparedRoad::integrands_ln`]'s
+    /// AVX2 loop calls (the same body inlined into the quadrature's own loop once cost 45 %
+    /// more instructions).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn integrands_lanes_avx2<const L: usize>(
