@@ -9,7 +9,7 @@ use nalgebra::{DMatrix, SymmetricEigen};
 use crate::elements::Mechanism;
 use crate::error::RideError;
 use crate::spectral::lanes::{exp_lanes, padded};
-use crate::spectral::quadrature::{integrate, Integral, Points, NODES, PANELS_AT_ONCE};
+use crate::spectral::quadrature::{integrate, Integral, Points};
 
 /// Undamped natural frequencies (Hz) with their modal damping ratios `φᵀCφ/(2ω)` of the
 /// mass-normalised modes of a mechanism of `N` coordinates: where its response peaks, and
@@ -49,7 +49,7 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
 /// `period` (Hz) is the shortest period in f of an oscillating factor of the integrand
 /// (`1/τ` for the wheelbase delay's `e^{jωτ}`; `f64::INFINITY` if none): no starting
 /// panel spans more than [`MAX_PERIODS_PER_PANEL`] of them. `psd` is given many frequencies
-/// at once (four starting panels', then two halves' at a time) and writes the PSDs at
+/// four at a time (a short last chunk padded with its final one) and writes the PSDs at
 /// each into its second argument. The `peaks` are taken as all the integrand's poles (see
 /// [`band_integral_ln`] for others). (Always inlined, like [`integrate`].)
 #[inline(always)]
@@ -60,24 +60,41 @@ pub fn band_integral<const K: usize>(
     tol: f64,
     mut psd: impl FnMut(&[f64], &mut [[f64; K]]),
 ) -> Integral<K> {
-    let mut f = Vec::with_capacity(NODES * PANELS_AT_ONCE);
-    let integrand = |u: &[f64], y: &mut [[f64; K]]| {
-        f.clear();
-        for u in u.chunks(4) {
-            let e = exp_lanes::<4>(&padded(u));
-            f.extend_from_slice(&e[..u.len()]);
-        }
-        psd(&f, y);
-        for (yi, fi) in y.iter_mut().zip(&f) {
-            scale_by(yi, *fi);
-        }
-    };
+    let integrand = |u: &[f64], y: &mut [[f64; K]]| in_ln_f(u, y, |f, y| psd(f, y));
     band_integral_ln(band, peaks, &[], period, tol, integrand)
 }
 
+/// The integrands in `ln f`, `f·G(f)` at `f = e^u`, for the abscissae `u` into `out`:
+/// `kernel` writes `G` at four frequencies at a time (a short last chunk padded with its
+/// final one, the padding's values discarded), then each is scaled by its `f`
+/// (`d f = f d(ln f)`). The loop of [`band_integral`] and of a caller of
+/// [`band_integral_ln`] whose kernel is vector code (always inlined, so that it is
+/// compiled as that caller is).
+#[inline(always)]
+pub(crate) fn in_ln_f<const K: usize>(
+    u: &[f64],
+    out: &mut [[f64; K]],
+    mut kernel: impl FnMut(&[f64; 4], &mut [[f64; K]; 4]),
+) {
+    for (u, out) in u.chunks(4).zip(out.chunks_mut(4)) {
+        let f = exp_lanes::<4>(&padded(u));
+        match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
+            Ok(full) => kernel(&f, full),
+            Err(_) => {
+                let mut y = [[0.0; K]; 4];
+                kernel(&f, &mut y);
+                out.copy_from_slice(&y[..out.len()]);
+            }
+        }
+        for (y, f) in out.iter_mut().zip(f) {
+            scale_by(y, f);
+        }
+    }
+}
+
 /// [`band_integral`] with the integrand in `ln f`: given abscissae `u`, `integrand` writes
-/// `f·G(f)` at `f = e^u` (`d f = f d(ln f)`; [`exp_lanes`] and [`scale_by`] are the form
-/// [`band_integral`] uses). For a caller that computes `e^u` itself, e.g. in vector code.
+/// `f·G(f)` at `f = e^u` (`d f = f d(ln f)`; [`in_ln_f`] is the form [`band_integral`]
+/// uses). For a caller that runs that loop itself, e.g. compiled for a vector unit.
 /// `poles` are the integrand's poles besides the `peaks` (e.g. a weighting filter's), in
 /// `ln f` ([`pole_in_ln_f`]): with the peaks they decide which panels are far enough from
 /// every pole for the 7-point rule ([`SEVEN_POINT_RHO`]).

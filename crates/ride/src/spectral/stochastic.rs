@@ -28,10 +28,10 @@ use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
 use crate::road::spectrum::{Coherence, RandomRoad, N0};
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
-use crate::spectral::band::{band_integral_ln, pole_in_ln_f, scale_by};
+use crate::spectral::band::{band_integral_ln, in_ln_f, pole_in_ln_f};
 use crate::spectral::coherence::{isotropic_table, IsotropicTable};
 use crate::spectral::frf::FrequencyResponse;
-use crate::spectral::lanes::{exp_lanes, padded, Lanes};
+use crate::spectral::lanes::Lanes;
 use crate::spectral::metrics::{integrands, K};
 pub use crate::spectral::metrics::{
     StochasticMetric, StochasticMetrics, AV_FACTORS, STOCHASTIC_CODES, STOCHASTIC_UNITS,
@@ -213,7 +213,7 @@ impl PreparedRoad {
         peaks: &[(f64, f64)],
     ) -> Integral<K> {
         self.integrate_with(peaks, |u, out| {
-            self.integrands_ln(u, out, |f, y| self.integrands_lanes_inline(frf, f, y))
+            in_ln_f(u, out, |f, y| self.integrands_lanes_inline(frf, f, y))
         })
     }
 
@@ -244,38 +244,13 @@ impl PreparedRoad {
     #[target_feature(enable = "avx2")]
     unsafe fn integrands_ln_avx2(&self, frf: &FullCarResponse, u: &[f64], out: &mut [[f64; K]]) {
         // SAFETY (of the kernel's call): this function runs only where AVX2 is.
-        self.integrands_ln(u, out, |f, y| unsafe { self.integrands_lanes_avx2(frf, f, y) })
-    }
-
-    /// `f·G(f)` at `f = e^u` from `kernel`, the integrands at four frequencies.
-    #[inline(always)]
-    fn integrands_ln(
-        &self,
-        u: &[f64],
-        out: &mut [[f64; K]],
-        kernel: impl Fn(&[f64; 4], &mut [[f64; K]; 4]),
-    ) {
-        for (u, out) in u.chunks(4).zip(out.chunks_mut(4)) {
-            // Four frequencies at a time (a short chunk padded with its last).
-            let f = exp_lanes::<4>(&padded(u));
-            match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
-                Ok(full) => kernel(&f, full),
-                Err(_) => {
-                    let mut y = [[0.0; K]; 4];
-                    kernel(&f, &mut y);
-                    out.copy_from_slice(&y[..out.len()]);
-                }
-            }
-            for (y, f) in out.iter_mut().zip(f) {
-                scale_by(y, f);
-            }
-        }
+        in_ln_f(u, out, |f, y| unsafe { self.integrands_lanes_avx2(frf, f, y) })
     }
 
     /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at four
     /// frequencies at once, into `out`: [`PreparedRoad::response_psd`] and the ISO 2631
-    /// weightings in one piece of vector code, the entry that [`PreparedRoad::integrands_ln`]'s
-    /// AVX2 loop calls (the same body inlined into the quadrature's own loop once cost 45 %
+    /// weightings in one piece of vector code, the entry that the AVX2 loop of
+    /// `integrands_ln_avx2` calls (the same body inlined into the quadrature's own loop once cost 45 %
     /// more instructions).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
