@@ -160,11 +160,6 @@ fn nearest_pole(a: f64, b: f64, poles: &[(f64, f64)]) -> f64 {
     semi + (semi * semi - 1.0).sqrt()
 }
 
-/// The narrowest peak's damping ratio (its half-width in `ln f`), within [10⁻³, 0.5].
-fn narrowest(peaks: &[(f64, f64)]) -> f64 {
-    peaks.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min)
-}
-
 /// The change of variable's factor: `y ← f·y`, component by component.
 #[inline(always)]
 pub fn scale_by<const K: usize>(y: &mut [f64; K], f: f64) {
@@ -197,7 +192,7 @@ fn breakpoints(band: (f64, f64), peaks: &[(f64, f64)], period: f64) -> Vec<f64> 
     let mut b = vec![lo, hi];
     b.extend(peaks.iter().map(|r| r.0.ln()).filter(|x| *x > lo && *x < hi));
     b.sort_by(f64::total_cmp);
-    let narrowest = narrowest(peaks);
+    let narrowest = peaks.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min);
     let mut out: Vec<f64> = Vec::with_capacity(b.len() + 8);
     for x in b {
         match out.last() {

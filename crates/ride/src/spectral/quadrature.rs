@@ -2,8 +2,9 @@
 //!
 //! Every panel is integrated by the 15-point Kronrod rule, or, where the caller knows the
 //! integrand to be smooth on the panel's scale (every pole far from it), by the 7-point
-//! or 11-point one; the embedded Gauss rule (7, 5 or 3 points) on the same nodes gives `|K − G|`, a bound on the error of G and so, for smooth integrands, a
-//! generous one on K's (whose error is of far higher order). The panel with the largest
+//! or 11-point one; the embedded Gauss rule (7, 5 or 3 points) on the same nodes gives
+//! `|K − G|`, a bound on the error of G and so, for smooth integrands, a generous one on
+//! K's (whose error is of far higher order). The panel with the largest
 //! error relative to its component's total is halved until every component's summed
 //! error bound is within the relative tolerance, or the panel budget is spent. The
 //! 15-point nodes and weights are those of QUADPACK's `qk15` (Piessens et al. 1983); the
@@ -13,7 +14,7 @@
 /// A Kronrod rule with its embedded Gauss rule: the positive half of the nodes on
 /// [−1, 1] (x = 0 last), the Kronrod weights, and the Gauss weights at the nodes of odd
 /// index (1, 3, …, the centre last).
-#[derive(Debug, PartialEq)]
+#[derive(Debug)]
 pub(crate) struct Rule {
     x: &'static [f64],
     wk: &'static [f64],
@@ -220,8 +221,9 @@ pub struct Integral<const K: usize> {
 /// (sorted, inside [a, b]), until every component's error bound is at most `tol` of its
 /// integral (components below `floor` times the largest one are not refined for), using
 /// at most `max_panels` panels. A panel `[a, b]` takes the rule `points(a, b)` (the
-/// caller vouches for the integrand's smoothness on it where that is not the 15-point rule). `f` is given the abscissae of all the panels
-/// it is to evaluate at once, and writes the integrands at each into its second argument.
+/// caller vouches for the integrand's smoothness on it where that is not the 15-point
+/// rule). `f` is given the abscissae of all the panels it is to evaluate at once, and
+/// writes the integrands at each into its second argument.
 /// (Always inlined, so that a caller compiled for a vector unit has its loop compiled so.)
 #[inline(always)]
 pub fn integrate<const K: usize>(
@@ -270,18 +272,24 @@ pub fn integrate<const K: usize>(
 
 /// [`integrate`] for an integrand of one abscissa at a time.
 pub fn integrate_each<const K: usize>(
-    mut f: impl FnMut(f64) -> [f64; K],
+    f: impl FnMut(f64) -> [f64; K],
     breaks: &[f64],
     tol: f64,
     floor: f64,
     max_panels: usize,
 ) -> Integral<K> {
-    let each = |x: &[f64], y: &mut [[f64; K]]| {
+    integrate(pointwise(f), breaks, tol, floor, max_panels, |_, _| Points::Fifteen)
+}
+
+/// An integrand of many abscissae at once from one of one abscissa.
+fn pointwise<const K: usize>(
+    mut f: impl FnMut(f64) -> [f64; K],
+) -> impl FnMut(&[f64], &mut [[f64; K]]) {
+    move |x: &[f64], y: &mut [[f64; K]]| {
         for (xi, yi) in x.iter().zip(y) {
             *yi = f(*xi);
         }
-    };
-    integrate(each, breaks, tol, floor, max_panels, |_, _| Points::Fifteen)
+    }
 }
 
 #[cfg(test)]
@@ -309,11 +317,7 @@ mod tests {
 
     #[test]
     fn the_seven_point_rule_is_exact_to_degree_ten_and_its_gauss_rule_to_five() {
-        let f = |x: &[f64], y: &mut [[f64; 3]]| {
-            for (x, y) in x.iter().zip(y) {
-                *y = [x.powi(10), x.powi(5) + 1.0, x.powi(12)];
-            }
-        };
+        let f = pointwise(|x: f64| [x.powi(10), x.powi(5) + 1.0, x.powi(12)]);
         let r = integrate(f, &[0.0, 1.0], 1.0, 0.0, 1, |_, _| Points::Seven);
         assert_eq!(r.evaluations, 7);
         assert!((r.value[0] - 1.0 / 11.0).abs() < 1e-15, "{}", r.value[0]);
@@ -322,45 +326,23 @@ mod tests {
         assert!((r.value[2] - 1.0 / 13.0).abs() > 1e-9, "{}", r.value[2]);
         // The embedded 3-point Gauss rule is exact to degree 5: no error estimate for x⁵ + 1,
         // and one for x¹⁰ (its error).
-        let g = |x: &[f64], y: &mut [[f64; 2]]| {
-            for (x, y) in x.iter().zip(y) {
-                *y = [x.powi(5) + 1.0, x.powi(10)];
-            }
-        };
+        let g = pointwise(|x: f64| [x.powi(5) + 1.0, x.powi(10)]);
         let r = integrate(g, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Seven);
         assert!(r.relative_error > 1e-3, "{r:?}");
-        let only_quintic = integrate(
-            |x: &[f64], y: &mut [[f64; 1]]| {
-                for (x, y) in x.iter().zip(y) {
-                    *y = [x.powi(5) + 1.0];
-                }
-            },
-            &[0.0, 1.0],
-            0.0,
-            0.0,
-            1,
-            |_, _| Points::Seven,
-        );
+        let quintic = pointwise(|x: f64| [x.powi(5) + 1.0]);
+        let only_quintic = integrate(quintic, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Seven);
         assert!(only_quintic.relative_error < 1e-15, "{only_quintic:?}");
     }
 
     #[test]
     fn the_eleven_point_rule_is_exact_to_degree_sixteen_and_its_gauss_rule_to_nine() {
-        let f = |x: &[f64], y: &mut [[f64; 3]]| {
-            for (x, y) in x.iter().zip(y) {
-                *y = [x.powi(16), x.powi(9) + 1.0, x.powi(18)];
-            }
-        };
+        let f = pointwise(|x: f64| [x.powi(16), x.powi(9) + 1.0, x.powi(18)]);
         let r = integrate(f, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Eleven);
         assert_eq!(r.evaluations, 11);
         assert!((r.value[0] - 1.0 / 17.0).abs() < 1e-15, "{}", r.value[0]);
         assert!((r.value[1] - 1.1).abs() < 1e-15, "{}", r.value[1]);
         assert!((r.value[2] - 1.0 / 19.0).abs() > 1e-12, "{}", r.value[2]);
-        let g = |x: &[f64], y: &mut [[f64; 1]]| {
-            for (x, y) in x.iter().zip(y) {
-                *y = [x.powi(9) + 1.0];
-            }
-        };
+        let g = pointwise(|x: f64| [x.powi(9) + 1.0]);
         let r = integrate(g, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Eleven);
         assert!(r.relative_error < 1e-15, "{r:?}");
     }
@@ -374,11 +356,7 @@ mod tests {
     }
 
     fn integrate_mixed(breaks: &[f64]) -> Integral<1> {
-        let f = |x: &[f64], y: &mut [[f64; 1]]| {
-            for (x, y) in x.iter().zip(y) {
-                *y = [x.exp()];
-            }
-        };
+        let f = pointwise(|x: f64| [x.exp()]);
         integrate(f, breaks, 1e-3, 0.0, 10, |a, b| {
             if b - a <= 0.2 {
                 Points::Seven
