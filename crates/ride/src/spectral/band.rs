@@ -71,7 +71,7 @@ pub fn band_integral<const K: usize>(
 /// [`band_integral_ln`] whose kernel is vector code (always inlined, so that it is
 /// compiled as that caller is).
 #[inline(always)]
-pub(crate) fn in_ln_f<const K: usize>(
+pub fn in_ln_f<const K: usize>(
     u: &[f64],
     out: &mut [[f64; K]],
     mut kernel: impl FnMut(&[f64; 4], &mut [[f64; K]; 4]),
