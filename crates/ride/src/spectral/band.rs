@@ -189,11 +189,12 @@ pub const MAX_PANEL_RATIO: f64 = 5.0;
 /// neighbours, and the adaptive halving resolves it.
 fn breakpoints(band: (f64, f64), peaks: &[(f64, f64)], period: f64) -> Vec<f64> {
     let (lo, hi) = (band.0.ln(), band.1.ln());
-    let mut b = vec![lo, hi];
+    let mut b = Vec::with_capacity(peaks.len() + 2);
+    b.extend([lo, hi]);
     b.extend(peaks.iter().map(|r| r.0.ln()).filter(|x| *x > lo && *x < hi));
     b.sort_by(f64::total_cmp);
     let narrowest = peaks.iter().map(|r| r.1.clamp(1e-3, 0.5)).fold(0.5, f64::min);
-    let mut out: Vec<f64> = Vec::with_capacity(b.len() + 8);
+    let mut out: Vec<f64> = Vec::with_capacity(2 * b.len() + 8);
     for x in b {
         match out.last() {
             Some(&last) if x - last < 0.25 * narrowest && x < hi => {}
@@ -211,10 +212,13 @@ fn breakpoints(band: (f64, f64), peaks: &[(f64, f64)], period: f64) -> Vec<f64> 
         out.push(hi);
     }
     // Split panels that span too many periods, evenly in f.
-    let mut capped: Vec<f64> = Vec::with_capacity(out.len() + 8);
+    let mut capped: Vec<f64> = Vec::with_capacity(2 * out.len() + 8);
     capped.push(out[0]);
+    // (Each edge's frequency found once: it ends one panel and starts the next.)
+    let mut edge = out[0].exp();
     for w in out.windows(2) {
-        let (a, b) = (w[0].exp(), w[1].exp());
+        let (a, b) = (edge, w[1].exp());
+        edge = b;
         let periods = (b - a) / period;
         let pieces = (periods / MAX_PERIODS_PER_PANEL).ceil().clamp(1.0, 1e3) as usize;
         for k in 1..pieces {
