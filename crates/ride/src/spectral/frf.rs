@@ -93,9 +93,10 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             is_leaf[N - 1] = false;
         }
         let mut perm = [0usize; N];
-        let order: Vec<usize> =
-            (0..N).filter(|&i| is_leaf[i]).chain((0..N).filter(|&i| !is_leaf[i])).collect();
-        perm.copy_from_slice(&order);
+        let order = (0..N).filter(|&i| is_leaf[i]).chain((0..N).filter(|&i| !is_leaf[i]));
+        for (p, i) in perm.iter_mut().zip(order) {
+            *p = i;
+        }
         let leaves = is_leaf.iter().filter(|l| **l).count();
         let mut pos = [0usize; N];
         for (p, &i) in perm.iter().enumerate() {
@@ -124,7 +125,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         for t in &mech.tyres {
             road[t.road] = (pos[t.wheel], t.stiffness, t.damping);
         }
-        let mut terms = [OutputForm::new(Output::Displacement(0), mech)?; O];
+        let mut terms = [OutputForm::NONE; O];
         for (t, &o) in terms.iter_mut().zip(outputs) {
             *t = OutputForm::new(o, mech)?;
             for term in &mut t.q[..t.nq] {

@@ -22,6 +22,9 @@ pub(crate) struct OutputForm {
 }
 
 impl OutputForm {
+    /// No output (zero): the value an array of them starts from.
+    pub(crate) const NONE: Self = Self { q: [(0, 0.0); MAX_TERMS], nq: 0, r: None, p: [0.0; 3] };
+
     pub(crate) fn new(o: Output, mech: &Mechanism) -> Result<Self, RideError> {
         let single = |j: usize, p: [f64; 3]| {
             let mut q = [(0, 0.0); MAX_TERMS];
@@ -33,9 +36,17 @@ impl OutputForm {
             Output::Velocity(j) => single(j, [0.0, 1.0, 0.0]),
             Output::Displacement(j) => single(j, [1.0, 0.0, 0.0]),
             Output::Deflection(s) => {
-                let mut g = vec![0.0; mech.dof()];
-                mech.springs[s].deflection_into(&mut g);
-                let mut t = Self { q: [(0, 0.0); MAX_TERMS], nq: 0, r: None, p: [1.0, 0.0, 0.0] };
+                // The deflection row on the stack for the models of this crate (it is built
+                // for every design), on the heap beyond.
+                let (mut stack, mut heap) = ([0.0; 16], Vec::new());
+                let g: &mut [f64] = if mech.dof() <= stack.len() {
+                    &mut stack[..mech.dof()]
+                } else {
+                    heap.resize(mech.dof(), 0.0);
+                    &mut heap
+                };
+                mech.springs[s].deflection_into(g);
+                let mut t = Self { p: [1.0, 0.0, 0.0], ..Self::NONE };
                 for (j, &v) in g.iter().enumerate().filter(|(_, v)| **v != 0.0) {
                     if t.nq == MAX_TERMS {
                         return Err(RideError::InvalidModel(format!(
