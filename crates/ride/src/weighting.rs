@@ -65,8 +65,9 @@ impl PowerForm {
         let mut p = [1.0; L];
         for s in &self.sections[..self.n] {
             for l in 0..L {
-                let num = (s.b[0] - s.b[2] * w2[l]).powi(2) + (s.b[1] * w[l]).powi(2);
-                let den = (s.a[0] - w2[l]).powi(2) + (s.a[1] * w[l]).powi(2);
+                let (nr, ni) = ((-s.b[2]).mul_add(w2[l], s.b[0]), s.b[1] * w[l]);
+                let (dr, di) = (s.a[0] - w2[l], s.a[1] * w[l]);
+                let (num, den) = (nr.mul_add(nr, ni * ni), dr.mul_add(dr, di * di));
                 p[l] *= num / den;
             }
         }

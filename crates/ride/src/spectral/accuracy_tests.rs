@@ -28,8 +28,9 @@ fn every_rms_value_is_within_3e_4_of_the_converged_reference_over_random_designs
 
 #[test]
 fn the_vector_unit_and_the_baseline_instruction_set_give_the_same_bits() {
-    // On a CPU with AVX2 `integrate` runs the quadrature and the integrands compiled for it;
-    // the portable build of the same code must agree bit for bit (no fused multiply-add).
+    // On a CPU with AVX2 and FMA `integrate` runs the quadrature and the integrands compiled
+    // for them; the portable build of the same code must agree bit for bit (its fused
+    // multiply–adds are libm's `fma`, exactly rounded like the instruction).
     let v = Vehicle::default();
     let mut rng = ChaCha8Rng::seed_from_u64(23);
     for coherence in [Coherence::Isotropic, Coherence::Independent, Coherence::Identical] {

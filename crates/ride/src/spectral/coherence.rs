@@ -120,7 +120,7 @@ fn clenshaw<const L: usize>(c: &[[f64; L]; POINTS], t: &[f64; L]) -> [f64; L] {
     let (mut b1, mut b2) = ([0.0; L], [0.0; L]);
     for ck in c[1..].iter().rev() {
         for l in 0..L {
-            let b0 = 2.0 * t[l] * b1[l] - b2[l] + ck[l];
+            let b0 = (2.0 * t[l]).mul_add(b1[l], ck[l] - b2[l]);
             b2[l] = b1[l];
             b1[l] = b0;
         }

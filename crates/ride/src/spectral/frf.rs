@@ -184,22 +184,22 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     }
 
     /// [`FrequencyResponse::combined`] at `L` frequencies at once, lane by lane (compiled
-    /// for AVX2 where the CPU has it: four frequencies per register, no FMA, the same bits).
+    /// for AVX2 and FMA where the CPU has them: four frequencies per register, the same bits).
     pub fn combined_lanes<const P: usize, const L: usize>(
         &self,
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],
     ) -> [[Lanes<L>; P]; O] {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
+        if crate::spectral::lanes::has_avx2_fma() {
+            // SAFETY: the CPU supports AVX2 and FMA, checked just above.
             return unsafe { self.combined_lanes_avx2(omega, inputs) };
         }
         self.combined_lanes_inline(omega, inputs)
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     unsafe fn combined_lanes_avx2<const P: usize, const L: usize>(
         &self,
         omega: &[f64; L],

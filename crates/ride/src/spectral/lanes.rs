@@ -1,8 +1,21 @@
 //! `L` complex numbers side by side (structure of arrays), so that the same complex
 //! arithmetic at `L` frequencies runs in the lanes of one vector register: the form in
 //! which the frequency response is evaluated for quadrature.
+//!
+//! Products are summed by fused multiply–adds (`f64::mul_add`, one rounding each): one
+//! instruction each in the code compiled for AVX2 and FMA ([`has_avx2_fma`]), a call to
+//! libm's `fma` in the portable build, which gives the same bits (an FMA is exactly
+//! rounded wherever it is computed).
 
 use std::ops::{Add, AddAssign, Mul, Sub, SubAssign};
+
+/// Whether the CPU has AVX2 and FMA, for which the hot loops are compiled a second time
+/// (four frequencies per register, a fused multiply–add per instruction).
+#[cfg(target_arch = "x86_64")]
+#[inline]
+pub(crate) fn has_avx2_fma() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
 
 /// 1.5·2⁵²: `x + SHIFT − SHIFT` rounds x (|x| < 2⁵¹) to the nearest integer, which is then
 /// the low bits of `x + SHIFT` — the argument reduction of [`Lanes::unit_phasor`] and
@@ -68,9 +81,9 @@ impl<const L: usize> Lanes<L> {
             let quadrant = shifted.to_bits() & 3;
             let r = ((theta[l] - k * P1) - k * P2) - k * P3;
             let z = r * r;
-            let horner = |c: &[f64; 6]| c.iter().fold(0.0, |acc, &ci| acc * z + ci);
-            let sin = r + r * z * horner(&SIN);
-            let cos = 1.0 - 0.5 * z + z * z * horner(&COS);
+            let horner = |c: &[f64; 6]| c.iter().fold(0.0, |acc: f64, &ci| acc.mul_add(z, ci));
+            let sin = (r * z).mul_add(horner(&SIN), r);
+            let cos = (z * z).mul_add(horner(&COS), (-0.5f64).mul_add(z, 1.0));
             // Quadrants 0..3: (sin, cos), (cos, −sin), (−sin, −cos), (−cos, sin), by bit
             // selection and sign flips (no branch, so that the lanes stay in one register).
             let swap = (quadrant & 1).wrapping_neg();
@@ -89,7 +102,7 @@ impl<const L: usize> Lanes<L> {
     pub fn norm_sqr(&self) -> [f64; L] {
         let mut out = [0.0; L];
         for l in 0..L {
-            out[l] = self.re[l] * self.re[l] + self.im[l] * self.im[l];
+            out[l] = self.re[l].mul_add(self.re[l], self.im[l] * self.im[l]);
         }
         out
     }
@@ -99,7 +112,7 @@ impl<const L: usize> Lanes<L> {
     pub fn inv(&self) -> Self {
         let mut out = Self::ZERO;
         for l in 0..L {
-            let n = 1.0 / (self.re[l] * self.re[l] + self.im[l] * self.im[l]);
+            let n = 1.0 / self.re[l].mul_add(self.re[l], self.im[l] * self.im[l]);
             out.re[l] = self.re[l] * n;
             out.im[l] = -self.im[l] * n;
         }
@@ -111,7 +124,7 @@ impl<const L: usize> Lanes<L> {
     pub fn dot_conj_re(&self, b: &Self) -> [f64; L] {
         let mut out = [0.0; L];
         for l in 0..L {
-            out[l] = self.re[l] * b.re[l] + self.im[l] * b.im[l];
+            out[l] = self.re[l].mul_add(b.re[l], self.im[l] * b.im[l]);
         }
         out
     }
@@ -120,8 +133,8 @@ impl<const L: usize> Lanes<L> {
     #[inline(always)]
     pub fn add_scaled(&mut self, z: &Self, c: f64) {
         for l in 0..L {
-            self.re[l] += z.re[l] * c;
-            self.im[l] += z.im[l] * c;
+            self.re[l] = z.re[l].mul_add(c, self.re[l]);
+            self.im[l] = z.im[l].mul_add(c, self.im[l]);
         }
     }
 
@@ -215,8 +228,8 @@ impl<const L: usize> Mul for Lanes<L> {
     fn mul(self, b: Self) -> Self {
         let mut out = Self::ZERO;
         for l in 0..L {
-            out.re[l] = self.re[l] * b.re[l] - self.im[l] * b.im[l];
-            out.im[l] = self.re[l] * b.im[l] + self.im[l] * b.re[l];
+            out.re[l] = self.re[l].mul_add(b.re[l], -(self.im[l] * b.im[l]));
+            out.im[l] = self.re[l].mul_add(b.im[l], self.im[l] * b.re[l]);
         }
         out
     }

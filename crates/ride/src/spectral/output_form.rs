@@ -83,7 +83,7 @@ impl OutputForm {
     #[inline(always)]
     pub(crate) fn factor_of<const L: usize>(p: &[f64; 3], omega: &[f64; L]) -> Lanes<L> {
         let [p0, p1, p2] = *p;
-        Lanes::new(omega.map(|w| p0 - p2 * (w * w)), omega.map(|w| p1 * w))
+        Lanes::new(omega.map(|w| (-p2).mul_add(w * w, p0)), omega.map(|w| p1 * w))
     }
 
     /// `z` for two sets of coordinates and road inputs at once (one pass over the terms;

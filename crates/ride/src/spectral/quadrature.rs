@@ -151,9 +151,9 @@ fn combine<const K: usize>(a: f64, b: f64, rule: &Rule, y: &[[f64; K]]) -> Panel
     for (i, yi) in y.iter().enumerate() {
         let j = if i == 2 * centre { centre } else { i / 2 };
         for k in 0..K {
-            kron[k] += rule.wk[j] * yi[k];
+            kron[k] = rule.wk[j].mul_add(yi[k], kron[k]);
             if j % 2 == 1 {
-                gauss[k] += rule.wg[j / 2] * yi[k];
+                gauss[k] = rule.wg[j / 2].mul_add(yi[k], gauss[k]);
             }
         }
     }

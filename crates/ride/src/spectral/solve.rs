@@ -40,7 +40,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             let m = if p == q { self.m[p] } else { 0.0 };
             let mut z = Lanes::ZERO;
             for l in 0..L {
-                z.re[l] = self.k[q][p] - w2[l] * m;
+                z.re[l] = (-w2[l]).mul_add(m, self.k[q][p]);
                 z.im[l] = omega[l] * self.c[q][p];
             }
             z

@@ -195,12 +195,12 @@ impl PreparedRoad {
     }
 
     /// The band integral of the [`K`] integrands for a car's response with panels on its
-    /// `peaks`, the quadrature's own arithmetic compiled for AVX2 too where the CPU has it
-    /// (dispatched once per design; the same bits either way).
+    /// `peaks`, the quadrature's own arithmetic compiled for AVX2 and FMA too where the CPU
+    /// has them (dispatched once per design; the same bits either way).
     pub(crate) fn integrate(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
+        if crate::spectral::lanes::has_avx2_fma() {
+            // SAFETY: the CPU supports AVX2 and FMA, checked just above.
             return unsafe { self.integrate_avx2(frf, peaks) };
         }
         self.integrate_portable(frf, peaks)
@@ -218,9 +218,9 @@ impl PreparedRoad {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     unsafe fn integrate_avx2(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
-        // SAFETY (of the call): this function runs only where AVX2 is.
+        // SAFETY (of the call): this function runs only where AVX2 and FMA are.
         self.integrate_with(peaks, |u, out| unsafe { self.integrands_ln_avx2(frf, u, out) })
     }
 
@@ -236,14 +236,14 @@ impl PreparedRoad {
         band_integral_ln(band, peaks, &poles[..*count], period, VARIANCE_TOLERANCE, integrand)
     }
 
-    /// The integrands in `ln f` at the abscissae `u`, into `out`, compiled for AVX2: the
-    /// frequencies `e^u`, the kernel four at a time, the factor `f` of `d f = f d(ln f)`.
+    /// The integrands in `ln f` at the abscissae `u`, into `out`, compiled for AVX2 and FMA:
+    /// the frequencies `e^u`, the kernel four at a time, the factor `f` of `d f = f d(ln f)`.
     /// (Its own function so that this loop, too, is vector code: as a closure of the
     /// quadrature it was compiled for the baseline.)
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     unsafe fn integrands_ln_avx2(&self, frf: &FullCarResponse, u: &[f64], out: &mut [[f64; K]]) {
-        // SAFETY (of the kernel's call): this function runs only where AVX2 is.
+        // SAFETY (of the kernel's call): this function runs only where AVX2 and FMA are.
         in_ln_f(u, out, |f, y| unsafe { self.integrands_lanes_avx2(frf, f, y) })
     }
 
@@ -253,7 +253,7 @@ impl PreparedRoad {
     /// `integrands_ln_avx2` calls (the same body inlined into the quadrature's own loop once cost 45 %
     /// more instructions).
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     unsafe fn integrands_lanes_avx2<const L: usize>(
         &self,
         frf: &FullCarResponse,
