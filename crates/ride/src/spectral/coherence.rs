@@ -49,37 +49,24 @@ impl IsotropicTable {
         Self { first, pieces }
     }
 
-    /// γ at `L` arguments at once: each lane's piece found from its bits, the recurrence
-    /// in the lanes of a vector register.
+    /// γ at `L` arguments at once: each lane's piece found from its bits, and its
+    /// recurrence run on that piece's coefficients where they lie (four lanes' recurrences
+    /// interleave; gathering the coefficients into vector lanes first cost more than the
+    /// recurrence).
     #[inline(always)]
     pub(crate) fn at_lanes<const L: usize>(&self, x: &[f64; L]) -> [f64; L] {
-        const NONE: [f64; POINTS] = [0.0; POINTS];
-        let mut inside = [false; L];
-        let mut coefficients = [[0.0; L]; POINTS];
-        let (mut middle, mut width) = ([0.0; L], [1.0; L]);
+        let mut out = [0.0; L];
         for l in 0..L {
             let p =
                 (exponent(x[l]) - self.first) * PER_OCTAVE + ((x[l].to_bits() >> 50) & 3) as i64;
-            inside[l] = x[l] < X_ZERO && p >= 0 && (p as usize) < self.pieces.len();
-            let c = if inside[l] {
+            out[l] = if x[l] >= X_ZERO {
+                0.0
+            } else if p >= 0 && (p as usize) < self.pieces.len() {
                 let (a, b) = bounds(self.first, p as usize);
-                (middle[l], width[l]) = (a + b, b - a);
-                &self.pieces[p as usize]
+                clenshaw(&self.pieces[p as usize], (2.0 * x[l] - (a + b)) / (b - a))
             } else {
-                &NONE
+                Coherence::Isotropic.at_argument(x[l])
             };
-            for (k, ck) in c.iter().enumerate() {
-                coefficients[k][l] = *ck;
-            }
-        }
-        let t: [f64; L] = std::array::from_fn(|l| (2.0 * x[l] - middle[l]) / width[l]);
-        let mut out = clenshaw(&coefficients, &t);
-        for l in 0..L {
-            if x[l] >= X_ZERO {
-                out[l] = 0.0;
-            } else if !inside[l] {
-                out[l] = Coherence::Isotropic.at_argument(x[l]);
-            }
         }
         out
     }
@@ -114,18 +101,16 @@ fn chebyshev(a: f64, b: f64, f: impl Fn(f64) -> f64) -> [f64; POINTS] {
     })
 }
 
-/// `Σ' c_k T_k(t)` (the first term halved) by Clenshaw's recurrence, per lane.
+/// `Σ' c_k T_k(t)` (the first term halved) by Clenshaw's recurrence.
 #[inline(always)]
-fn clenshaw<const L: usize>(c: &[[f64; L]; POINTS], t: &[f64; L]) -> [f64; L] {
-    let (mut b1, mut b2) = ([0.0; L], [0.0; L]);
-    for ck in c[1..].iter().rev() {
-        for l in 0..L {
-            let b0 = (2.0 * t[l]).mul_add(b1[l], ck[l] - b2[l]);
-            b2[l] = b1[l];
-            b1[l] = b0;
-        }
+fn clenshaw(c: &[f64; POINTS], t: f64) -> f64 {
+    let (mut b1, mut b2) = (0.0f64, 0.0f64);
+    for &ck in c[1..].iter().rev() {
+        let b0 = (2.0 * t).mul_add(b1, ck - b2);
+        b2 = b1;
+        b1 = b0;
     }
-    std::array::from_fn(|l| t[l] * b1[l] - b2[l] + 0.5 * c[0][l])
+    t * b1 - b2 + 0.5 * c[0]
 }
 
 #[cfg(test)]
