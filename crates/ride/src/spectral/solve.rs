@@ -45,10 +45,13 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             }
             z
         };
-        let small = |z: &Lanes<L>, scale: &[f64; L]| {
-            let n = z.norm_sqr();
-            // Every lane at once (`&`, not `&&`: one vector compare, no branch per lane).
-            !(0..L).fold(true, |ok, l| ok & (n[l] > 1e-24 * scale[l]) & (n[l] > 0.0))
+        // Whether every pivot so far is large enough for its scale, per lane; tested once,
+        // after the factorisation (a tiny pivot's inverse is discarded with the rest).
+        let mut sound = [true; L];
+        let mut check = |n: &[f64; L], scale: &[f64; L]| {
+            for l in 0..L {
+                sound[l] &= (n[l] > 1e-24 * scale[l]) & (n[l] > 0.0);
+            }
         };
         let nc = N - nl;
         if nc > MAX_CORE {
@@ -85,10 +88,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             let d = entry(l, l);
             let n = d.norm_sqr();
             let own: [f64; L] = std::array::from_fn(|i| scale[i].max(n[i]));
-            if small(&d, &own) {
-                *out = self.dense_fallback(omega, inputs);
-                return;
-            }
+            check(&n, &own);
             inv[l] = d.inv();
             // link·linkᵀ/d = (λ²/d)·g gᵀ.
             let lam = lambda(l);
@@ -103,9 +103,8 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         // Dense LDLᵀ of the condensed core; `s[a][b]` for b > a becomes L_ba.
         let mut inv_core = [Lanes::ZERO; MAX_CORE];
         for a in 0..MAX_CORE {
-            if a < nc && small(&s[a][a], &scale) {
-                *out = self.dense_fallback(omega, inputs);
-                return;
+            if a < nc {
+                check(&s[a][a].norm_sqr(), &scale);
             }
             inv_core[a] = s[a][a].inv();
             for b in a + 1..MAX_CORE {
@@ -118,6 +117,11 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             for b in a + 1..MAX_CORE {
                 s[a][b] = s[a][b] * inv_core[a];
             }
+        }
+        // Every lane at once (`&`, not `&&`: one vector compare, no branch per lane).
+        if !sound.iter().fold(true, |all, &ok| all & ok) {
+            *out = self.dense_fallback(omega, inputs);
+            return;
         }
         for (x, input) in out.iter_mut().zip(inputs) {
             self.add_forces(omega, input, x);
