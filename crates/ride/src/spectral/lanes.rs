@@ -3,7 +3,7 @@
 //! which the frequency response is evaluated for quadrature.
 //!
 //! Products are summed by fused multiply–adds (`f64::mul_add`, one rounding each): one
-//! instruction each in the code compiled for AVX2 and FMA ([`has_avx2_fma`]), a call to
+//! instruction each in the code compiled for AVX2 and FMA (`has_avx2_fma`), a call to
 //! libm's `fma` in the portable build, which gives the same bits (an FMA is exactly
 //! rounded wherever it is computed).
 
