@@ -94,6 +94,9 @@ pub fn comfort_bands(title: &str, marks: &[ComfortMark]) -> Result<String> {
             .y_desc("m/s²")
             .x_labels(marks.len() * 2 + 4)
             .x_label_formatter(&label)
+            // A category axis: the names alone, no tick marks (which also fell in the room
+            // to the right of the designs, where the bands' names are, unlabelled).
+            .set_tick_mark_size(LabelAreaPosition::Bottom, 0)
             .y_label_formatter(&|v: &f64| sig(*v, 2))
             .disable_x_mesh()
             .light_line_style(WHITE.mix(0.0))
