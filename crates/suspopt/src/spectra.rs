@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 
 use ride::models::FullCar;
 use ride::spectral::stochastic::PreparedRoad;
-use ride::spectral::{RandomRoad, Weighting};
+use ride::spectral::{iso_weighting, RandomRoad, Weighting};
 use ride::{Design, RideOutput, Vehicle, Wheel};
 
 use crate::error::{Error, Result};
@@ -32,16 +32,6 @@ pub fn log_grid(f_min: f64, f_max: f64, points: usize) -> Result<Vec<f64>> {
         .collect())
 }
 
-/// The weighting SPEC §7 applies to an output's PSD, if any: Wk on the seat, We on pitch
-/// and roll.
-pub fn weighting_of(o: RideOutput) -> Option<Weighting> {
-    match o {
-        RideOutput::SeatAcc => Some(Weighting::Wk),
-        RideOutput::PitchAcc | RideOutput::RollAcc => Some(Weighting::We),
-        _ => None,
-    }
-}
-
 /// The columns of [`frf_table`]: `f_hz`, then per output and wheel `<out>_r<w>_mag` and
 /// `<out>_r<w>_phase_deg`, then, on a random road, `road_psd` and per output `<out>_psd` and
 /// for SA PA RA `<out>_wpsd` (weighted).
@@ -59,7 +49,7 @@ pub fn frf_columns(random: bool) -> Vec<String> {
             c.push(format!("{}_psd", o.code()));
         }
         for o in RideOutput::ALL {
-            if weighting_of(o).is_some() {
+            if iso_weighting(o).is_some() {
                 c.push(format!("{}_wpsd", o.code()));
             }
         }
@@ -94,7 +84,7 @@ pub fn frf_table(
                 let g = p.response_psd(&frf, f);
                 row.extend(g);
                 for o in RideOutput::ALL {
-                    if let Some(wt) = weighting_of(o) {
+                    if let Some(wt) = iso_weighting(o) {
                         row.push(g[o.index()] * wt.power(f));
                     }
                 }

@@ -3,14 +3,25 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::outputs::RIDE_OUTPUTS;
+use crate::outputs::{RideOutput, RIDE_OUTPUTS};
+use crate::weighting::Weighting;
 
 /// Integrands: SA, aw SA, PA, aw PA, RA, aw RA, then TF1..4, TV1..4, SD1..4.
 pub(crate) const K: usize = 18;
 
+/// The ISO 2631-1 weighting SPEC §7 applies to an output's PSD, if any: Wk on the seat's
+/// acceleration, We on pitch and roll.
+pub fn iso_weighting(o: RideOutput) -> Option<Weighting> {
+    match o {
+        RideOutput::SeatAcc => Some(Weighting::Wk),
+        RideOutput::PitchAcc | RideOutput::RollAcc => Some(Weighting::We),
+        _ => None,
+    }
+}
+
 /// The [`K`] integrands at one frequency from the output PSDs `g(o)` (in the order of
-/// [`crate::outputs::RideOutput::ALL`]) and the ISO 2631 weightings' powers there: seat
-/// acceleration weighted by Wk, pitch and roll by We (SPEC §7).
+/// [`RideOutput::ALL`]) and the ISO 2631 weightings' powers there, weighted by
+/// [`iso_weighting`]'s rule written out for the hot path (test: the two agree).
 #[inline(always)]
 pub(crate) fn integrands(g: impl Fn(usize) -> f64, wk: f64, we: f64) -> [f64; K] {
     let mut y = [0.0; K];
@@ -180,5 +191,27 @@ impl StochasticMetrics {
             per_output[k] = rms(k + 3);
         }
         (metrics, per_output)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_integrands_weight_each_output_as_iso_weighting_says() {
+        // Distinct stand-ins for the powers of Wk and We; each output alone has PSD 1.
+        let (wk, we) = (2.0, 3.0);
+        for (o, output) in RideOutput::ALL.into_iter().enumerate() {
+            let y = integrands(|i| if i == o { 1.0 } else { 0.0 }, wk, we);
+            let weighted: f64 = [y[1], y[3], y[5]].iter().sum();
+            let expected = match iso_weighting(output) {
+                Some(Weighting::Wk) => wk,
+                Some(Weighting::We) => we,
+                None => 0.0,
+            };
+            assert_eq!(weighted, expected, "{output}");
+            assert_eq!(y.iter().sum::<f64>(), 1.0 + expected, "{output}: once unweighted");
+        }
     }
 }

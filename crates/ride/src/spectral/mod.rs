@@ -27,7 +27,7 @@ pub use frf::FrequencyResponse;
 pub use reference::{accuracy_over, stochastic_reference, Accuracy};
 pub use spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
 pub use stochastic::{
-    stochastic, stochastic_on, FullCarResponse, PreparedRoad, StochasticEvaluation,
+    iso_weighting, stochastic, stochastic_on, FullCarResponse, PreparedRoad, StochasticEvaluation,
     StochasticMetric, StochasticMetrics, STOCHASTIC_CODES, STOCHASTIC_UNITS,
 };
 pub use weighting::Weighting;

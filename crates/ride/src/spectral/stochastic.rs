@@ -34,7 +34,8 @@ use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::Lanes;
 use crate::spectral::metrics::{integrands, K};
 pub use crate::spectral::metrics::{
-    StochasticMetric, StochasticMetrics, AV_FACTORS, STOCHASTIC_CODES, STOCHASTIC_UNITS,
+    iso_weighting, StochasticMetric, StochasticMetrics, AV_FACTORS, STOCHASTIC_CODES,
+    STOCHASTIC_UNITS,
 };
 use crate::spectral::quadrature::Integral;
 use crate::vehicle::{Design, Vehicle};
