@@ -201,25 +201,17 @@ impl Mechanism {
         tyre: impl Fn(&Tyre) -> [f64; V],
     ) {
         let n = self.dof();
-        // A deflection row on the stack for the models of this crate, on the heap beyond.
-        let mut stack = [0.0; 16];
-        let mut heap = Vec::new();
-        let g: &mut [f64] = if n <= stack.len() {
-            &mut stack[..n]
-        } else {
-            heap.resize(n, 0.0);
-            &mut heap
-        };
         for s in &self.springs {
             let values = spring(s);
-            s.deflection_into(g);
-            for j in (0..n).filter(|&j| g[j] != 0.0) {
-                for i in (0..n).filter(|&i| g[i] != 0.0) {
-                    for (m, value) in out.iter_mut().zip(values) {
-                        m[j * n + i] += value * g[i] * g[j];
+            s.with_deflection(n, |g| {
+                for j in (0..n).filter(|&j| g[j] != 0.0) {
+                    for i in (0..n).filter(|&i| g[i] != 0.0) {
+                        for (m, value) in out.iter_mut().zip(values) {
+                            m[j * n + i] += value * g[i] * g[j];
+                        }
                     }
                 }
-            }
+            });
         }
         for t in &self.tyres {
             for (m, value) in out.iter_mut().zip(tyre(t)) {
@@ -290,6 +282,20 @@ impl SpringDamper {
         g.fill(0.0);
         self.upper.add_into(g, 1.0);
         self.lower.add_into(g, -1.0);
+    }
+
+    /// `f` of the deflection row over `n` coordinates, the row on the stack for the models
+    /// of this crate (up to 16 coordinates), on the heap beyond: for work done per design.
+    pub(crate) fn with_deflection<R>(&self, n: usize, f: impl FnOnce(&[f64]) -> R) -> R {
+        let (mut stack, mut heap) = ([0.0; 16], Vec::new());
+        let g: &mut [f64] = if n <= stack.len() {
+            &mut stack[..n]
+        } else {
+            heap.resize(n, 0.0);
+            &mut heap
+        };
+        self.deflection_into(g);
+        f(g)
     }
 }
 

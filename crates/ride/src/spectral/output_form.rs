@@ -35,17 +35,7 @@ impl OutputForm {
             Output::Acceleration(j) => single(j, [0.0, 0.0, 1.0]),
             Output::Velocity(j) => single(j, [0.0, 1.0, 0.0]),
             Output::Displacement(j) => single(j, [1.0, 0.0, 0.0]),
-            Output::Deflection(s) => {
-                // The deflection row on the stack for the models of this crate (it is built
-                // for every design), on the heap beyond.
-                let (mut stack, mut heap) = ([0.0; 16], Vec::new());
-                let g: &mut [f64] = if mech.dof() <= stack.len() {
-                    &mut stack[..mech.dof()]
-                } else {
-                    heap.resize(mech.dof(), 0.0);
-                    &mut heap
-                };
-                mech.springs[s].deflection_into(g);
+            Output::Deflection(s) => mech.springs[s].with_deflection(mech.dof(), |g| {
                 let mut t = Self { p: [1.0, 0.0, 0.0], ..Self::NONE };
                 for (j, &v) in g.iter().enumerate().filter(|(_, v)| **v != 0.0) {
                     if t.nq == MAX_TERMS {
@@ -56,8 +46,8 @@ impl OutputForm {
                     t.q[t.nq] = (j, v);
                     t.nq += 1;
                 }
-                t
-            }
+                Ok(t)
+            })?,
             Output::TyreForce(k) => {
                 let tyre = &mech.tyres[k];
                 let mut t = single(tyre.wheel, [tyre.stiffness, tyre.damping, 0.0]);
