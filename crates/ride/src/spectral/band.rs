@@ -97,7 +97,7 @@ pub fn in_ln_f<const K: usize>(
 /// uses). For a caller that runs that loop itself, e.g. compiled for a vector unit.
 /// `poles` are the integrand's poles besides the `peaks` (e.g. a weighting filter's), in
 /// `ln f` ([`pole_in_ln_f`]): with the peaks they decide which panels are far enough from
-/// every pole for the 7-point rule ([`SEVEN_POINT_RHO`]).
+/// every pole for the 7- or the 11-point rule ([`SEVEN_POINT_RHO`], [`ELEVEN_POINT_RHO`]).
 #[inline(always)]
 pub fn band_integral_ln<const K: usize>(
     band: (f64, f64),
