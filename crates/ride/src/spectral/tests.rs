@@ -364,32 +364,19 @@ fn the_prepared_road_spectrum_and_coherence_equal_their_definitions() {
 
 #[test]
 fn a_vanishing_pivot_falls_back_to_the_dense_solve() {
-    use crate::elements::{Coordinate, Mechanism, Point, SpringDamper, Tyre};
-    // A mass on an undamped tyre with a second mass on an undamped spring above it: the
-    // first is a leaf, and at ω² = (k + k_t)/M its own dynamic stiffness is zero to
-    // rounding, so condensing it would divide by nearly nothing. The coupled 2 × 2 system is
-    // regular there: its solve by Cramer's rule is the reference.
-    let (big, small, k, kt) = (40.0, 300.0, 2.0e4, 1.6e5);
-    let mech = Mechanism {
-        coordinates: vec![
-            Coordinate { name: "wheel".into(), inertia: big },
-            Coordinate { name: "body".into(), inertia: small },
-        ],
-        springs: vec![SpringDamper {
-            name: "spring".into(),
-            upper: Point::coordinate(1),
-            lower: Point::coordinate(0),
-            stiffness: k,
-            damping: 0.0,
-        }],
-        tyres: vec![Tyre { name: "t".into(), wheel: 0, road: 0, stiffness: kt, damping: 0.0 }],
-    };
+    // An undamped quarter car with its coordinates the other way round (the wheel first),
+    // so that the wheel, on the road, is the leaf: at ω² = (k + k_t)/m_u its own dynamic
+    // stiffness is zero to rounding, and condensing it would divide by nearly nothing. The
+    // coupled 2 × 2 system is regular there: its solve by Cramer's rule is the reference.
+    let (mu, ms, k, kt) = (40.0, 300.0, 2.0e4, 1.6e5);
+    let mut mech = quarter_car(mu, ms, k, 0.0, kt);
+    mech.tyres[0].wheel = 0;
     let outputs = [Output::Displacement(0), Output::Displacement(1)];
     let frf = FrequencyResponse::<2, 2, 1>::new(&mech, &outputs).unwrap();
     assert_eq!(frf.solve_order().1, 1, "the wheel is condensed as a leaf");
-    let omega = ((k + kt) / big).sqrt();
-    let z00 = Complex64::new(k + kt - omega * omega * big, 0.0);
-    let z11 = Complex64::new(k - omega * omega * small, 0.0);
+    let omega = ((k + kt) / mu).sqrt();
+    let z00 = Complex64::new(k + kt - omega * omega * mu, 0.0);
+    let z11 = Complex64::new(k - omega * omega * ms, 0.0);
     let det = z00 * z11 - k * k;
     let expected = [kt * z11 / det, kt * k / det];
     let h = frf.at(omega);
