@@ -315,36 +315,34 @@ mod tests {
         assert!((r.value[0] / exact - 1.0).abs() < 1e-10, "{} vs {exact}", r.value[0]);
     }
 
+    /// One panel [0, 1] of `points` (`nodes` of them): exact for x^`degree`, not for
+    /// x^(`degree` + 2) (off by more than `beyond`); its embedded Gauss rule exact for
+    /// x^`gauss` + 1 (no error estimate) and not for x^`degree` (an estimate above 10⁻³).
+    fn assert_degrees(points: Points, nodes: usize, degree: i32, gauss: i32, beyond: f64) {
+        let [d, g] = [degree, gauss].map(f64::from);
+        let rule = |_: f64, _: f64| points;
+        let f = pointwise(|x: f64| [x.powi(degree), x.powi(gauss) + 1.0, x.powi(degree + 2)]);
+        let r = integrate(f, &[0.0, 1.0], 0.0, 0.0, 1, rule);
+        assert_eq!(r.evaluations, nodes);
+        assert!((r.value[0] - 1.0 / (d + 1.0)).abs() < 1e-15, "{}", r.value[0]);
+        assert!((r.value[1] - (1.0 + 1.0 / (g + 1.0))).abs() < 1e-15, "{}", r.value[1]);
+        assert!((r.value[2] - 1.0 / (d + 3.0)).abs() > beyond, "{}", r.value[2]);
+        let both = pointwise(|x: f64| [x.powi(gauss) + 1.0, x.powi(degree)]);
+        let r = integrate(both, &[0.0, 1.0], 0.0, 0.0, 1, rule);
+        assert!(r.relative_error > 1e-3, "{r:?}");
+        let exact = pointwise(|x: f64| [x.powi(gauss) + 1.0]);
+        let r = integrate(exact, &[0.0, 1.0], 0.0, 0.0, 1, rule);
+        assert!(r.relative_error < 1e-15, "{r:?}");
+    }
+
     #[test]
     fn the_seven_point_rule_is_exact_to_degree_ten_and_its_gauss_rule_to_five() {
-        let f = pointwise(|x: f64| [x.powi(10), x.powi(5) + 1.0, x.powi(12)]);
-        let r = integrate(f, &[0.0, 1.0], 1.0, 0.0, 1, |_, _| Points::Seven);
-        assert_eq!(r.evaluations, 7);
-        assert!((r.value[0] - 1.0 / 11.0).abs() < 1e-15, "{}", r.value[0]);
-        assert!((r.value[1] - 7.0 / 6.0).abs() < 1e-15, "{}", r.value[1]);
-        // Degree 12 is beyond it.
-        assert!((r.value[2] - 1.0 / 13.0).abs() > 1e-9, "{}", r.value[2]);
-        // The embedded 3-point Gauss rule is exact to degree 5: no error estimate for x⁵ + 1,
-        // and one for x¹⁰ (its error).
-        let g = pointwise(|x: f64| [x.powi(5) + 1.0, x.powi(10)]);
-        let r = integrate(g, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Seven);
-        assert!(r.relative_error > 1e-3, "{r:?}");
-        let quintic = pointwise(|x: f64| [x.powi(5) + 1.0]);
-        let only_quintic = integrate(quintic, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Seven);
-        assert!(only_quintic.relative_error < 1e-15, "{only_quintic:?}");
+        assert_degrees(Points::Seven, 7, 10, 5, 1e-9);
     }
 
     #[test]
     fn the_eleven_point_rule_is_exact_to_degree_sixteen_and_its_gauss_rule_to_nine() {
-        let f = pointwise(|x: f64| [x.powi(16), x.powi(9) + 1.0, x.powi(18)]);
-        let r = integrate(f, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Eleven);
-        assert_eq!(r.evaluations, 11);
-        assert!((r.value[0] - 1.0 / 17.0).abs() < 1e-15, "{}", r.value[0]);
-        assert!((r.value[1] - 1.1).abs() < 1e-15, "{}", r.value[1]);
-        assert!((r.value[2] - 1.0 / 19.0).abs() > 1e-12, "{}", r.value[2]);
-        let g = pointwise(|x: f64| [x.powi(9) + 1.0]);
-        let r = integrate(g, &[0.0, 1.0], 0.0, 0.0, 1, |_, _| Points::Eleven);
-        assert!(r.relative_error < 1e-15, "{r:?}");
+        assert_degrees(Points::Eleven, 11, 16, 9, 1e-12);
     }
 
     #[test]
