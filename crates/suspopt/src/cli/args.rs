@@ -22,7 +22,16 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Evaluate the ride metrics of one design or of many (in parallel, in input order): the
-    /// six peak metrics, or the ten stochastic ones on a random road.
+    /// six peak metrics, or the ten random-road metrics on a random road.
+    ///
+    /// Peak metrics, maxima over time on a road of a given shape: SA seat acceleration
+    /// max|z̈p| (m/s²), PA body pitch and RA body roll acceleration (rad/s²); TF dynamic tyre
+    /// force (N), TV wheel velocity (m/s) and SD suspension deflection (m), each the sum
+    /// over the four wheels of each wheel's own peak. Random-road metrics, RMS values on an
+    /// ISO 8608 road: aw_SA (ISO 2631-1 Wk-weighted seat acceleration, m/s²), aw_PA and
+    /// aw_RA (We-weighted pitch and roll, rad/s²), av (comfort total √(aw_SA² + (0.40
+    /// aw_PA)² + (0.63 aw_RA)²), m/s²), rms_SA rms_PA rms_RA (unweighted), and rms_TF
+    /// rms_TV rms_SD of the worst wheel (the largest of the four wheels' RMS values).
     #[command(
         after_help = "Examples:\n  suspopt evaluate --design w\n  suspopt evaluate --designs d.csv --road iso8608:C --format csv"
     )]
@@ -133,12 +142,30 @@ pub struct ReproduceArgs {
 /// `suspopt optimize`.
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
-    /// Comma-separated objectives: two or more of SA PA RA TF TV SD SNC SNS (peaks), or on
-    /// a random road aw_SA aw_PA aw_RA av rms_SA rms_PA rms_RA rms_TF rms_TV rms_SD, each
-    /// optionally @SCENARIO, @max, @mean or @ROAD (e.g. aw_SA@iso8608:C).
+    /// Comma-separated objectives to minimise: two or more of SA PA RA TF TV SD SNC SNS
+    /// (peaks), or on a random road aw_SA aw_PA aw_RA av rms_SA rms_PA rms_RA rms_TF rms_TV
+    /// rms_SD, each optionally @SCENARIO, @max, @mean or @ROAD (e.g. aw_SA@iso8608:C).
+    ///
+    /// Peak metrics, maxima over time on a road of a given shape: SA seat acceleration
+    /// max|z̈p| (m/s²), PA body pitch and RA body roll acceleration (rad/s²); TF dynamic tyre
+    /// force (N), TV wheel velocity (m/s) and SD suspension deflection (m), each the sum
+    /// over the four wheels of each wheel's own peak; SNC = Σ w_q·q/s_q over SA PA RA and
+    /// SNS over TF TV SD, with the scales s_q of `[optimize] scales` and the weights w_q.
+    ///
+    /// Random-road metrics, RMS values on an ISO 8608 road: aw_SA (ISO 2631-1 Wk-weighted
+    /// seat acceleration, m/s²), aw_PA and aw_RA (We-weighted pitch and roll, rad/s²), av
+    /// (comfort total √(aw_SA² + (0.40 aw_PA)² + (0.63 aw_RA)²), m/s²), rms_SA rms_PA rms_RA
+    /// (unweighted), and rms_TF rms_TV rms_SD of the worst wheel (the largest of the four
+    /// wheels' RMS values).
+    ///
+    /// @SCENARIO takes the metric in that `[[scenario]]`, @max the worst over the scenarios,
+    /// @mean their weighted mean, @ROAD on that road (a --road spelling) at the study's
+    /// speed.
     #[arg(long, allow_hyphen_values = true)]
     pub objectives: Option<String>,
-    /// A constraint such as 'SD<=0.2' (repeatable).
+    /// A constraint such as 'SD<=0.2' or 'rms_SD@laden<=0.02' (repeatable): any objective
+    /// code, <= or >=, a value in the metric's unit (SD: the sum of the four wheels' peak
+    /// deflections, m).
     #[arg(long, allow_hyphen_values = true)]
     pub constraint: Vec<String>,
     #[command(flatten)]
@@ -205,8 +232,8 @@ pub struct RoadArgs {
 /// The spectrum flags of a random road (`--road iso8608:…`, `suspopt road`).
 #[derive(Debug, Args, Default, Clone)]
 pub struct SpectrumArgs {
-    /// Coherence of a random road's two tracks: isotropic (default), independent or
-    /// identical.
+    /// Coherence of a random road's two tracks: isotropic (default; an isotropic surface,
+    /// γ = x·K₁(x) with x = 2π·n·track width), independent (γ = 0) or identical (γ = 1).
     #[arg(long, value_name = "KIND", allow_hyphen_values = true, value_parser = values::coherence)]
     pub coherence: Option<Coherence>,
     /// Band of a random road, cycles/m: NMIN,NMAX (default 0.01,10).
@@ -224,7 +251,9 @@ pub enum Format {
     Table,
     /// JSON.
     Json,
-    /// CSV with the SPEC §6 header.
+    /// CSV: the six design variables, then the metrics (header
+    /// k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD, or the random-road
+    /// codes), every value at full precision.
     Csv,
 }
 
@@ -246,8 +275,10 @@ pub struct EvaluateArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
-    /// Also the time-domain comfort of the run (ISO 2631-1 §6): aw_SA VDV_SA MTVV_SA CF_SA
-    /// of the Wk-weighted seat acceleration (roads of a given shape only).
+    /// Also the time-domain comfort of the run (ISO 2631-1 §6), of the Wk-weighted seat
+    /// acceleration a_w: aw_SA its RMS (m/s²), VDV_SA the vibration dose value (∫a_w⁴
+    /// dt)^¼ (m/s^1.75), MTVV_SA the largest 1 s running RMS (m/s²), CF_SA the crest factor
+    /// max|a_w|/aw_SA (roads of a given shape only).
     #[arg(long)]
     pub comfort: bool,
     /// Worker threads, 1 to 256 (default: one per core); results do not depend on it.
