@@ -6,6 +6,7 @@
 //! |---|---|
 //! | `convergence DIR` | hypervolume of each study of DIR at 0, ¼, ½, ¾ and all of its generations (`history/<study>.csv`), and the relative change over the last quarter |
 //! | `extremes DIR` | each two-objective front's best value of each of its objectives against that metric's minimum by a separate single-objective search (GA from two seeds, each polished by a compass search) on DIR's car, bounds and road |
+//! | `bumps DIR` | the peak seat acceleration and the vibration dose value of DIR's response point (Z1) and of W on the paper's two bump roads (a `reproduce` directory) |
 //! | `schemes DIR...` | the final hypervolume of each study in runs that differ in their variation scheme only, the largest in bold |
 //! | `projection PAIRS SIX...` | the X and Y points of the five pairs of PAIRS (a `reproduce` directory) against the front of each six-objective run SIX |
 //!
@@ -26,7 +27,7 @@ pub type Result<T> = std::result::Result<T, String>;
 
 /// The usage line of the generator.
 pub const USAGE: &str =
-    "doc_tables convergence DIR | extremes DIR | schemes DIR DIR... | projection PAIRS SIX...";
+    "doc_tables convergence DIR | extremes DIR | bumps DIR | schemes DIR DIR... | projection PAIRS SIX...";
 
 /// The Markdown of the table that `args` name, its directories relative to `base`. Ends with
 /// a newline.
@@ -36,6 +37,7 @@ pub fn generate(base: &Path, args: &[String]) -> Result<String> {
     match (args.first().map(String::as_str), dirs.len()) {
         (Some("convergence"), 1) => convergence(&dirs[0]),
         (Some("extremes"), 1) => extremes(&dirs[0]),
+        (Some("bumps"), 1) => bumps(&dirs[0]),
         (Some("schemes"), n) if n >= 2 => schemes(&dirs),
         (Some("projection"), n) if n >= 2 => {
             let names: Vec<&str> = (1..n).map(named).collect();
@@ -241,6 +243,35 @@ fn extremes(dir: &Path) -> Result<String> {
             );
         }
         out.push('\n');
+    }
+    Ok(out)
+}
+
+fn bumps(dir: &Path) -> Result<String> {
+    let s = summary(dir)?;
+    let (Some(roads), Some(point)) = (s.bump_roads, s.response_point) else {
+        return Err(format!(
+            "{}: no bump-road results (a reproduce directory has them)",
+            dir.display()
+        ));
+    };
+    let p = point.point;
+    let mut out = format!(
+        "| road | {p} peak SA [m/s²] | W peak SA [m/s²] | {p} better by | {p} VDV_SA [m/s^1.75] | W VDV_SA [m/s^1.75] |\n|---|---|---|---|---|---|\n"
+    );
+    for (name, b) in
+        [("bumps-low (2 bumps, 1 Hz)", roads.low), ("bumps-high (10 bumps, 50 Hz)", roads.high)]
+    {
+        let vdv = |c: Option<[f64; 4]>| c.map(|c| sig(c[1], 4)).unwrap_or_else(|| "–".into());
+        let _ = writeln!(
+            out,
+            "| {name} | {} | {} | {:.1} % | {} | {} |",
+            sig(b.point_sa, 4),
+            sig(b.w_sa, 4),
+            b.improvement_percent,
+            vdv(b.point_comfort),
+            vdv(b.w_comfort)
+        );
     }
     Ok(out)
 }
