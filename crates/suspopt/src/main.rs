@@ -6,7 +6,7 @@ use std::io::Write;
 use std::process::ExitCode;
 
 use clap::Parser;
-use suspopt::cli::{one_line, run, Cli};
+use suspopt::cli::{one_line, printable, run, Cli};
 
 fn main() -> ExitCode {
     suspopt::cli::check_stdout();
@@ -36,5 +36,5 @@ fn main() -> ExitCode {
 /// The error line on stderr; a stderr that cannot be written (`2>/dev/full`) leaves the
 /// exit code to say it.
 fn say(line: &str) {
-    let _ = writeln!(std::io::stderr().lock(), "{line}");
+    let _ = writeln!(std::io::stderr().lock(), "{}", printable(line));
 }

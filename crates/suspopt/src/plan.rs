@@ -74,6 +74,7 @@ impl Plan {
                 }
             }
         }
+        check_constraints(&constraints)?;
         let scenarios = Scenarios::new(scenarios)?;
         let resolve = |o: &Objective| scenarios.resolve(o);
         let objectives = objectives.iter().map(resolve).collect::<Result<Vec<_>>>()?;
@@ -170,4 +171,57 @@ impl Plan {
     pub fn scenarios(&self) -> &[Scenario] {
         self.scenarios.list()
     }
+}
+
+/// Refuses constraints that no design can meet or that every design meets (every quantity
+/// is a magnitude, >= 0), one given twice, and bounds on one quantity that exclude each
+/// other.
+fn check_constraints(constraints: &[Constraint]) -> Result<()> {
+    let shown = |c: &Constraint| {
+        format!(
+            "{}{}{}",
+            c.objective,
+            if c.at_most { "<=" } else { ">=" },
+            crate::output::shown(c.bound)
+        )
+    };
+    for (i, c) in constraints.iter().enumerate() {
+        let q = c.objective.quantity.code();
+        if c.at_most && c.bound < 0.0 {
+            return Err(Error::input(format!(
+                "constraint {}: {q} is never negative, so no design can meet it",
+                shown(c)
+            )));
+        }
+        if !c.at_most && c.bound <= 0.0 {
+            return Err(Error::input(format!(
+                "constraint {}: {q} is never negative, so every design meets it: leave it out",
+                shown(c)
+            )));
+        }
+        for d in &constraints[..i] {
+            if d.objective != c.objective {
+                continue;
+            }
+            if d.at_most == c.at_most {
+                return Err(Error::input(format!(
+                    "constraints {} and {}: two {} bounds on {}: give one",
+                    shown(d),
+                    shown(c),
+                    if c.at_most { "upper" } else { "lower" },
+                    c.objective
+                )));
+            }
+            let (upper, lower) = if c.at_most { (c, d) } else { (d, c) };
+            if upper.bound < lower.bound {
+                return Err(Error::input(format!(
+                    "constraints {} and {}: no value of {} meets both",
+                    shown(d),
+                    shown(c),
+                    c.objective
+                )));
+            }
+        }
+    }
+    Ok(())
 }

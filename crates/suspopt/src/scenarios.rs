@@ -150,6 +150,46 @@ pub fn check_declarations(declared: &[ScenarioConfig]) -> Result<()> {
 /// The range of a scenario's weight in `@mean`.
 pub const WEIGHTS: (f64, f64) = (1e-6, 1e6);
 
+/// Checks the `[[scenario]]` declarations ([`check_declarations`]) and each one's own
+/// road and vehicle, as every command that reads a configuration does.
+/// (A scenario without a road of its own takes the study's, which a `--road` may replace:
+/// only its speed is checked here.)
+pub fn check_scenarios(
+    declared: &[ScenarioConfig],
+    vehicle: &Vehicle,
+    road: &AnyRoad,
+    base: &Path,
+) -> Result<()> {
+    check_declarations(declared)?;
+    for (k, s) in declared.iter().enumerate() {
+        let at = format!("scenario[{k}] ({:?})", s.name);
+        let vehicle = vehicle_with(vehicle, &s.vehicle, &format!("{at}.vehicle"))?;
+        let speed = s.speed.unwrap_or(road.speed());
+        let (road, damping) = match &s.road {
+            Some(spec) => (
+                scenario_road(spec, speed, base)
+                    .map_err(|e| Error::input(format!("{at}.road: {e}")))?,
+                vehicle.tyre_damping,
+            ),
+            None => (road.at_speed(speed), 0.0),
+        };
+        road.validate(damping).map_err(|e| Error::input(format!("{at}: {e}")))?;
+    }
+    Ok(())
+}
+
+/// A scenario's road spelling at `speed`: a file relative to the configuration's directory
+/// `base` where one is there.
+fn scenario_road(spec: &str, speed: f64, base: &Path) -> Result<AnyRoad> {
+    let path = Path::new(spec);
+    let spec = if path.is_relative() && base.join(path).is_file() {
+        base.join(path).to_string_lossy().into_owned()
+    } else {
+        spec.to_string()
+    };
+    from_flag(&spec, speed, &SpectrumFlags::default())
+}
+
 /// The scenarios of a study: the declared ones (or the study's own), then one per road
 /// spelling that `codes` name with `@` and no scenario has as its name.
 pub fn resolve(
@@ -167,22 +207,15 @@ pub fn resolve(
         let speed = s.speed.unwrap_or(road.speed());
         let road = match &s.road {
             None => road.at_speed(speed),
-            Some(spec) => {
-                let path = Path::new(spec);
-                let spec = if path.is_relative() && base.join(path).is_file() {
-                    base.join(path).to_string_lossy().into_owned()
-                } else {
-                    spec.clone()
-                };
-                from_flag(&spec, speed, &SpectrumFlags::default())
-                    .map_err(|e| Error::input(format!("{at}.road: {e}")))?
-            }
+            Some(spec) => scenario_road(spec, speed, base)
+                .map_err(|e| Error::input(format!("{at}.road: {e}")))?,
         };
         let vehicle = vehicle_with(vehicle, &s.vehicle, &format!("{at}.vehicle"))?;
         road.validate(vehicle.tyre_damping).map_err(|e| Error::input(format!("{at}: {e}")))?;
         out.push(Scenario { name: s.name.clone(), vehicle, road, weight, declared: true });
     }
     if out.is_empty() {
+        road.validate(vehicle.tyre_damping)?;
         out.push(Scenario {
             name: "study".into(),
             vehicle: *vehicle,

@@ -19,6 +19,21 @@ fn excerpt(text: &str) -> String {
     }
 }
 
+/// One line of a csv crate error: its position and what is wrong, whole (a CSV error
+/// holds no input text but a field's, which is shortened).
+fn csv_message(e: &csv::Error) -> String {
+    match e.kind() {
+        csv::ErrorKind::UnequalLengths { pos, expected_len, len } => format!(
+            "line {}: {len} fields where the header has {expected_len}",
+            pos.as_ref().map_or(0, |p| p.line())
+        ),
+        csv::ErrorKind::Utf8 { pos, .. } => {
+            format!("line {}: not UTF-8 text", pos.as_ref().map_or(0, |p| p.line()))
+        }
+        _ => e.to_string().replace('\n', " "),
+    }
+}
+
 impl Road {
     /// A profile road read from a CSV file whose header names its columns: `distance` and
     /// `height` (m) for one track under all four wheels, or `distance`, `left` and `right`
@@ -53,10 +68,8 @@ impl Road {
             .comment(Some(b'#'))
             .from_path(path)
             .map_err(|e| io(e.to_string()))?;
-        let header = reader
-            .headers()
-            .map_err(|e| io(format!("line 1: {}", excerpt(&e.to_string()))))?
-            .clone();
+        let header =
+            reader.headers().map_err(|e| io(format!("line 1: {}", csv_message(&e))))?.clone();
         let names: Vec<&str> = header.iter().collect();
         let column = |name: &str| names.iter().position(|h| *h == name);
         let columns: Vec<(usize, &str)> = match (column("distance"), column("height"), column("left"), column("right"), names.len()) {
@@ -71,7 +84,7 @@ impl Road {
         };
         let mut rows: Vec<[f64; 3]> = Vec::new();
         for rec in reader.records() {
-            let rec = rec.map_err(|e| io(excerpt(&e.to_string())))?;
+            let rec = rec.map_err(|e| io(csv_message(&e)))?;
             let line = rec.position().map_or(0, |p| p.line());
             let mut row = [0.0; 3];
             for (slot, &(k, name)) in row.iter_mut().zip(&columns) {

@@ -136,7 +136,8 @@ impl Road {
                         name: "road.ramp_length".into(),
                         value: 0.0,
                         expected: format!(
-                            "a ramp length > 0: with tyre damping c_t = {tyre_damping} an ideal step gives an infinite tyre force"
+                            "a ramp length > 0: with tyre damping c_t = {} an ideal step gives an infinite tyre force",
+                            shown(tyre_damping)
                         ),
                     });
                 }

@@ -40,6 +40,9 @@ impl Default for SynthesisOptions {
 /// Most points a synthetic profile may have.
 pub const MAX_POINTS: usize = 10_000_000;
 
+/// Most point-by-sinusoid terms a synthetic profile may sum (about 10 s of work).
+pub const MAX_TERMS: f64 = 1e10;
+
 /// The lengths a synthetic profile may have, m.
 pub const LENGTH_RANGE: (f64, f64) = (1e-3, 1e6);
 
@@ -83,6 +86,17 @@ pub fn synthesize(
     }
     let decades = (n_max / n_min).log10();
     let count = ((decades * opts.per_decade as f64).ceil() as usize).max(1);
+    if points as f64 * count as f64 > MAX_TERMS {
+        return Err(RideError::WorkBudget {
+            what: "terms (points × sinusoids)",
+            limit: MAX_TERMS as usize,
+            cause: format!(
+                "{points} points × {count} sinusoids ({} per decade over {} decades)",
+                opts.per_decade,
+                shown(decades)
+            ),
+        });
+    }
     let h = (n_max / n_min).ln() / count as f64;
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
     let mut left = vec![0.0; points];

@@ -257,9 +257,7 @@ pub enum Format {
     Table,
     /// JSON.
     Json,
-    /// CSV: the six design variables, then the metrics (header
-    /// k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD, or the random-road
-    /// codes), every value at full precision.
+    /// CSV, every value at full precision (the command's description names its columns).
     Csv,
 }
 
@@ -270,7 +268,12 @@ pub struct EvaluateArgs {
     /// The design.
     pub design: DesignArgs,
     /// Evaluate every design of a CSV file (header: the six design-variable names).
-    #[arg(long, value_name = "FILE", conflicts_with = "design", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "FILE",
+        conflicts_with_all = ["design", "k_front", "k_rear", "c_front", "c_rear", "k_seat", "c_seat"],
+        allow_hyphen_values = true
+    )]
     pub designs: Option<PathBuf>,
     #[command(flatten)]
     /// The road.
@@ -278,7 +281,9 @@ pub struct EvaluateArgs {
     #[command(flatten)]
     /// The configuration file.
     pub config: ConfigFile,
-    /// Output format.
+    /// Output format (`csv`: the six design variables, then the metrics, header
+    /// k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD, or the random-road
+    /// codes).
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
     /// Also the time-domain comfort of the run (ISO 2631-1 §6), of the Wk-weighted seat

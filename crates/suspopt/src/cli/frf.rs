@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 
 use crate::cli::args::FrfArgs;
-use crate::cli::inputs::{load_config, road, single_design};
+use crate::cli::inputs::{load_config, road, road_overrides, single_design};
 use crate::error::Result;
 use crate::output::{exact, note, write_atomic};
 use crate::roads::describe;
@@ -15,13 +15,12 @@ use crate::spectra::{frf_columns, frf_table, log_grid};
 pub fn run(a: &FrfArgs) -> Result<()> {
     let config = load_config(&a.config)?;
     let (name, design) = single_design(&a.design)?;
-    let random =
-        if a.road.road.is_some() || a.road.speed.is_some() || config.road().random().is_some() {
-            let r = road(&a.road, &config)?;
-            r.random().copied().map(|rr| (rr, describe(&r)))
-        } else {
-            None
-        };
+    let random = if road_overrides(&a.road).names_a_road() || config.road().random().is_some() {
+        let r = road(&a.road, &config)?;
+        r.random().copied().map(|rr| (rr, describe(&r)))
+    } else {
+        None
+    };
     let grid = log_grid(a.fmin, a.fmax, a.points)?;
     let rows = frf_table(&config.vehicle, &design, random.as_ref().map(|r| &r.0), &grid)?;
     let mut out = String::new();

@@ -44,10 +44,11 @@ pub fn run(a: &RoadCommandArgs) -> Result<()> {
         per_decade: a.per_decade,
     };
     let points = synthesize(&spectrum, config.vehicle.track_width, &opts).map_err(|e| match e {
-        ride::RideError::WorkBudget { limit, cause, .. } => Error::input(format!(
-            "--length {} with --spacing {}: {cause} would be more than {limit} points",
+        ride::RideError::WorkBudget { what, limit, cause } => Error::input(format!(
+            "--length {} with --spacing {} and --per-decade {}: {cause} would be more than {limit} {what}",
             shown(a.length),
-            shown(a.spacing)
+            shown(a.spacing),
+            a.per_decade
         )),
         e => Error::input(e.to_string()),
     })?;

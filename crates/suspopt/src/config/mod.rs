@@ -7,7 +7,9 @@
 //! [`Config::default`] (tested).
 
 mod defaults;
+mod lines;
 mod settings;
+mod shape;
 
 use std::path::Path;
 
@@ -23,6 +25,13 @@ pub use settings::{
 
 use crate::error::{Error, Result};
 use crate::output::{read_limited, shown};
+use lines::{line_of, line_of_key};
+
+/// Largest weight of a metric in SNC and SNS (`[study] weights`).
+pub const MAX_WEIGHT: f64 = 1e6;
+
+/// The range of a scale s_q of SNC and SNS (`[optimize] scales`), in the metric's unit.
+pub const SCALES: (f64, f64) = (1e-6, 1e9);
 
 /// Largest configuration file read, bytes (a profile of 40 000 inline points is about 1 MB).
 pub const MAX_CONFIG_BYTES: u64 = 16 << 20;
@@ -157,41 +166,6 @@ impl<'de> Deserialize<'de> for Config {
     }
 }
 
-/// Line (1-based) of a byte offset.
-fn line_of(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())].matches('\n').count() + 1
-}
-
-/// The line (1-based) of configuration key `key` (dotted, `road.count` or
-/// `road.profile.count`) in `text`, from the parser's spans: the road's table is read as a
-/// value, which keeps none, so its keys are looked up here when one is at fault.
-fn line_of_key(text: &str, key: &str) -> Option<usize> {
-    use std::collections::BTreeMap;
-    use toml::Spanned;
-    #[derive(Deserialize, Default)]
-    struct Profile {
-        #[serde(default)]
-        profile: BTreeMap<String, Spanned<toml::Value>>,
-    }
-    #[derive(Deserialize)]
-    struct Top<T> {
-        road: T,
-    }
-    let parts: Vec<&str> = key.split('.').collect();
-    let span = match parts[..] {
-        ["road", "profile", k, ..] => {
-            let t: Top<Profile> = toml::from_str(text).ok()?;
-            t.road.profile.get(k.split('[').next()?)?.span()
-        }
-        ["road", k, ..] => {
-            let t: Top<BTreeMap<String, Spanned<toml::Value>>> = toml::from_str(text).ok()?;
-            t.road.get(k.split('[').next()?)?.span()
-        }
-        _ => return None,
-    };
-    Some(line_of(text, span.start))
-}
-
 impl Config {
     /// Reads and validates a TOML file; a profile file it names is relative to it.
     pub fn load(path: &Path) -> Result<Self> {
@@ -216,6 +190,9 @@ impl Config {
     }
 
     fn parse_in(text: &str, base: &Path) -> Result<Self> {
+        if let Ok(doc) = text.parse::<toml::Table>() {
+            shape::check(&doc)?;
+        }
         let de = toml::Deserializer::new(text);
         let s: Sections = serde_path_to_error::deserialize(de).map_err(|e| {
             let inner = e.inner();
@@ -261,14 +238,16 @@ impl Config {
         &self.road.road
     }
 
-    /// Checks the vehicle, the bounds, the road, the scenarios' declarations and the study
-    /// settings.
+    /// Checks the vehicle, the bounds, the road, the scenarios (their names, weights, roads
+    /// and vehicles) and the study settings, whatever the command. Whether the study road
+    /// suits the vehicle (an ideal step with tyre damping) is checked where the road is
+    /// used, after a `--road` may have replaced it.
     pub fn validate(&self) -> Result<()> {
         self.vehicle.validate()?;
         crate::scenarios::check_seat(&self.vehicle, "vehicle")?;
-        crate::scenarios::check_declarations(&self.scenarios)?;
+        crate::scenarios::check_scenarios(&self.scenarios, &self.vehicle, self.road(), &self.base)?;
         self.bounds.validate()?;
-        self.road().validate(self.vehicle.tyre_damping)?;
+        self.road().validate(0.0)?;
         let s = &self.study;
         let study = |key: &str, v: u64, check: fn(u64) -> std::result::Result<u64, String>| {
             check(v)
@@ -283,22 +262,25 @@ impl Config {
         }
         for m in Metric::ALL {
             let w = s.weights.get(m);
-            if !(w.is_finite() && w >= 0.0) {
+            if !(w.is_finite() && (0.0..=MAX_WEIGHT).contains(&w)) {
                 return Err(Error::input(format!(
-                    "study.weights.{} = {}: expected a finite number >= 0",
+                    "study.weights.{} = {}: expected 0 to {} (the weights are relative)",
                     m.code(),
-                    shown(w)
+                    shown(w),
+                    shown(MAX_WEIGHT)
                 )));
             }
         }
         if let Some(sc) = &self.optimize.scales {
             for m in Metric::ALL {
                 let v = sc.get(m);
-                if !(v.is_finite() && v > 0.0) {
+                if !(v.is_finite() && (SCALES.0..=SCALES.1).contains(&v)) {
                     return Err(Error::input(format!(
-                        "optimize.scales.{} = {}: expected a finite number > 0",
+                        "optimize.scales.{} = {}: expected {} to {} (the metric's minimum over its fronts, in its unit)",
                         m.code(),
-                        shown(v)
+                        shown(v),
+                        shown(SCALES.0),
+                        shown(SCALES.1)
                     )));
                 }
             }
@@ -320,9 +302,9 @@ impl Config {
                     a.code()
                 )));
             }
-            if let Some(j) = s.pairs[..k].iter().position(|p| p == &[*a, *b]) {
+            if let Some(j) = s.pairs[..k].iter().position(|p| p == &[*a, *b] || p == &[*b, *a]) {
                 return Err(Error::input(format!(
-                    "study.pairs[{k}] = [{:?}, {:?}] repeats study.pairs[{j}]: each pair is one study with its own files; list it once",
+                    "study.pairs[{k}] = [{:?}, {:?}] repeats study.pairs[{j}] (in either order): each pair is one study with its own files; list it once",
                     a.code(),
                     b.code()
                 )));

@@ -274,9 +274,16 @@ impl Default for OptimizeSettings {
 
 /// Weights by metric code; a metric not given weighs 1.
 fn weights_or_one<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<RideMetrics, D::Error> {
-    let given: BTreeMap<Metric, f64> = BTreeMap::deserialize(d)?;
+    // By code as text, so that a value's error names its key (`study.weights.SA`).
+    let given: BTreeMap<String, f64> = BTreeMap::deserialize(d)?;
     let mut w = RideMetrics::splat(1.0);
-    for (m, v) in given {
+    for (code, v) in given {
+        let m = Metric::ALL.into_iter().find(|m| m.code() == code).ok_or_else(|| {
+            serde::de::Error::custom(format!(
+                "unknown metric {:?}: expected one of SA, PA, RA, TF, TV, SD",
+                crate::output::excerpt(&code)
+            ))
+        })?;
         w.set(m, v);
     }
     Ok(w)

@@ -5,6 +5,7 @@
 //! link (the report reads only what suspopt wrote). A disagreement is a damaged directory:
 //! one line naming the file and what is wrong (exit code 2).
 
+use crate::config::{check_generations, check_population};
 use crate::error::{Error, Result};
 use crate::objectives::Weighting;
 use crate::report::study::Study;
@@ -27,6 +28,70 @@ pub fn no_links(dir: &StudyDir) -> Result<()> {
                     "is a symbolic link: the report reads only the files suspopt wrote into the directory",
                 ));
             }
+        }
+    }
+    Ok(())
+}
+
+/// Checks that the summary's settings are ones a run could have had and agree with each
+/// other and with the directory's marker: its configuration valid, its population and
+/// generations those of its configuration and within their limits, each study's
+/// generations at most the run's, W's values non-negative, and the command and version
+/// those the marker records.
+pub fn settings_agree(dir: &StudyDir, summary: &Summary) -> Result<()> {
+    let damaged = |m: String| Error::damaged(&dir.summary(), m);
+    let c = &summary.config;
+    c.validate().map_err(|e| damaged(format!("field config: {e}")))?;
+    check_population(summary.population as u64)
+        .map_err(|e| damaged(format!("field population = {}: expected {e}", summary.population)))?;
+    check_generations(summary.generations as u64).map_err(|e| {
+        damaged(format!("field generations = {}: expected {e}", summary.generations))
+    })?;
+    let s = &c.study;
+    let pairs = [
+        ("population", summary.population, s.population),
+        ("generations", summary.generations, s.generations),
+    ];
+    for (key, top, inner) in pairs {
+        if top != inner {
+            return Err(damaged(format!(
+                "field {key} = {top}, but its config's study.{key} = {inner}"
+            )));
+        }
+    }
+    if summary.seed != s.seed {
+        return Err(damaged(format!(
+            "field seed = {}, but its config's study.seed = {}",
+            summary.seed, s.seed
+        )));
+    }
+    for st in &summary.studies {
+        if st.generations > summary.generations {
+            return Err(damaged(format!(
+                "study {}: generations = {}, more than the run's {}",
+                st.study, st.generations, summary.generations
+            )));
+        }
+    }
+    if let Some((o, v)) = summary.columns.iter().zip(&summary.w).find(|(_, v)| **v < 0.0) {
+        return Err(damaged(format!("field W: {o} = {v}, but every metric is >= 0")));
+    }
+    if let Some(m) = dir.marker()? {
+        if m.command.is_some_and(|k| k != summary.command) {
+            return Err(damaged(format!(
+                "field command: {:?}, but {} records a {} run",
+                summary.command,
+                dir.root().join(crate::studydir::state::MARKER).display(),
+                m.command_name()
+            )));
+        }
+        if m.suspopt != summary.suspopt {
+            return Err(damaged(format!(
+                "field suspopt: version {}, but {} records version {}",
+                summary.suspopt,
+                dir.root().join(crate::studydir::state::MARKER).display(),
+                m.suspopt
+            )));
         }
     }
     Ok(())

@@ -50,6 +50,7 @@ pub fn is_paper_study(s: &Summary) -> bool {
 pub fn write(dir: &StudyDir) -> Result<()> {
     checks::no_links(dir)?;
     let summary = Summary::read(&dir.summary())?;
+    checks::settings_agree(dir, &summary)?;
     let studies = summary
         .studies
         .iter()

@@ -37,6 +37,17 @@ impl SpectrumFlags {
         self.coherence.is_some() || self.band.is_some() || self.waviness.is_some()
     }
 
+    /// The flags given, by name (`--band, --waviness`), for messages.
+    pub fn given(&self) -> String {
+        let names = [
+            (self.coherence.is_some(), "--coherence"),
+            (self.band.is_some(), "--band"),
+            (self.waviness.is_some(), "--waviness"),
+        ];
+        let given: Vec<&str> = names.iter().filter(|n| n.0).map(|n| n.1).collect();
+        given.join(", ")
+    }
+
     /// The spectrum with the flags applied.
     pub fn apply(&self, mut s: RoadSpectrum) -> RoadSpectrum {
         if let Some(c) = self.coherence {
@@ -68,7 +79,10 @@ pub fn from_flag(spec: &str, speed: f64, flags: &SpectrumFlags) -> Result<AnyRoa
     }
     if flags.any() {
         return Err(Error::input(format!(
-            "--coherence, --band and --waviness apply to random roads (--road iso8608:…), not to --road {spec}"
+            "{} {} to random roads (--road iso8608:…), not to --road {}",
+            flags.given(),
+            if flags.given().contains(',') { "apply" } else { "applies" },
+            crate::output::excerpt(spec)
         )));
     }
     let mut road = match spec {

@@ -233,6 +233,6 @@ fn csv_message(e: &csv::Error) -> String {
             format!("{line}{len} fields where the header has {expected_len}")
         }
         csv::ErrorKind::Utf8 { .. } => format!("{line}not UTF-8 text"),
-        _ => format!("{line}{}", crate::output::excerpt(&e.to_string().replace('\n', " "))),
+        _ => format!("{line}{}", e.to_string().replace('\n', " ")),
     }
 }
