@@ -9,6 +9,13 @@ use clap::Parser;
 use suspopt::cli::{one_line, run, Cli};
 
 fn main() -> ExitCode {
+    // Under a file-size limit (`ulimit -f`) the kernel kills a process that writes past it
+    // by SIGXFSZ, midway through a write and with its temporary file left behind; ignored,
+    // the write fails with EFBIG and the error path removes the temporary and exits 1.
+    // SAFETY: setting a signal's disposition to SIG_IGN before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+    }
     suspopt::cli::check_stdout();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
