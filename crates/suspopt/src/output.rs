@@ -6,8 +6,11 @@ use std::path::Path;
 use crate::error::{Error, Result};
 
 /// Writes `contents` to `path` atomically: a temporary file in the same directory, then a
-/// rename, so a reader (or a crash) never sees a partial file.
+/// rename, so a reader (or a crash) never sees a partial file. An existing `path` must be
+/// a regular file ([`check_replaceable`]): a rename would put a file where a device, FIFO,
+/// directory or symbolic link was.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
+    check_replaceable(path, "")?;
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir).map_err(|e| Error::io("create", dir, e))?;
     let name = path
@@ -15,8 +18,11 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
         .ok_or_else(|| Error::input(format!("{}: not a file name", path.display())))?
         .to_string_lossy();
     let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+    // A leftover of this name is ours (this process id); `create_new` never opens what is
+    // there (a FIFO would block).
+    let _ = std::fs::remove_file(&tmp);
     let result = (|| -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
+        let mut f = std::fs::OpenOptions::new().write(true).create_new(true).open(&tmp)?;
         f.write_all(contents)?;
         f.sync_all()?;
         std::fs::rename(&tmp, path)
@@ -27,13 +33,80 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
     result.map_err(|e| Error::io("write", path, e))
 }
 
-/// Writes one line to stderr (progress, what was written): a stderr that cannot be written
+/// What is at `path` for a message (`a directory`, `a FIFO`, …), not following a symbolic
+/// link; `None` when nothing is there.
+pub fn file_kind(path: &Path) -> Option<&'static str> {
+    use std::os::unix::fs::FileTypeExt;
+    let t = std::fs::symlink_metadata(path).ok()?.file_type();
+    Some(if t.is_file() {
+        "a regular file"
+    } else if t.is_dir() {
+        "a directory"
+    } else if t.is_symlink() {
+        "a symbolic link"
+    } else if t.is_fifo() {
+        "a FIFO"
+    } else if t.is_socket() {
+        "a socket"
+    } else if t.is_char_device() {
+        "a character device"
+    } else if t.is_block_device() {
+        "a block device"
+    } else {
+        "not a regular file"
+    })
+}
+
+/// Refuses (bad input) an existing `path` that suspopt may not replace by a file: a
+/// symbolic link (never written through), or anything but a regular file. `flag` names
+/// where the path came from (`"--out"`), or is empty for a file of a study directory.
+pub fn check_replaceable(path: &Path, flag: &str) -> Result<()> {
+    let shown = if flag.is_empty() {
+        path.display().to_string()
+    } else {
+        format!("{flag} {}", path.display())
+    };
+    match file_kind(path) {
+        None | Some("a regular file") => Ok(()),
+        Some("a symbolic link") => Err(Error::input(format!(
+            "{shown}: is a symbolic link; suspopt never writes through links: give the file itself or another path"
+        ))),
+        Some(kind) => Err(Error::input(format!(
+            "{shown}: is {kind}, not a regular file; suspopt writes only regular files and never replaces anything else: give another path"
+        ))),
+    }
+}
+
+/// Opens a file to read it, without blocking on a FIFO or device (`O_NONBLOCK`), and
+/// refuses one that is not a regular file once open (it may have been swapped since it was
+/// looked at).
+pub fn open_regular(path: &Path) -> Result<std::fs::File> {
+    use std::os::unix::fs::OpenOptionsExt;
+    let f = std::fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(libc::O_NONBLOCK)
+        .open(path)
+        .map_err(|e| Error::io("read", path, e))?;
+    let meta = f.metadata().map_err(|e| Error::io("read", path, e))?;
+    if !meta.is_file() {
+        return Err(Error::input(format!("{}: not a regular file", path.display())));
+    }
+    Ok(f)
+}
+
+/// Writes one line to stderr (what was written): a stderr that cannot be written
 /// (`2>/dev/full`) is an error, never a panic.
 pub fn note(line: &str) -> Result<()> {
     let mut err = std::io::stderr().lock();
     writeln!(err, "{line}")
         .and_then(|()| err.flush())
         .map_err(|e| Error::io("write", Path::new("stderr"), e))
+}
+
+/// Writes an advisory line to stderr (a study's progress, what a run resumes): one that
+/// cannot be written is dropped, so a full or closed stderr never stops a run.
+pub fn advise(line: &str) {
+    let _ = note(line);
 }
 
 /// Reads a whole regular file of at most `max` bytes. A missing file, a directory or device
@@ -54,8 +127,8 @@ pub fn read_limited(path: &Path, max: u64) -> Result<Vec<u8>> {
         )));
     }
     let mut bytes = Vec::with_capacity(meta.len() as usize);
-    std::fs::File::open(path)
-        .and_then(|f| std::io::Read::read_to_end(&mut std::io::Read::take(f, max + 1), &mut bytes))
+    let f = open_regular(path)?;
+    std::io::Read::read_to_end(&mut std::io::Read::take(f, max + 1), &mut bytes)
         .map_err(|e| Error::io("read", path, e))?;
     if bytes.len() as u64 > max {
         return Err(Error::input(format!(

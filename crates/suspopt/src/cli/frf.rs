@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 
 use crate::cli::args::FrfArgs;
-use crate::cli::inputs::{load_config, road, single_design};
+use crate::cli::inputs::{load_config, out_file, road, single_design};
 use crate::error::Result;
 use crate::output::{exact, note, write_atomic};
 use crate::roads::describe;
@@ -14,6 +14,7 @@ use crate::spectra::{frf_columns, frf_table, log_grid};
 /// Runs the command.
 pub fn run(a: &FrfArgs) -> Result<()> {
     let config = load_config(&a.config)?;
+    out_file(&a.out)?;
     let (name, design) = single_design(&a.design)?;
     let random =
         if a.road.road.is_some() || a.road.speed.is_some() || config.road().random().is_some() {

@@ -9,6 +9,13 @@ use crate::error::{Error, Result};
 use crate::request::{Overrides, RoadChoice, StudyOverrides};
 use crate::roads::SpectrumFlags;
 
+/// Checks, before any work, that `--out FILE` may be written: nothing there yet, or a
+/// regular file to replace. A device, FIFO, directory or symbolic link is refused (a
+/// rename over it would replace it by a file).
+pub fn out_file(path: &std::path::Path) -> Result<()> {
+    crate::output::check_replaceable(path, "--out")
+}
+
 /// The configuration file, or the built-in default.
 pub fn load_config(c: &ConfigFile) -> Result<Config> {
     match &c.config {

@@ -8,13 +8,14 @@ use ride::spectral::synthesis::{synthesize, SynthesisOptions};
 use ride::spectral::{RoadClass, RoadSpectrum};
 
 use crate::cli::args::RoadCommandArgs;
-use crate::cli::inputs::{load_config, spectrum_flags};
+use crate::cli::inputs::{load_config, out_file, spectrum_flags};
 use crate::error::{Error, Result};
 use crate::output::{exact, note, shown, write_atomic};
 
 /// Runs the command.
 pub fn run(a: &RoadCommandArgs) -> Result<()> {
     let config = load_config(&a.config)?;
+    out_file(&a.out)?;
     let base = match (&a.class, a.gd0) {
         (Some(c), _) => RoadSpectrum::class(*c),
         (None, Some(g)) => RoadSpectrum { gd0: g, ..RoadSpectrum::class(RoadClass::C) },

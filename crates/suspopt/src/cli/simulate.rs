@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use ride::DESIGN_VARIABLES;
 
 use crate::cli::args::SimulateArgs;
-use crate::cli::inputs::{load_config, road, single_design};
+use crate::cli::inputs::{load_config, out_file, road, single_design};
 use crate::error::{Error, Result};
 use crate::output::{note, write_atomic};
 use crate::roads::{describe, describe_time};
@@ -16,6 +16,7 @@ use crate::studydir::series::time_decimals;
 /// Runs the command.
 pub fn run(a: &SimulateArgs) -> Result<()> {
     let config = load_config(&a.config)?;
+    out_file(&a.out)?;
     let any = road(&a.road, &config)?;
     let Some(road) = any.time().cloned() else {
         return Err(Error::input(format!(

@@ -63,8 +63,7 @@ impl CsvFile {
             .has_headers(true)
             .comment(Some(b'#'))
             .flexible(false)
-            .from_path(path)
-            .map_err(|e| Error::io("read", path, e.into()))?;
+            .from_reader(crate::output::open_regular(path)?);
         let header: Vec<String> = reader
             .headers()
             .map_err(|e| damaged(csv_message(&e)))?
