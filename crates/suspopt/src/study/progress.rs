@@ -1,12 +1,12 @@
 //! Progress of a study on stderr: a bar on a terminal, a plain line every 10 % otherwise,
-//! nothing when quiet.
+//! nothing when quiet. Progress is advisory: a line that cannot be written (a full or
+//! closed stderr) is dropped and the study goes on.
 
 use std::io::IsTerminal;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::error::Result;
-use crate::output::note;
+use crate::output::advise;
 
 /// How a study reports progress.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -47,35 +47,30 @@ impl Bar {
         }
     }
 
-    /// Reports a generation; a stderr that cannot be written is an error.
-    pub(crate) fn update(&self, generation: usize, evaluations: usize, hv: f64) -> Result<()> {
+    /// Reports a generation.
+    pub(crate) fn update(&self, generation: usize, evaluations: usize, hv: f64) {
         match self {
-            Bar::Quiet => Ok(()),
+            Bar::Quiet => {}
             Bar::Terminal(pb) => {
                 pb.set_position(generation as u64);
                 pb.set_message(format!("{evaluations} evaluations  hypervolume {hv:.6e}"));
-                Ok(())
             }
             Bar::Lines { name, step, total } => {
                 if generation.is_multiple_of(*step) && generation < *total {
-                    note(&format!(
+                    advise(&format!(
                         "{name}: generation {generation}/{total}, {evaluations} evaluations, hypervolume {hv:.6e}"
-                    ))?;
+                    ));
                 }
-                Ok(())
             }
         }
     }
 
     /// Reports the end of the study.
-    pub(crate) fn finish(&self, generation: usize, evaluations: usize, hv: f64) -> Result<()> {
+    pub(crate) fn finish(&self, generation: usize, evaluations: usize, hv: f64) {
         match self {
-            Bar::Quiet => Ok(()),
-            Bar::Terminal(pb) => {
-                pb.finish();
-                Ok(())
-            }
-            Bar::Lines { name, .. } => note(&format!(
+            Bar::Quiet => {}
+            Bar::Terminal(pb) => pb.finish(),
+            Bar::Lines { name, .. } => advise(&format!(
                 "{name}: done, {generation} generations, {evaluations} evaluations, hypervolume {hv:.6e}"
             )),
         }

@@ -196,7 +196,7 @@ impl StudyRun {
             history.push(record(s, &reference));
             let hv = history.last().map_or(0.0, |h| h.hypervolume);
             if s.generation() > 0 {
-                bar.update(s.generation(), s.evaluations(), hv)?;
+                bar.update(s.generation(), s.evaluations(), hv);
             }
             let due = s.generation().is_multiple_of(10) || s.generation() == self.generations;
             if s.generation() > 0 && due {
@@ -209,7 +209,7 @@ impl StudyRun {
             StudyStop::Other(e) => e,
         })?;
         let s = alg.state();
-        bar.finish(s.generation(), s.evaluations(), history.last().map_or(0.0, |h| h.hypervolume))?;
+        bar.finish(s.generation(), s.evaluations(), history.last().map_or(0.0, |h| h.hypervolume));
         let front = self.final_front(s)?;
         let objs: Vec<Vec<f64>> = front.iter().map(|p| p.f.clone()).collect();
         let Some(z) = knee(&objs, self.knee.method()) else {
