@@ -67,6 +67,10 @@ pub enum Error {
     /// Any other failure (exit code 1).
     #[error("{0}")]
     Failed(String),
+    /// A run that failed in a directory that keeps its previous result as it was: the
+    /// error and that, in one line (the exit code is the error's).
+    #[error("{0}; the directory keeps its previous result")]
+    Kept(Box<Error>),
 }
 
 impl Error {
@@ -106,6 +110,7 @@ impl Error {
     pub fn exit_code(&self) -> u8 {
         match self {
             Error::Input(_) | Error::Key { .. } | Error::Damaged { .. } => 2,
+            Error::Kept(e) => e.exit_code(),
             _ => 1,
         }
     }

@@ -48,6 +48,7 @@ pub fn run(cli: Cli) -> Result<()> {
 
 /// `suspopt report DIR`: only for a finished run, and never while another run writes it.
 fn report(dir: &StudyDir) -> Result<()> {
+    dir.check_not_a_link("")?;
     if !dir.root().is_dir() {
         return Err(Error::input(format!(
             "{}: not a directory: give a directory written by suspopt reproduce or optimize",

@@ -13,7 +13,7 @@ use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::objectives::{Constraint, Objective};
 use crate::optimize::{self, Goals};
-use crate::output::note;
+use crate::output::{advise, note};
 use crate::paper;
 use crate::roads::describe;
 use crate::study::setup::settings_digest;
@@ -78,12 +78,12 @@ fn take_dir(
         }
         if !a.quiet {
             if let Some(m) = work.dir().marker()? {
-                note(&format!(
+                advise(&format!(
                     "resuming {} (its {} run is {:?})",
                     dir.root().display(),
                     m.command_name(),
                     m.state
-                ))?;
+                ));
             }
         }
     }
@@ -111,23 +111,22 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<()> {
     let start = Instant::now();
     let work = taken.work.dir();
     let outcome = pool.install(|| paper::reproduce(&config, runs, work, options(&a.study)));
-    finish(&taken, RunKind::Reproduce, &outcome)?;
-    outcome?;
+    finish(&taken, RunKind::Reproduce, outcome)?;
     if !a.study.quiet {
         note(&format!("wrote {} in {:.1} s", dir.root().display(), start.elapsed().as_secs_f64()))?;
     }
     Ok(())
 }
 
-/// Records how a run ended; a staged run that failed says that the previous result stays.
-fn finish<T>(taken: &Taken, command: RunKind, outcome: &Result<T>) -> Result<()> {
-    taken.lock.finish(&taken.work, command, &taken.settings, outcome)?;
-    if outcome.is_err() && taken.work.is_staged() {
-        // The error itself is printed by main; say what became of the directory.
-        let _ =
-            note("the directory keeps its previous result: the failed run is not written over it");
+/// Records how a run ended and gives its outcome: the error of a staged run that failed
+/// says, on its one line, that the directory keeps its previous result.
+fn finish<T>(taken: &Taken, command: RunKind, outcome: Result<T>) -> Result<T> {
+    let recorded = taken.lock.finish(&taken.work, command, &taken.settings, &outcome);
+    match outcome {
+        Err(e) if taken.work.is_staged() => Err(Error::Kept(Box::new(e))),
+        Err(e) => Err(e),
+        Ok(v) => recorded.map(|()| v),
     }
-    Ok(())
 }
 
 /// `suspopt optimize`.
@@ -156,8 +155,7 @@ pub fn optimize(a: &OptimizeArgs) -> Result<()> {
     let taken = take_dir(&dir, &a.study, RunKind::Optimize, &mut [&mut run], &[], settings)?;
     let work = taken.work.dir();
     let outcome = pool.install(|| optimize::optimize(&config, run, work));
-    finish(&taken, RunKind::Optimize, &outcome)?;
-    let summary = outcome?;
+    let summary = finish(&taken, RunKind::Optimize, outcome)?;
     if !a.study.quiet {
         let size = summary.studies.first().map_or(0, |s| s.front_size);
         note(&format!("wrote {} ({size} designs on the front)", dir.root().display()))?;

@@ -14,6 +14,7 @@
 //! | `table3.md` … `table6.md`, `report.html`, `figures/*.svg` | written by the report |
 //! | `checkpoints/<stem>.json` | [`checkpoint::Checkpoint`], for `--resume` |
 //! | `.suspopt-study`, `.suspopt-lock` | [`Marker`] (command and state), [`DirLock`] |
+//! | `.suspopt-next/`, `.suspopt-prev/` | a new run staged, the previous run's files while they are replaced ([`Workspace`]) |
 //!
 //! Besides the files: [`values`] reads a value off a row by its column, [`comfort`] the
 //! ISO 2631-1 reaction bands of the random-road studies' comfort values.
