@@ -7,6 +7,8 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 
 mod common;
+#[path = "hostile/dirs.rs"]
+mod dirs;
 #[path = "hostile/findings.rs"]
 mod findings;
 #[path = "hostile/random.rs"]
