@@ -6,8 +6,12 @@
 
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyMapping, PyString};
+use pyo3::types::{
+    PyBool, PyByteArray, PyBytes, PyComplex, PyFloat, PyFrozenSet, PyInt, PyMapping, PySet,
+    PyString,
+};
 use suspopt::config::{Config, Named};
+use suspopt::output::excerpt;
 use suspopt::request::{Overrides, RoadChoice, StudyOverrides};
 use suspopt::roads::{spec, SpectrumFlags};
 
@@ -16,18 +20,62 @@ use crate::value_error;
 /// The `repr` of a value, shortened, for messages.
 fn shown(v: &Bound<'_, PyAny>) -> String {
     let r = v.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".into());
-    suspopt::output::excerpt(&r)
+    excerpt(&r)
 }
 
-/// `v` as a finite real number; a bool, text or a non-number is a `TypeError`, NaN or ±inf
-/// a `ValueError`, each naming `field`.
-pub(crate) fn real(v: &Bound<'_, PyAny>, field: &str) -> PyResult<f64> {
-    if v.is_instance_of::<PyBool>() || v.is_instance_of::<PyString>() {
-        return Err(PyTypeError::new_err(format!("{field} = {}: expected a number", shown(v))));
+/// `field["key"]`, the key escaped and shortened, for messages.
+fn keyed(field: &str, key: &str) -> String {
+    format!("{field}[\"{}\"]", excerpt(key))
+}
+
+/// What keeps `v` from being one real number although Python or numpy would convert it:
+/// a bool (Python's or numpy's), text or bytes, a complex number, a masked value, an array
+/// that is not 0-d or not of real numbers. `None` when nothing does.
+fn not_a_real(v: &Bound<'_, PyAny>) -> PyResult<Option<&'static str>> {
+    if v.is_exact_instance_of::<PyFloat>() || v.is_exact_instance_of::<PyInt>() {
+        return Ok(None);
     }
-    let x: f64 = v
-        .extract()
-        .map_err(|_| PyTypeError::new_err(format!("{field} = {}: expected a number", shown(v))))?;
+    if v.is_instance_of::<PyBool>() {
+        return Ok(Some("not a bool"));
+    }
+    if v.is_instance_of::<PyString>()
+        || v.is_instance_of::<PyBytes>()
+        || v.is_instance_of::<PyByteArray>()
+    {
+        return Ok(Some("not text"));
+    }
+    if v.is_instance_of::<PyComplex>() {
+        return Ok(Some("not a complex number"));
+    }
+    let masked = v.py().import("numpy")?.getattr("ma")?.getattr("MaskedArray")?;
+    if v.is_instance(&masked)? {
+        return Ok(Some("not a masked value"));
+    }
+    // numpy scalars and arrays: only a 0-d value of a float or integer dtype.
+    let (Ok(dtype), Ok(ndim)) = (v.getattr("dtype"), v.getattr("ndim")) else { return Ok(None) };
+    if ndim.extract::<usize>().ok() != Some(0) {
+        return Ok(Some("not an array"));
+    }
+    let kind: String = dtype.getattr("kind").and_then(|k| k.extract()).unwrap_or_default();
+    Ok(match kind.as_str() {
+        "f" | "i" | "u" => None,
+        "b" => Some("not a bool"),
+        "c" => Some("not a complex number"),
+        _ => Some("not this dtype"),
+    })
+}
+
+/// `v` as a finite real number: a bool (numpy's too), text, a complex number, an array or a
+/// non-number is a `TypeError`, NaN or ±inf a `ValueError`, each naming `field`.
+pub(crate) fn real(v: &Bound<'_, PyAny>, field: &str) -> PyResult<f64> {
+    let type_error = |why: &str| {
+        let why = if why.is_empty() { String::new() } else { format!(", {why}") };
+        PyTypeError::new_err(format!("{field} = {}: expected a real number{why}", shown(v)))
+    };
+    if let Some(why) = not_a_real(v)? {
+        return Err(type_error(why));
+    }
+    let x: f64 = v.extract().map_err(|_| type_error(""))?;
     if !x.is_finite() {
         return Err(PyValueError::new_err(format!("{field} = {x}: expected a finite number")));
     }
@@ -39,30 +87,27 @@ pub(crate) fn opt_real(v: Option<&Bound<'_, PyAny>>, field: &str) -> PyResult<Op
     v.filter(|v| !v.is_none()).map(|v| real(v, field)).transpose()
 }
 
-/// A whole number ≥ 0 (an int or a numpy integer; not a bool, not a float).
-pub(crate) fn whole(v: &Bound<'_, PyAny>, field: &str) -> PyResult<u64> {
-    let type_error =
-        || PyTypeError::new_err(format!("{field} = {}: expected a whole number", shown(v)));
-    if v.is_instance_of::<PyBool>() || !v.hasattr("__index__")? {
-        return Err(type_error());
-    }
-    let n: i128 = v.call_method0("__index__")?.extract().map_err(|_| type_error())?;
-    u64::try_from(n)
-        .map_err(|_| PyValueError::new_err(format!("{field} = {n}: expected a whole number >= 0")))
-}
-
-/// An optional whole number checked by `check`.
+/// An optional whole number (an int or a numpy integer; not a bool, not a float, not an
+/// array) checked by `check`. A whole number beyond `u64` (negative, or `2**200`) is out of
+/// range, a `ValueError` with the range `check` gives.
 fn opt_whole<T>(
     v: Option<&Bound<'_, PyAny>>,
     field: &str,
     check: impl Fn(u64) -> Result<T, String>,
 ) -> PyResult<Option<T>> {
-    v.filter(|v| !v.is_none())
-        .map(|v| {
-            let n = whole(v, field)?;
-            check(n).map_err(|e| value_error(format!("{field} = {n}: expected {e}")))
-        })
-        .transpose()
+    let Some(v) = v.filter(|v| !v.is_none()) else { return Ok(None) };
+    let type_error =
+        || PyTypeError::new_err(format!("{field} = {}: expected a whole number", shown(v)));
+    if not_a_real(v)?.is_some() {
+        return Err(type_error());
+    }
+    let n = v.call_method0("__index__").map_err(|_| type_error())?;
+    let range = |shown_n: String| {
+        let e = check(u64::MAX).err().unwrap_or_else(|| format!("0 to {}", u64::MAX));
+        value_error(format!("{field} = {shown_n}: expected {e}"))
+    };
+    let n: u64 = n.extract().map_err(|_| range(shown(&n)))?;
+    check(n).map(Some).map_err(|_| range(n.to_string()))
 }
 
 /// An optional name (a `str`), read by `parse`.
@@ -76,9 +121,20 @@ pub(crate) fn opt_name<T>(
             let s: String = v.extract().map_err(|_| {
                 PyTypeError::new_err(format!("{field} = {}: expected a str", shown(v)))
             })?;
-            parse(&s).map_err(|e| value_error(format!("{field} = {s:?}: expected {e}")))
+            parse(&s)
+                .map_err(|e| value_error(format!("{field} = \"{}\": expected {e}", excerpt(&s))))
         })
         .transpose()
+}
+
+/// Whether `v` is text, bytes, a set or a mapping: iterable, but not a sequence of values.
+fn not_a_sequence(v: &Bound<'_, PyAny>) -> bool {
+    v.is_instance_of::<PyString>()
+        || v.is_instance_of::<PyBytes>()
+        || v.is_instance_of::<PyByteArray>()
+        || v.is_instance_of::<PySet>()
+        || v.is_instance_of::<PyFrozenSet>()
+        || v.downcast::<PyMapping>().is_ok()
 }
 
 /// A sequence of exactly two real numbers.
@@ -86,7 +142,7 @@ fn pair(v: &Bound<'_, PyAny>, field: &str) -> PyResult<(f64, f64)> {
     let bad = || {
         PyTypeError::new_err(format!("{field} = {}: expected two numbers (lower, upper)", shown(v)))
     };
-    if v.is_instance_of::<PyString>() {
+    if not_a_sequence(v) {
         return Err(bad());
     }
     let items: Vec<Bound<'_, PyAny>> = v.try_iter().map_err(|_| bad())?.collect::<PyResult<_>>()?;
@@ -98,6 +154,29 @@ fn pair(v: &Bound<'_, PyAny>, field: &str) -> PyResult<(f64, f64)> {
             items.len()
         ))),
     }
+}
+
+/// A bounds entry: two numbers `(lower, upper)`, or a dict with `lower`, `upper` or both
+/// (the TOML form `{ lower = …, upper = … }`; a missing end keeps the configuration's).
+fn bound(v: &Bound<'_, PyAny>, field: &str) -> PyResult<(Option<f64>, Option<f64>)> {
+    if v.downcast::<PyMapping>().is_err() {
+        let (lo, hi) = pair(v, field)?;
+        return Ok((Some(lo), Some(hi)));
+    }
+    let (mut lower, mut upper) = (None, None);
+    for (k, x) in entries(Some(v), field)? {
+        match k.as_str() {
+            "lower" => lower = Some(real(&x, &keyed(field, "lower"))?),
+            "upper" => upper = Some(real(&x, &keyed(field, "upper"))?),
+            _ => {
+                return Err(value_error(format!(
+                    "{field}: unknown key \"{}\" (expected lower, upper or both)",
+                    excerpt(&k)
+                )))
+            }
+        }
+    }
+    Ok((lower, upper))
 }
 
 /// The entries of a mapping keyword (`vehicle=`, `bounds=`), keys as `str`.
@@ -182,15 +261,15 @@ impl Keywords<'_, '_> {
         let vehicle = entries(self.vehicle, "vehicle")?
             .into_iter()
             .map(|(k, v)| {
-                let x = real(&v, &format!("vehicle[{k:?}]"))?;
+                let x = real(&v, &keyed("vehicle", &k))?;
                 Ok((k, x))
             })
             .collect::<PyResult<_>>()?;
         let bounds = entries(self.bounds, "bounds")?
             .into_iter()
             .map(|(k, v)| {
-                let (lo, hi) = pair(&v, &format!("bounds[{k:?}]"))?;
-                Ok((k, lo, hi))
+                let (lower, upper) = bound(&v, &keyed("bounds", &k))?;
+                Ok((k, lower, upper))
             })
             .collect::<PyResult<_>>()?;
         use suspopt::config::{check_generations, check_partitions, check_population, check_seed};

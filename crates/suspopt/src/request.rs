@@ -53,8 +53,9 @@ pub struct Overrides {
     pub spectrum: SpectrumFlags,
     /// `[vehicle]` keys and values, in order.
     pub vehicle: Vec<(String, f64)>,
-    /// Bounds of design variables: name, lower, upper.
-    pub bounds: Vec<(String, f64, f64)>,
+    /// Bounds of design variables: name, lower, upper (a missing end keeps the
+    /// configuration's, as in `[bounds] k_front = { lower = … }`).
+    pub bounds: Vec<(String, Option<f64>, Option<f64>)>,
     /// The study settings.
     pub study: StudyOverrides,
     /// The objectives of `optimize`.
@@ -101,7 +102,7 @@ impl Overrides {
             config.vehicle = vehicle_with(&config.vehicle, &table, "vehicle")?;
         }
         for (name, lower, upper) in &self.bounds {
-            set_bound(&mut config.bounds, name, Range { lower: *lower, upper: *upper })?;
+            set_bound(&mut config.bounds, name, *lower, *upper)?;
         }
         if self.names_a_road() {
             config.road.road = self.road(&config)?;
@@ -129,8 +130,13 @@ impl Overrides {
     }
 }
 
-/// Sets the bounds of one design variable by name.
-fn set_bound(bounds: &mut DesignBounds, name: &str, range: Range) -> Result<()> {
+/// Sets the bounds of one design variable by name; a missing end keeps its value.
+fn set_bound(
+    bounds: &mut DesignBounds,
+    name: &str,
+    lower: Option<f64>,
+    upper: Option<f64>,
+) -> Result<()> {
     let slot = match name {
         "k_front" => &mut bounds.k_front,
         "k_rear" => &mut bounds.k_rear,
@@ -140,11 +146,12 @@ fn set_bound(bounds: &mut DesignBounds, name: &str, range: Range) -> Result<()> 
         "c_seat" => &mut bounds.c_seat,
         _ => {
             return Err(Error::input(format!(
-                "bounds.{name}: unknown design variable (expected one of {})",
+                "bounds.{}: unknown design variable (expected one of {})",
+                crate::output::excerpt(name),
                 DESIGN_VARIABLES.join(", ")
             )))
         }
     };
-    *slot = range;
+    *slot = Range { lower: lower.unwrap_or(slot.lower), upper: upper.unwrap_or(slot.upper) };
     Ok(())
 }
