@@ -1,6 +1,8 @@
 //! `optimize`: suspopt's own study in Rust, the same code path as `suspopt optimize` (so
 //! the same front, bit for bit, for the same settings), returned in memory.
 
+use std::sync::{Arc, Mutex};
+
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -56,7 +58,29 @@ fn optimize<'py>(
         plan(&cfg, problem.clone(), &dir, RunOptions { resume: false, progress: Progress::Quiet })
             .map_err(value_error)?;
     run.checkpoint = None;
-    let result = guarded(py, || run.run().map_err(value_error))?;
+    // Ctrl-C: the interpreter's signal handlers run between generations (the GIL taken
+    // back for a moment); a KeyboardInterrupt they raise ends the run and is re-raised.
+    let raised: Arc<Mutex<Option<PyErr>>> = Arc::default();
+    let slot = Arc::clone(&raised);
+    run.interrupt = Some(Box::new(move || {
+        let err = Python::with_gil(|py| py.check_signals().err());
+        let stop = err.is_some();
+        if let (Some(e), Ok(mut slot)) = (err, slot.lock()) {
+            *slot = Some(e);
+        }
+        stop
+    }));
+    // numpy's API is fetched now, with no signal pending: fetched first after a run that a
+    // Ctrl-C ended, it met the KeyboardInterrupt and panicked ("Failed to access NumPy
+    // array API capsule").
+    py.check_signals()?;
+    let _ = PyArray1::<f64>::zeros(py, 0, false);
+    let result = guarded(py, || run.run().map_err(value_error));
+    if let Some(e) = raised.lock().ok().and_then(|mut e| e.take()) {
+        return Err(e);
+    }
+    let result = result?;
+    py.check_signals()?;
     let measured = measured_columns(&problem);
     let points = choose_points(std::slice::from_ref(&result), measured);
     let m = result.objectives.len();

@@ -64,6 +64,10 @@ pub enum Error {
         #[source]
         source: MoeaError,
     },
+    /// A run stopped on request before its budget (Python's Ctrl-C), exit code 1: which
+    /// study.
+    #[error("{0}: interrupted")]
+    Interrupted(String),
     /// Any other failure (exit code 1).
     #[error("{0}")]
     Failed(String),

@@ -13,5 +13,5 @@ pub mod spectra;
 
 pub use points::choose_points;
 pub use progress::Progress;
-pub use run::{FrontPoint, StudyResult, StudyRun};
+pub use run::{FrontPoint, Interrupt, StudyResult, StudyRun};
 pub use setup::RunOptions;

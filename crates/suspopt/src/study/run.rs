@@ -100,7 +100,13 @@ pub struct StudyRun {
     pub resume: bool,
     /// Progress reporting.
     pub progress: Progress,
+    /// Asked after every generation whether to stop (Python's Ctrl-C): `true` ends the run
+    /// with [`Error::Interrupted`]. `None`: the run goes to its budget.
+    pub interrupt: Option<Interrupt>,
 }
+
+/// Whether a run should stop now; called on the thread that runs the study.
+pub type Interrupt = Box<dyn Fn() -> bool + Send + Sync>;
 
 impl StudyRun {
     /// Keeps its checkpoint in `dir` (the directory the run writes: see
@@ -188,6 +194,9 @@ impl StudyRun {
         let resumed_at = history.last().map(|h| h.generation);
         let stop = [moea::Termination::Generations(self.generations)];
         moea::run_with(&mut alg, &stop, |a: &Optimizer<'_>| {
+            if self.interrupt.as_ref().is_some_and(|stop| stop()) {
+                return Err(StudyStop::Other(Error::Interrupted(self.context())));
+            }
             let s = a.state();
             if resumed_at == Some(s.generation()) {
                 // The resumed state: recorded and saved before.

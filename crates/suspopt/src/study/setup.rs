@@ -64,6 +64,7 @@ pub fn study_run(
         checkpoint: Some(dir.checkpoint(&name)),
         resume: opts.resume,
         progress: opts.progress,
+        interrupt: None,
     })
 }
 
