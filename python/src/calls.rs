@@ -108,7 +108,8 @@ fn evaluate<'py>(
     matrix(py, &rows, 6)
 }
 
-/// The ten stochastic metrics of every row of `x` on a random road.
+/// The ten stochastic metrics of every row of `x` on a random road: `road_class` or `gd0`,
+/// else the configuration's road if it is random, else class C.
 #[pyfunction]
 #[pyo3(signature = (x, road_class=None, gd0=None, speed=None, coherence=None, band=None, waviness=None, vehicle=None, config=None))]
 #[allow(clippy::too_many_arguments)]
@@ -135,7 +136,8 @@ fn stochastic<'py>(
         ..Keywords::default()
     };
     let (cfg, mut o) = call_config(config, &kw)?;
-    if o.road.is_none() {
+    // No road_class or gd0: the configuration's road if it is a random one, else class C.
+    if o.road.is_none() && cfg.road().random().is_none() {
         let c = ride::spectral::RoadSpectrum::class(ride::spectral::RoadClass::C);
         o.road = Some(suspopt::request::RoadChoice::Spectrum(c));
     }

@@ -36,9 +36,24 @@ pub(crate) fn guarded<T: Send>(
     })
 }
 
+/// The most designs one call takes (`suspopt.MAX_DESIGNS`): about what the CLI's largest
+/// `--designs` file (256 MB) holds, 0.5 GB of input; more are split into calls
+/// (`suspopt.dask` does).
+pub(crate) const MAX_DESIGNS: usize = 10_000_000;
+
+/// The error for `rows` designs over [`MAX_DESIGNS`].
+pub(crate) fn too_many_rows(rows: usize) -> PyErr {
+    PyValueError::new_err(format!(
+        "X has {rows} rows: expected at most {MAX_DESIGNS} (suspopt.MAX_DESIGNS) designs per call; evaluate them in parts"
+    ))
+}
+
 /// The designs of an (n, 6) array, each checked as the CLI checks a `--designs` row.
 pub(crate) fn designs(x: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<Design>> {
     let shape = x.shape();
+    if shape[0] > MAX_DESIGNS {
+        return Err(too_many_rows(shape[0]));
+    }
     if shape[1] != DESIGN_VARIABLES.len() {
         return Err(PyTypeError::new_err(format!(
             "X has shape ({}, {}): expected (n, 6), columns {}",
@@ -87,6 +102,7 @@ fn version() -> &'static str {
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("MAX_DESIGNS", MAX_DESIGNS)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     m.add_function(wrap_pyfunction!(_check_panic_guard, m)?)?;
     calls::register(m)?;

@@ -5,6 +5,8 @@ from typing import Mapping, Optional, Sequence
 import numpy as np
 import numpy.typing as npt
 
+MAX_DESIGNS: int
+
 def version() -> str: ...
 def evaluate(x: npt.NDArray[np.float64], road: Optional[str] = None, speed: Optional[float] = None,
              vehicle: Optional[Mapping[str, float]] = None, config: Optional[str] = None) -> npt.NDArray[np.float64]: ...
