@@ -11,6 +11,12 @@ Names and codes are those of the command line: ``DESIGN_VARIABLES`` is the colum
 :func:`stochastic`. Every error is a ``ValueError`` carrying the CLI's one-line
 message (a ``TypeError`` for an array of the wrong shape or type); a Rust panic becomes a
 ``RuntimeError``, never a crash.
+
+A keyword whose default is ``None`` takes ``None`` as "not given": the value of ``config``
+(the whole configuration document) if it sets one, else the built-in default (the CLI's).
+Numbers are real numbers: a bool (``True``, ``np.True_``), a complex number, text or an
+array where one number goes is a ``TypeError``. One call takes at most ``MAX_DESIGNS``
+designs; a masked array is refused if anything in it is masked.
 """
 
 from __future__ import annotations
@@ -32,6 +38,9 @@ METRICS = ("SA", "PA", "RA", "TF", "TV", "SD")
 STOCHASTIC_METRICS = ("aw_SA", "aw_PA", "aw_RA", "av", "rms_SA", "rms_PA", "rms_RA", "rms_TF", "rms_TV", "rms_SD")
 #: The reference design W of Shirahatti et al. (2008), in DESIGN_VARIABLES order.
 W = (96861.0, 52310.0, 2460.0, 2281.0, 98935.0, 615.0)
+#: The most designs (rows of ``X``) one call takes: 10⁷, about what the CLI's largest
+#: ``--designs`` file (256 MB) holds. Split larger sets (``suspopt.dask`` does).
+MAX_DESIGNS: int = _core.MAX_DESIGNS
 
 Designs = Union[np.ndarray, Sequence[Sequence[float]], Mapping[str, Sequence[float]]]
 
@@ -50,63 +59,91 @@ def _codes(codes: Any, field: str) -> list:
     return out
 
 
-def _designs(X: Designs) -> np.ndarray:
+def _shown(v: Any) -> str:
+    """The repr of a value, shortened, for messages."""
+    r = repr(v)
+    return r if len(r) <= 60 else f"{r[:60]}… ({len(r) - 60} more characters)"
+
+
+def _unmasked(a: Any, name: str) -> Any:
+    """The data of ``a`` if nothing of it is masked (a masked array with masked entries is
+    refused: its hidden values are not the caller's)."""
+    if not np.ma.isMaskedArray(a):
+        return a
+    n = int(np.ma.count_masked(a))
+    if n:
+        raise ValueError(f"{name} has {n} masked {'entry' if n == 1 else 'entries'}: expected every value "
+                         "given (fill them with .filled(value) or drop them)")
+    return np.ma.getdata(a)
+
+
+def _designs(X: Designs, name: str = "X") -> np.ndarray:
     """``X`` as a C-contiguous float64 (n, 6) array: an array, rows, or a mapping of the
-    six named columns."""
+    six named columns; at most ``MAX_DESIGNS`` rows, checked before anything is copied."""
     if isinstance(X, Mapping):
         missing = [n for n in DESIGN_VARIABLES if n not in X]
         if missing:
-            raise TypeError(f"X lacks the columns {missing}: expected all of {list(DESIGN_VARIABLES)}")
-        X = np.column_stack([np.asarray(X[n], dtype=float) for n in DESIGN_VARIABLES])
-    a = np.asarray(X)
+            raise TypeError(f"{name} lacks the columns {missing}: expected all of {list(DESIGN_VARIABLES)}")
+        X = np.ma.column_stack([np.ma.asarray(X[n]) for n in DESIGN_VARIABLES])
+    a = np.asarray(_unmasked(X, name))
     if a.dtype.kind not in "fiu":
-        raise TypeError(f"X has dtype {a.dtype}: expected numbers (float64)")
+        raise TypeError(f"{name} has dtype {a.dtype}: expected real numbers (float64)")
     if a.ndim == 1 and a.shape[0] == 6:
         a = a[None, :]
     if a.ndim != 2 or a.shape[1] != 6:
-        raise TypeError(f"X has shape {a.shape}: expected (n, 6), columns {', '.join(DESIGN_VARIABLES)}")
+        raise TypeError(f"{name} has shape {a.shape}: expected (n, 6), columns {', '.join(DESIGN_VARIABLES)}")
+    if a.shape[0] > MAX_DESIGNS:
+        raise ValueError(f"{name} has {a.shape[0]} rows: expected at most {MAX_DESIGNS} (suspopt.MAX_DESIGNS) "
+                         "designs per call; evaluate them in parts")
     return np.ascontiguousarray(a, dtype=np.float64)
 
 
 def _design(d: Any) -> np.ndarray:
+    """One design: ``"w"`` or six values (a sequence, an array or named columns)."""
     if isinstance(d, str):
         if d.lower() == "w":
             return np.array(W, dtype=np.float64)
-        raise ValueError(f"unknown design {d!r}: expected 'w' or six values")
-    a = _designs(d)
+        raise ValueError(f"unknown design {_shown(d)}: expected 'w' or six values")
+    if d is None or isinstance(d, (bytes, bytearray)):
+        raise TypeError(f"design = {_shown(d)}: expected 'w' or six values ({', '.join(DESIGN_VARIABLES)})")
+    a = _designs(d, "design")
     if a.shape[0] != 1:
         raise TypeError(f"design has shape {a.shape}: expected one design of 6 values")
     return a[0].copy()
 
 
-def evaluate(X: Designs, road: str = "step", speed: Optional[float] = None,
+def evaluate(X: Designs, road: Optional[str] = None, speed: Optional[float] = None,
              vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None) -> np.ndarray:
-    """The six peak metrics (``METRICS`` order) of every design of ``X`` (n, 6) on a road of
-    a given shape: ``step``, ``bumps-low``, ``bumps-high`` or a profile CSV file (as
-    ``--road``; see :func:`profile_road` for arrays). Parallel in Rust, in input order, the
+    """The six peak metrics (``METRICS`` order) of every design of ``X`` (n, 6, at most
+    ``MAX_DESIGNS`` rows) on a road of a given shape: ``step``, ``bumps-low``, ``bumps-high``
+    or a profile CSV file (as ``--road``; see :func:`profile_road` for arrays); ``None``: the
+    road of ``config`` (the paper's step by default). Parallel in Rust, in input order, the
     same bits as ``suspopt evaluate --format csv``. ``vehicle`` overrides ``[vehicle]`` keys
     (a dict of numbers); ``config`` is a whole configuration document (TOML text)."""
     return _core.evaluate(_designs(X), road, speed, vehicle, config)
 
 
-def stochastic(X: Designs, road_class: str = "C", speed: float = 20.0, coherence: str = "isotropic",
-               band: Optional[Sequence[float]] = None, waviness: Optional[float] = None,
-               vehicle: Optional[Mapping[str, Any]] = None, gd0: Optional[float] = None,
-               config: Optional[str] = None) -> dict:
+def stochastic(X: Designs, road_class: Optional[str] = None, speed: Optional[float] = None,
+               coherence: Optional[str] = None, band: Optional[Sequence[float]] = None,
+               waviness: Optional[float] = None, vehicle: Optional[Mapping[str, Any]] = None,
+               gd0: Optional[float] = None, config: Optional[str] = None) -> dict:
     """The ten stochastic metrics of every design on an ISO 8608 random road: a dict
-    ``code -> (n,) array``. ``road_class`` A–H, or ``gd0`` (m³) instead; ``band`` is
-    ``(n_min, n_max)`` in cycles/m."""
-    a = _core.stochastic(_designs(X), None if gd0 is not None else road_class, gd0, speed, coherence, band,
-                         waviness, vehicle, config)
+    ``code -> (n,) array``. ``road_class`` A–H, or ``gd0`` (m³) instead (not both); neither:
+    the road of ``config`` if it is a random one, else class C. ``speed`` (m/s, default the
+    configuration's, 20), ``coherence`` (default isotropic), ``band`` ``(n_min, n_max)`` in
+    cycles/m (default (0.01, 10)) and ``waviness`` (default 2) change that road."""
+    a = _core.stochastic(_designs(X), road_class, gd0, speed, coherence, band, waviness, vehicle, config)
     return {c: a[:, k] for k, c in enumerate(STOCHASTIC_METRICS)}
 
 
-def simulate(design: Any = "w", road: str = "step", speed: Optional[float] = None, sample: float = 1e-3,
-             duration: Optional[float] = None, comfort: bool = False,
+def simulate(design: Any = "w", road: Optional[str] = None, speed: Optional[float] = None,
+             sample: Optional[float] = None, duration: Optional[float] = None, comfort: bool = False,
              vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None) -> dict:
     """The time history of one design, every channel of ``suspopt simulate``: a dict
     ``name -> array`` (``time``, coordinates, road inputs, SA PA RA, TF1..TV4..SD4, and
-    ``SA_Wk`` with ``comfort=True``)."""
+    ``SA_Wk`` with ``comfort=True``). ``road`` ``None``: the road of ``config`` (the step by
+    default); ``sample`` in s (default 1e-3); ``duration`` in s (default: until the response
+    has decayed, as the CLI)."""
     if not isinstance(comfort, bool):
         raise TypeError(f"comfort = {comfort!r}: expected True or False")
     names, a = _core.simulate(_design(design), road, speed, sample, duration, comfort, vehicle, config)
@@ -128,15 +165,30 @@ def iri(road: Optional[str] = None, road_class: Optional[str] = None, gd0: Optio
     return dict(_core.iri(road, road_class, gd0, band, waviness))
 
 
+def _column(v: Any, name: str) -> np.ndarray:
+    """A profile column: finite real numbers, nothing masked."""
+    a = np.asarray(_unmasked(v, name))
+    if a.dtype.kind not in "fiu":
+        raise TypeError(f"{name} has dtype {a.dtype}: expected real numbers (m)")
+    a = a.astype(float)
+    bad = np.flatnonzero(~np.isfinite(a))
+    if bad.size:
+        raise ValueError(f"{name}[{bad[0]}] = {a.flat[bad[0]]}: not finite, expected a number in m "
+                         f"({bad.size} such values)")
+    return a
+
+
 def profile_road(path: str, distance: Sequence[float], height: Optional[Sequence[float]] = None,
                  left: Optional[Sequence[float]] = None, right: Optional[Sequence[float]] = None) -> str:
     """Writes a profile given as arrays to the CSV file ``path`` (one track ``height`` or two,
-    ``left`` and ``right``, m) and returns ``path``, to pass as ``road=``."""
-    d = np.asarray(distance, dtype=float)
+    ``left`` and ``right``, m; finite numbers) and returns ``path``, to pass as ``road=``."""
+    if height is not None and (left is not None or right is not None):
+        raise TypeError("give height, or left and right, not both")
+    d = _column(distance, "distance")
     if height is not None:
-        cols, header = [d, np.asarray(height, dtype=float)], "distance,height"
+        cols, header = [d, _column(height, "height")], "distance,height"
     elif left is not None and right is not None:
-        cols, header = [d, np.asarray(left, dtype=float), np.asarray(right, dtype=float)], "distance,left,right"
+        cols, header = [d, _column(left, "left"), _column(right, "right")], "distance,left,right"
     else:
         raise TypeError("give height, or left and right")
     if any(c.shape != d.shape or c.ndim != 1 for c in cols):
@@ -148,7 +200,8 @@ def profile_road(path: str, distance: Sequence[float], height: Optional[Sequence
 def default_bounds(vehicle: Optional[Mapping[str, Any]] = None, bounds: Optional[Mapping[str, Any]] = None,
                    config: Optional[str] = None) -> np.ndarray:
     """The design-variable bounds, (6, 2): lower, upper in DESIGN_VARIABLES order (the
-    defaults, or ``config``'s, with ``bounds`` overriding some)."""
+    defaults, or ``config``'s, with ``bounds`` overriding some: ``{"k_front": (lower,
+    upper)}`` or, as in TOML, ``{"k_front": {"lower": …}}`` keeping the other end)."""
     return np.array(_core.bounds(vehicle, bounds, config), dtype=float)
 
 
@@ -173,13 +226,21 @@ class Result:
 
 def optimize(objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str] = (), road: Optional[str] = None,
              speed: Optional[float] = None, vehicle: Optional[Mapping[str, Any]] = None,
-             bounds: Optional[Mapping[str, Any]] = None, pop: int = 200, generations: int = 200, seed: int = 1,
-             scheme: str = "sbx-pm", knee: str = "distance", algorithm: str = "auto",
-             partitions: Optional[int] = None, config: Optional[str] = None) -> Result:
+             bounds: Optional[Mapping[str, Any]] = None, pop: Optional[int] = None,
+             generations: Optional[int] = None, seed: Optional[int] = None, scheme: Optional[str] = None,
+             knee: Optional[str] = None, algorithm: Optional[str] = None, partitions: Optional[int] = None,
+             config: Optional[str] = None) -> Result:
     """suspopt's own study (NSGA-II, or NSGA-III for three or more objectives), run in Rust:
     the same front as ``suspopt optimize`` with the same settings, bit for bit. ``config``
     is a whole configuration document (TOML text, e.g. with ``[[scenario]]`` tables);
-    ``vehicle`` and ``bounds`` override its keys."""
+    ``vehicle`` and ``bounds`` override its keys (a bound is ``(lower, upper)`` or a dict
+    with ``lower``, ``upper`` or both, as in TOML).
+
+    The study settings left as ``None`` are ``config``'s ``[study]`` values, else the
+    defaults: ``pop`` 200, ``generations`` 200, ``seed`` 1, ``scheme`` ``"sbx-pm"``, ``knee``
+    ``"distance"``, ``algorithm`` ``"auto"``, ``partitions`` the most the population holds.
+    ``road`` ``None``: the road of ``config`` (the step by default). Ctrl-C stops the run
+    between generations with ``KeyboardInterrupt``."""
     r = _core.optimize(_codes(objectives, "objectives"), _codes(constraints, "constraints"), road, speed, vehicle,
                        bounds, config, pop, generations, seed, scheme, knee, algorithm, partitions)
     points = {l: (r["point_X"][k], r["point_F"][k]) for k, l in enumerate(r["point_labels"])}
@@ -192,5 +253,5 @@ def optimize(objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str
 
 from .problem import Problem  # noqa: E402  (needs the functions above)
 
-__all__ = ["DESIGN_VARIABLES", "METRICS", "STOCHASTIC_METRICS", "W", "evaluate", "stochastic", "simulate",
+__all__ = ["DESIGN_VARIABLES", "METRICS", "STOCHASTIC_METRICS", "W", "MAX_DESIGNS", "evaluate", "stochastic", "simulate",
            "modes", "optimize", "Result", "Problem", "profile_road", "default_bounds", "iri"]

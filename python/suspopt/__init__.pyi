@@ -11,16 +11,19 @@ DESIGN_VARIABLES: tuple[str, str, str, str, str, str]
 METRICS: tuple[str, str, str, str, str, str]
 STOCHASTIC_METRICS: tuple[str, ...]
 W: tuple[float, float, float, float, float, float]
+MAX_DESIGNS: int
 
 Designs = Union[npt.ArrayLike, Mapping[str, Sequence[float]]]
 
-def evaluate(X: Designs, road: str = "step", speed: Optional[float] = None,
+def evaluate(X: Designs, road: Optional[str] = None, speed: Optional[float] = None,
              vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None) -> npt.NDArray[np.float64]: ...
-def stochastic(X: Designs, road_class: str = "C", speed: float = 20.0, coherence: str = "isotropic",
+def stochastic(X: Designs, road_class: Optional[str] = None, speed: Optional[float] = None,
+               coherence: Optional[str] = None,
                band: Optional[Sequence[float]] = None, waviness: Optional[float] = None,
                vehicle: Optional[Mapping[str, Any]] = None, gd0: Optional[float] = None,
                config: Optional[str] = None) -> dict[str, npt.NDArray[np.float64]]: ...
-def simulate(design: Any = "w", road: str = "step", speed: Optional[float] = None, sample: float = 1e-3,
+def simulate(design: Any = "w", road: Optional[str] = None, speed: Optional[float] = None,
+             sample: Optional[float] = None,
              duration: Optional[float] = None, comfort: bool = False,
              vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None) -> dict[str, npt.NDArray[np.float64]]: ...
 def modes(design: Any = "w", vehicle: Optional[Mapping[str, Any]] = None,
@@ -48,6 +51,7 @@ class Result:
 
 def optimize(objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str] = (), road: Optional[str] = None,
              speed: Optional[float] = None, vehicle: Optional[Mapping[str, Any]] = None,
-             bounds: Optional[Mapping[str, Any]] = None, pop: int = 200, generations: int = 200, seed: int = 1,
-             scheme: str = "sbx-pm", knee: str = "distance", algorithm: str = "auto",
-             partitions: Optional[int] = None, config: Optional[str] = None) -> Result: ...
+             bounds: Optional[Mapping[str, Any]] = None, pop: Optional[int] = None,
+             generations: Optional[int] = None, seed: Optional[int] = None, scheme: Optional[str] = None,
+             knee: Optional[str] = None, algorithm: Optional[str] = None, partitions: Optional[int] = None,
+             config: Optional[str] = None) -> Result: ...
