@@ -13,6 +13,15 @@ from typing import Any, Optional
 import numpy as np
 
 
+def check_client(client: Any) -> None:
+    """A ``TypeError`` naming ``client`` unless it can submit and gather (a
+    ``distributed.Client`` or one like it)."""
+    if not all(callable(getattr(client, m, None)) for m in ("submit", "gather")):
+        r = repr(client)
+        r = r if len(r) <= 60 else f"{r[:60]}… ({len(r) - 60} more characters)"
+        raise TypeError(f"client = {r}: expected a distributed.Client (with submit and gather)")
+
+
 def _chunks(n: int, client: Any, chunk_size: Optional[int]) -> list:
     if chunk_size is None:
         try:
@@ -31,10 +40,11 @@ def evaluate(client: Any, X: Any, chunk_size: Optional[int] = None, **kwargs) ->
     designs split in chunks, one task each, gathered in input order."""
     import suspopt
 
+    check_client(client)
     a = suspopt._designs(X)
+    if len(a) == 0:  # no chunk: the local call, which checks the keywords and shapes the result
+        return suspopt.evaluate(a, **kwargs)
     parts = [client.submit(suspopt.evaluate, a[s:e], pure=False, **kwargs) for s, e in _chunks(len(a), client, chunk_size)]
-    if not parts:
-        return np.empty((0, 6))
     return np.concatenate(client.gather(parts), axis=0)
 
 
@@ -42,7 +52,10 @@ def stochastic(client: Any, X: Any, chunk_size: Optional[int] = None, **kwargs) 
     """:func:`suspopt.stochastic` over ``client``, like :func:`evaluate`."""
     import suspopt
 
+    check_client(client)
     a = suspopt._designs(X)
+    if len(a) == 0:
+        return suspopt.stochastic(a, **kwargs)
     parts = client.gather([client.submit(suspopt.stochastic, a[s:e], pure=False, **kwargs)
                            for s, e in _chunks(len(a), client, chunk_size)])
     return {k: np.concatenate([p[k] for p in parts]) for k in suspopt.STOCHASTIC_METRICS}
@@ -54,6 +67,9 @@ def _batch(problem: Any, X: np.ndarray):
 
 def map_batches(client: Any, problem: Any, X: np.ndarray, chunk_size: Optional[int] = None):
     """(F, G) of a pymoo population over the cluster (used by ``suspopt.Problem(client=…)``)."""
+    check_client(client)
+    if len(X) == 0:
+        return problem.batch(X)
     parts = client.gather([client.submit(_batch, problem, X[s:e], pure=False)
                            for s, e in _chunks(len(X), client, chunk_size)])
     return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])

@@ -40,6 +40,9 @@ class Problem(_PymooProblem):
         self.constraint_codes = _codes(constraints, "constraints")
         self.road, self.speed = road, speed
         self.vehicle, self.bound_overrides, self.config = vehicle, bounds, config
+        if client is not None:
+            from .dask import check_client
+            check_client(client)
         self.client, self.chunk_size = client, chunk_size
         # Checks every code now (a bad one is a ValueError here, not in the first generation).
         F, G = self.batch(np.array([W]))
@@ -49,9 +52,19 @@ class Problem(_PymooProblem):
 
     def batch(self, X: np.ndarray):
         """(F, G) of a batch of designs, locally."""
-        return _core.problem_evaluate(np.ascontiguousarray(X, dtype=np.float64), self.objectives,
+        from . import _designs
+        return _core.problem_evaluate(_designs(X), self.objectives,
                                       self.constraint_codes, self.road, self.speed, self.vehicle, self.bound_overrides,
                                       self.config)
+
+    def evaluate(self, X, *args, **kwargs):
+        """pymoo's ``evaluate``, ``X`` checked first: (n, 6) or one design of 6 (pymoo's
+        own check is an ``AssertionError``)."""
+        from . import DESIGN_VARIABLES
+        shape = np.shape(X)
+        if len(shape) not in (1, 2) or shape[-1] != 6:
+            raise TypeError(f"X has shape {shape}: expected (n, 6) or (6,), columns {', '.join(DESIGN_VARIABLES)}")
+        return super().evaluate(X, *args, **kwargs)
 
     def _evaluate(self, X, out, *args, **kwargs):
         if self.client is not None:
