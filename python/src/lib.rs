@@ -16,7 +16,7 @@ use ride::{Design, DESIGN_VARIABLES};
 
 /// An error of suspopt as a Python `ValueError` with the CLI's message.
 pub(crate) fn value_error(e: impl std::fmt::Display) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    PyValueError::new_err(suspopt::output::printable(&e.to_string()))
 }
 
 /// Runs `f` without the GIL, a panic turned into a `RuntimeError`.

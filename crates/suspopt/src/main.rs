@@ -6,7 +6,8 @@ use std::io::Write;
 use std::process::ExitCode;
 
 use clap::Parser;
-use suspopt::cli::{one_line, printable, run, Cli};
+use suspopt::cli::{one_line, run, Cli};
+use suspopt::output::printable;
 
 fn main() -> ExitCode {
     // Under a file-size limit (`ulimit -f`) the kernel kills a process that writes past it

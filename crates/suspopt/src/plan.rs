@@ -187,9 +187,9 @@ fn check_constraints(constraints: &[Constraint]) -> Result<()> {
     };
     for (i, c) in constraints.iter().enumerate() {
         let q = c.objective.quantity.code();
-        if c.at_most && c.bound < 0.0 {
+        if c.at_most && c.bound <= 0.0 {
             return Err(Error::input(format!(
-                "constraint {}: {q} is never negative, so no design can meet it",
+                "constraint {}: {q} is a magnitude, never negative and zero only for a design that does not move, so no design can meet it",
                 shown(c)
             )));
         }

@@ -13,6 +13,8 @@ mod dirs;
 mod findings;
 #[path = "hostile/random.rs"]
 mod random;
+#[path = "hostile/second.rs"]
+mod second;
 use common::{bin, run_ok, snapshot};
 
 /// One bad input: the arguments, the files to create first (name, content), and a fragment
@@ -604,6 +606,7 @@ fn every_bad_flag_value_and_file_is_refused_in_one_line_with_nothing_written() {
         random::random_cases(),
         random::scenario_cases(),
         findings::finding_cases(),
+        second::second_cases(),
     ]
     .into_iter()
     .flatten()

@@ -246,14 +246,14 @@ fn check_profile(
             "a profile needs at least 2 points, found {count}"
         )));
     }
-    let mut previous: Option<f64> = None;
+    let mut previous: Option<(f64, [f64; 2])> = None;
     for (i, (s, heights)) in points.enumerate() {
         let at = |what: &str| format!("profile point {} (points[{i}]): {what}", i + 1);
         in_range(&at("distance"), s, -l.distance, l.distance, "m")?;
         for h in heights {
             in_range(&at("height"), h, -l.profile_height, l.profile_height, "m")?;
         }
-        if let Some(p) = previous.filter(|p| s <= *p) {
+        if let Some((p, _)) = previous.filter(|p| s <= p.0) {
             return Err(RideError::InvalidRoad(format!(
                 "profile distances must increase strictly: point {} has distance {} after {}",
                 i + 1,
@@ -261,7 +261,24 @@ fn check_profile(
                 shown(p)
             )));
         }
-        previous = Some(s);
+        // A rise between neighbours larger than the largest step and steeper than 1:1 is
+        // a wall, not a road (a grade over a long interval is a road).
+        if let Some((p, before)) = previous {
+            for (h, b) in heights.iter().zip(before) {
+                let rise = (h - b).abs();
+                if rise > l.height && rise > s - p {
+                    return Err(RideError::InvalidRoad(format!(
+                        "profile point {}: the height changes by {} m over {} m from point {}: expected at most {} m (the largest step) or a slope of at most 1",
+                        i + 1,
+                        shown(rise),
+                        shown(s - p),
+                        i,
+                        shown(l.height)
+                    )));
+                }
+            }
+        }
+        previous = Some((s, heights));
     }
     Ok(())
 }

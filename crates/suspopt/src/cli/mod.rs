@@ -64,43 +64,6 @@ fn report(dir: &StudyDir) -> Result<()> {
     crate::report::write(dir)
 }
 
-/// An error message as the one line it is printed on: control characters escaped (a path or
-/// a key with a newline in it stays on the line) and any run of more than
-/// [`LONGEST_WORD`] characters without a space shortened to its start and its length (a
-/// 4 MB value is not echoed back).
-///
-/// ```
-/// let line = suspopt::cli::printable(&format!("x\ny: {}", "9".repeat(5000)));
-/// assert_eq!(line.lines().count(), 1);
-/// assert!(line.starts_with("x\\ny: 999") && line.len() < 200);
-/// ```
-pub fn printable(message: &str) -> String {
-    let escaped: String = message
-        .chars()
-        .flat_map(|c| {
-            let e: Vec<char> = if c.is_control() { c.escape_default().collect() } else { vec![c] };
-            e
-        })
-        .collect();
-    let mut out = String::with_capacity(escaped.len().min(4096));
-    for (i, word) in escaped.split(' ').enumerate() {
-        if i > 0 {
-            out.push(' ');
-        }
-        let n = word.chars().count();
-        if n > LONGEST_WORD {
-            out.extend(word.chars().take(60));
-            out.push_str(&format!("… ({} more characters)", n - 60));
-        } else {
-            out.push_str(word);
-        }
-    }
-    out
-}
-
-/// The longest run of characters without a space an error line shows whole.
-pub const LONGEST_WORD: usize = 200;
-
 /// A command-line parsing error as one line: clap's message and its hints joined with "; ",
 /// the usage block left out, and where to find help.
 ///

@@ -195,7 +195,7 @@ fn a_replacement_that_cannot_be_done_keeps_the_earlier_result_as_it_was() {
     }
     // A run that fails after a good one: one line, saying what became of the directory.
     let mut args = small_optimize(&good);
-    args.extend(strings(&["--constraint", "SD<=0"]));
+    args.extend(strings(&["--constraint", "SD<=0.001"]));
     let o = run(&args, "no feasible design");
     refused(&o, 1, "no feasible design", "no feasible design");
     let err = String::from_utf8_lossy(&o.stderr);

@@ -309,7 +309,7 @@ fn a_run_that_fails_keeps_the_previous_result() {
     .unwrap();
     let config = t.path().join("c.toml");
     for (what, extra) in [
-        ("no feasible design", vec!["--constraint", "SD<=0"]),
+        ("no feasible design", vec!["--constraint", "SD<=0.001"]),
         ("nothing measurable", vec!["--config", config.to_str().unwrap()]),
     ] {
         let mut args = vec!["optimize", "--objectives", "SA,TF", "--out", o, "--pop", "8"];
