@@ -93,6 +93,18 @@ fn drive(args: &[&str], out: &Path, hint: &str, response: &str) {
     tab.wait_until_navigated().unwrap();
     tab.wait_for_element("#ex-scatter circle").unwrap();
 
+    // Every label of a point within the plot's frame: a label by a point near the right
+    // edge ends left of it (the six-objective report cut "best TV, best SD" to "best TV, b").
+    let cut = eval_json(
+        &tab,
+        "(() => { const f = document.querySelector('#ex-scatter rect').getBoundingClientRect(); \
+           const labels = [...document.querySelectorAll('#ex-scatter text.ex-label')]; \
+           return [labels.length, labels.map(t => [t.textContent, t.getBoundingClientRect()]) \
+             .filter(([_, b]) => b.left < f.left - 0.5 || b.right > f.right + 0.5).map(([s]) => s)]; })()",
+    );
+    assert!(cut[0].as_u64().unwrap() >= 3, "the chosen points and W are labelled: {cut}");
+    assert_eq!(cut[1].as_array().unwrap().len(), 0, "labels cut at the plot's edge: {cut}");
+
     // Hover: a design whose dot is on top at its centre; its tooltip holds every column.
     let at = eval_json(
         &tab,

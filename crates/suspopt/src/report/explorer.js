@@ -45,6 +45,19 @@
     return t;
   }
   function clear(node) { while (node.firstChild) node.removeChild(node.firstChild); }
+  // A label of a marker at (x, y) kept within [left, right]: to the right of the marker
+  // (left of it if `before`), on the other side where it would cross that edge, and
+  // shifted inside where it fits on neither side.
+  function beside(svg, x, y, s, left, right, before) {
+    var t = text(svg, x, y, s, 'start', 11);
+    t.setAttribute('class', 'ex-label');
+    var w = t.getComputedTextLength() || 6 * s.length;
+    var after = x + 8 + w <= right, ahead = x - 8 - w >= left;
+    var start = before ? (ahead ? x - 8 - w : after ? x + 8 : null) : (after ? x + 8 : ahead ? x - 8 - w : null);
+    if (start === null) start = Math.max(left, Math.min(x - w / 2, right - w));
+    t.setAttribute('x', start);
+    return t;
+  }
   function name(st, c) { return st.header[c] + (st.units[c] ? ' [' + st.units[c] + ']' : ''); }
 
   function kept(st, r) {
@@ -96,7 +109,7 @@
     st.chosen.forEach(function (p) {
       if (p.row === null || !kept(st, p.row)) return;
       var row = st.values[p.row];
-      text(svg, xs(row[state.x]) + 8, ys(row[state.y]) - 7, p.label, 'start', 11);
+      beside(svg, xs(row[state.x]), ys(row[state.y]) - 7, p.label, L + 2, W - R - 2, false);
     });
     // W where both axes are values W has; at the edge when it lies off them.
     var wx = st.w[state.x], wy = st.w[state.y];
@@ -104,7 +117,7 @@
       var px = Math.min(Math.max(xs(wx), L + 6), W - R - 6), py = Math.min(Math.max(ys(wy), T + 6), H - B - 6);
       var off = px !== xs(wx) || py !== ys(wy);
       el('circle', { cx: px, cy: py, r: 6, fill: data.colours.W, 'class': 'ex-w' }, svg);
-      text(svg, px - 8, py - 8, off ? 'W (' + fmt(wx) + ', ' + fmt(wy) + '), off the axes' : 'W', 'end', 11);
+      beside(svg, px, py - 8, off ? 'W (' + fmt(wx) + ', ' + fmt(wy) + '), off the axes' : 'W', L + 2, W - R - 2, true);
     }
     $('ex-count').textContent = shown + ' of ' + st.values.length + ' designs shown';
     $('ex-count').setAttribute('data-shown', shown);

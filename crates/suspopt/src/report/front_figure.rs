@@ -189,10 +189,20 @@ pub fn front(
                 b.0 >= area.0.start && b.2 <= area.0.end && b.1 >= area.1.start && b.3 <= area.1.end
             };
             let first = |ok: &dyn Fn(&PixelBox) -> bool| (0..boxes.len()).find(|&k| ok(&boxes[k]));
+            // Past the plot's edge a label is cut: where none fits inside, the one that
+            // reaches least far out.
+            let outside = |b: &PixelBox| {
+                (area.0.start - b.0).max(0)
+                    + (b.2 - area.0.end).max(0)
+                    + (area.1.start - b.1).max(0)
+                    + (b.3 - area.1.end).max(0)
+            };
             let k = first(&|b| inside(b) && free(b) && clear(b))
                 .or_else(|| first(&|b| inside(b) && free(b)))
                 .or_else(|| first(&|b| inside(b)))
-                .unwrap_or(0);
+                .unwrap_or_else(|| {
+                    (0..boxes.len()).min_by_key(|&k| outside(&boxes[k])).unwrap_or(0)
+                });
             placed.push(boxes[k]);
             let (dx, dy) = (candidates[k].0, candidates[k].1);
             let style = font.color(&BLACK).pos(Pos::new(HPos::Left, VPos::Top));
