@@ -105,6 +105,31 @@ fn drive(args: &[&str], out: &Path, hint: &str, response: &str) {
     assert!(cut[0].as_u64().unwrap() >= 3, "the chosen points and W are labelled: {cut}");
     assert_eq!(cut[1].as_array().unwrap().len(), 0, "labels cut at the plot's edge: {cut}");
 
+    // The parallel coordinates: a legend of the coloured lines outside the plot, each axis
+    // with its unit, and each axis checkbox on one line with its name.
+    let parallel = eval_json(
+        &tab,
+        "(() => { const keys = [...document.querySelectorAll('#ex-legend .ex-key')].map(k => k.textContent); \
+           const units = [...document.querySelectorAll('#ex-parallel text')].map(t => t.textContent).filter(t => t.startsWith('[')); \
+           const broken = [...document.querySelectorAll('#ex-axes label')].filter(l => { \
+             const a = l.querySelector('input').getBoundingClientRect(), b = l.getBoundingClientRect(); \
+             return l.getClientRects().length !== 1 || b.height > 2 * a.height + 4; }).map(l => l.textContent); \
+           return [keys, units, broken]; })()",
+    );
+    let keys: Vec<&str> =
+        parallel[0].as_array().unwrap().iter().map(|k| k.as_str().unwrap()).collect();
+    for label in ["X", "Y", "Z"] {
+        assert!(
+            keys.iter().any(|k| k.split(", ").any(|l| l == label)),
+            "{label} not in the legend: {keys:?}"
+        );
+    }
+    assert!(keys.contains(&"the other designs of the front"), "{keys:?}");
+    let units: Vec<&str> =
+        parallel[1].as_array().unwrap().iter().map(|u| u.as_str().unwrap()).collect();
+    assert!(units.contains(&"[N/m]") && units.contains(&"[N·s/m]"), "axis units: {units:?}");
+    assert_eq!(parallel[2].as_array().unwrap().len(), 0, "checkbox and name apart: {parallel}");
+
     // Hover: a design whose dot is on top at its centre; its tooltip holds every column.
     let at = eval_json(
         &tab,

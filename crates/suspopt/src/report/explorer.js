@@ -127,7 +127,7 @@
     var st = state.study, svg = $('ex-parallel');
     clear(svg);
     var W = +svg.getAttribute('width'), H = +svg.getAttribute('height');
-    var T = 34, B = 30, axes = state.axes, n = axes.length;
+    var T = 46, B = 30, axes = state.axes, n = axes.length;
     var gap = (W - 80) / Math.max(n - 1, 1);
     var ax = function (k) { return 40 + k * gap; };
     var ys = axes.map(function (c) { return scale(st.lo[c], st.hi[c], H - B, T); });
@@ -149,7 +149,8 @@
     axes.forEach(function (c, k) {
       var x = ax(k);
       el('line', { x1: x, x2: x, y1: T, y2: H - B, stroke: '#444' }, svg);
-      text(svg, x, T - 18, st.header[c], 'middle', 11);
+      text(svg, x, T - 30, st.header[c], 'middle', 11);
+      if (st.units[c]) text(svg, x, T - 18, '[' + st.units[c] + ']', 'middle', 10).setAttribute('fill', '#555');
       text(svg, x, T - 5, fmt(st.hi[c]), 'middle', 10);
       text(svg, x, H - B + 14, fmt(st.lo[c]), 'middle', 10);
       var b = state.brushes[c];
@@ -159,6 +160,31 @@
       }
       var hit = el('rect', { x: x - 12, y: T, width: 24, height: H - B - T, fill: 'transparent', 'class': 'ex-axis', 'data-col': c, cursor: 'ns-resize' }, svg);
       hit.addEventListener('mousedown', function (e) { startBrush(e, c, ys[k], svg); });
+    });
+    legend(st);
+  }
+
+  // The parallel coordinates' legend, below the plot: what each colour of line is.
+  function legend(st) {
+    var box = $('ex-legend'), keys = [];
+    var seen = {};
+    st.chosen.forEach(function (p) {
+      if (p.row === null || seen[p.row]) return;
+      seen[p.row] = true;
+      var names = st.chosen.filter(function (q) { return q.row === p.row; }).map(function (q) { return q.label; });
+      keys.push([st.chosenAt[p.row].colour, 2.5, names.join(', ')]);
+    });
+    keys.push(['#bbb', 1, 'the other designs of the front']);
+    if (state.selected !== null) keys.push(['#000', 2, 'the selected design']);
+    clear(box);
+    keys.forEach(function (k) {
+      var item = document.createElement('span'), sw = document.createElement('span');
+      item.className = 'ex-key';
+      sw.className = 'ex-swatch';
+      sw.style.borderTop = k[1] + 'px solid ' + k[0];
+      item.appendChild(sw);
+      item.appendChild(document.createTextNode(k[2]));
+      box.appendChild(item);
     });
   }
 

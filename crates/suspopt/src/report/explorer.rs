@@ -26,7 +26,8 @@ pub const SECTION: &str = r#"<section id="explorer" class="screen-only" hidden><
 <div id="ex-brushes"></div>
 <svg id="ex-scatter" width="560" height="400" role="img" aria-label="front scatter"></svg>
 <div id="ex-axes"></div>
-<svg id="ex-parallel" width="1060" height="320" role="img" aria-label="parallel coordinates"></svg>
+<svg id="ex-parallel" width="1060" height="330" role="img" aria-label="parallel coordinates"></svg>
+<div id="ex-legend"></div>
 <div id="ex-tip" hidden></div>
 <div id="ex-selected"><p>No design selected.</p></div>
 </section>

@@ -303,7 +303,7 @@ figure{margin:1.5em 0}figure svg{max-width:100%;height:auto}figcaption{font-size
 #explorer svg{border:1px solid #eee;max-width:100%;height:auto;display:block;margin:.5em 0}\
 #ex-tip{position:absolute;background:#fff;border:1px solid #999;padding:.3em .5em;font-size:.8em;box-shadow:0 2px 6px #0003;pointer-events:none}\
 #ex-tip table{font-size:1em;margin:0}#ex-tip hr{border:0;border-top:1px solid #ccc;margin:0}\
-.ex-controls label,#ex-axes label{margin-right:.8em;font-size:.9em}.ex-brush{margin-right:1em;font-size:.9em;color:#1f77b4}\
+.ex-controls label,#ex-axes label{margin-right:.8em;font-size:.9em;white-space:nowrap;display:inline-block}#ex-legend{font-size:.85em;margin:.2em 0 .8em}.ex-key{margin-right:1.2em;white-space:nowrap}.ex-swatch{display:inline-block;width:22px;vertical-align:middle;margin-right:.35em}.ex-brush{margin-right:1em;font-size:.9em;color:#1f77b4}\
 .ex-copy{margin:.4em 0}.ex-copy label{display:block;font-size:.85em;color:#555}.ex-copy textarea{width:90%;font-family:monospace;font-size:.8em}\
 .ex-point{cursor:pointer}\
 @page{margin:12mm}@media print{.screen-only{display:none}body{max-width:none;margin:0;padding:0}table{font-size:8.5pt}figure{break-inside:avoid}}";
