@@ -35,8 +35,8 @@ pub(crate) fn range(values: impl Iterator<Item = f64> + Clone) -> std::ops::Rang
     }
 }
 
-/// Tick labels with as many decimals as the span needs.
-fn ticks(span: f64) -> impl Fn(&f64) -> String {
+/// Tick labels with as many decimals as the span needs (the same for every tick).
+pub(crate) fn ticks(span: f64) -> impl Fn(&f64) -> String {
     let decimals = (2 - span.abs().max(1e-12).log10().floor() as i32).clamp(0, 8) as usize;
     move |v: &f64| format!("{v:.decimals$}")
 }
@@ -154,6 +154,18 @@ impl Key {
     }
 }
 
+/// The outline of a triangle pointing up, `size` px from its centre to each corner,
+/// closed: offsets from the centre. Plotters' `TriangleMarker` fills whatever its style,
+/// so an open triangle is drawn as this path.
+pub(crate) fn open_triangle(size: f64) -> Vec<(i32, i32)> {
+    let corner = |deg: f64| {
+        let rad = deg.to_radians();
+        ((rad.cos() * size).round() as i32, (rad.sin() * size).round() as i32)
+    };
+    let points = [corner(-90.0), corner(-210.0), corner(-330.0)];
+    vec![points[0], points[1], points[2], points[0]]
+}
+
 const KEY_FONT: u32 = 13;
 const KEY_ROW: u32 = 20;
 
@@ -204,9 +216,13 @@ pub(crate) fn draw_strip<DB: DrawingBackend>(
             }
             Swatch::Dot(c) => area.draw(&Circle::new((x + 11, y), 5, c.filled())),
             Swatch::Triangle(c) => area.draw(&TriangleMarker::new((x + 11, y), 6, c.filled())),
-            Swatch::OpenTriangle(c) => {
-                area.draw(&TriangleMarker::new((x + 11, y), 6, c.stroke_width(2)))
-            }
+            Swatch::OpenTriangle(c) => area.draw(&PathElement::new(
+                open_triangle(6.0)
+                    .into_iter()
+                    .map(|(a, b)| (x + 11 + a, y + b))
+                    .collect::<Vec<_>>(),
+                c.stroke_width(2),
+            )),
             Swatch::Band(c) => {
                 area.draw(&Rectangle::new([(x, y - 6), (x + 22, y + 6)], c.mix(0.25).filled()))
             }

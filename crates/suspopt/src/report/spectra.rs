@@ -133,7 +133,7 @@ pub fn random_road(
         "comfort-bands.svg",
         spectrum_plots::comfort_bands("Comfort on the study's random road (ISO 2631-1)", &marks)?,
         format!(
-            "aw_SA and av of the chosen points and W on {} against the reaction bands of ISO 2631-1 Annex C (they overlap as in the standard). {}.",
+            "aw_SA and av of the chosen points and W on {} against the reaction bands of ISO 2631-1 Annex C, shaded behind the designs where they overlap as in the standard, each band's range a bar of its colour beside its name. {}.",
             rr.road,
             reactions.join("; ")
         ),
