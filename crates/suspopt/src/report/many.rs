@@ -4,8 +4,10 @@
 //! twice drawn once, the legend in a strip below.
 
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::error::{Error, Result};
+use crate::objectives::Objective;
 use crate::output::sig;
 use crate::report::figures::w_key;
 use crate::report::figures::Figure;
@@ -116,7 +118,7 @@ pub fn many_objective(
         out.push(Figure {
             overlay: None,
             file: format!("scatter-{}.svg", crate::studydir::names::file_stem(&st.name)),
-            svg: scatter_matrix(&format!("Front {}: every pair of objectives", st.name), &names, &front, &marks)?,
+            svg: scatter_matrix(&format!("Front {}: every pair of objectives", st.name), &st.objectives, &front, &marks)?,
             caption: format!(
                 "Every pair of the {m} objectives of {}: the front (grey), the chosen points and W; panel (row, column) plots the row's objective against the column's.",
                 st.name
@@ -171,53 +173,116 @@ fn parallel(
     })
 }
 
+/// The tick values plotters draws on `r` with at most `n` labels.
+fn tick_values(r: &std::ops::Range<f64>, n: usize) -> Vec<f64> {
+    use plotters::coord::ranged1d::Ranged;
+    plotters::coord::types::RangedCoordf64::from(r.clone()).key_points(n)
+}
+
+/// Short tick labels for `ticks`, one format for all: thousands as `39.2k` (millions as
+/// `1.5M`), with the fewest decimals (at most six) that show every tick exactly.
+pub(crate) fn compact(ticks: &[f64]) -> impl Fn(&f64) -> String {
+    let top = ticks.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let (scale, suffix) = match top {
+        t if t >= 1e7 => (1e6, "M"),
+        t if t >= 1e4 => (1e3, "k"),
+        _ => (1.0, ""),
+    };
+    let exact = |d: usize| {
+        let f = 10f64.powi(d as i32);
+        ticks.iter().all(|t| {
+            let v = t / scale * f;
+            (v - v.round()).abs() <= 1e-6 * v.abs().max(1.0)
+        })
+    };
+    let decimals = (0..=6).find(|&d| exact(d)).unwrap_or(6);
+    move |v: &f64| {
+        let x = v / scale;
+        // No "-0.0".
+        let x = if x.abs() < 0.5 * 10f64.powi(-(decimals as i32)) { 0.0 } else { x };
+        format!("{x:.decimals$}{suffix}")
+    }
+}
+
+/// Tick labels of each panel's axes: at most this many per axis, or the fewest above it
+/// that give at least two.
+const PANEL_TICKS: usize = 3;
+
 fn scatter_matrix(
     title: &str,
-    names: &[String],
+    objectives: &[Objective],
     front: &[Vec<f64>],
     marks: &[Highlight],
 ) -> Result<String> {
-    let m = names.len();
-    let cell = 150u32;
+    let m = objectives.len();
+    let cell = 165u32;
     let size = (cell * m as u32 + 40, cell * m as u32 + 60);
+    // Per objective, its axis range and tick labels (shared by its row and its column).
+    let axes: Vec<(std::ops::Range<f64>, Vec<f64>)> = (0..m)
+        .map(|j| {
+            let all = front.iter().map(|f| f[j]).chain(marks.iter().map(|h| h.f[j]));
+            let r = crate::report::plots::range(all);
+            let n = (PANEL_TICKS..=8).find(|&n| tick_values(&r, n).len() >= 2).unwrap_or(8);
+            let t = tick_values(&r, n);
+            (r, t)
+        })
+        .collect();
+    let labels: Vec<_> = axes.iter().map(|(_, t)| compact(t)).collect();
+    // The panel of each row and column that carries its ticks: the row's leftmost and the
+    // column's lowest that is not on the diagonal.
+    let y_ticks_at = |row: usize| if row == 0 { 1 } else { 0 };
+    let x_ticks_at = |col: usize| if col == m - 1 { m - 2 } else { m - 1 };
     with_strip(size, &keys(marks, false), |root| {
         let root = root.titled(title, ("sans-serif", 20)).map_err(err)?;
         let panels = root.split_evenly((m, m));
-        let key: Vec<&Highlight> = marks.iter().collect();
         for (k, area) in panels.iter().enumerate() {
             let (row, col) = (k / m, k % m);
             if row == col {
+                let o = &objectives[row];
+                let (w, h) = (cell as i32, cell as i32);
+                let centre = |size| {
+                    ("sans-serif", size)
+                        .into_font()
+                        .color(&BLACK)
+                        .pos(Pos::new(HPos::Center, VPos::Center))
+                };
+                area.draw(&Text::new(o.code(), (w / 2 + 20, h / 2 - 12), centre(18)))
+                    .map_err(err)?;
                 area.draw(&Text::new(
-                    names[row].clone(),
-                    (cell as i32 / 3, cell as i32 / 2 - 10),
-                    ("sans-serif", 18),
+                    format!("[{}]", o.quantity.unit()),
+                    (w / 2 + 20, h / 2 + 10),
+                    centre(14),
                 ))
                 .map_err(err)?;
                 continue;
             }
-            let xs = front.iter().map(|f| f[col]).chain(key.iter().map(|h| h.f[col]));
-            let ys = front.iter().map(|f| f[row]).chain(key.iter().map(|h| h.f[row]));
-            let (xr, yr) = (crate::report::plots::range(xs), crate::report::plots::range(ys));
+            let (xr, yr) = (axes[col].0.clone(), axes[row].0.clone());
+            // Every panel keeps room for tick labels, so that the panels line up; only
+            // the outer ones write them.
+            let (x_on, y_on) = (x_ticks_at(col) == row, y_ticks_at(row) == col);
             let mut chart = ChartBuilder::on(area)
-                .margin(6)
-                .x_label_area_size(if row == m - 1 { 18 } else { 0 })
-                .y_label_area_size(if col == 0 { 34 } else { 0 })
+                .margin(5)
+                .x_label_area_size(20)
+                .y_label_area_size(44)
                 .build_cartesian_2d(xr, yr)
                 .map_err(err)?;
+            let none = |_: &f64| String::new();
+            let x_fmt: &dyn Fn(&f64) -> String = if x_on { &labels[col] } else { &none };
+            let y_fmt: &dyn Fn(&f64) -> String = if y_on { &labels[row] } else { &none };
             chart
                 .configure_mesh()
-                .x_labels(3)
-                .y_labels(3)
-                .x_label_formatter(&|v: &f64| sig(*v, 3))
-                .y_label_formatter(&|v: &f64| sig(*v, 3))
+                .x_labels(axes[col].1.len())
+                .y_labels(axes[row].1.len())
+                .x_label_formatter(x_fmt)
+                .y_label_formatter(y_fmt)
                 .light_line_style(WHITE.mix(0.0))
-                .label_style(("sans-serif", 9))
+                .label_style(("sans-serif", 12))
                 .draw()
                 .map_err(err)?;
             chart
                 .draw_series(front.iter().map(|f| Circle::new((f[col], f[row]), 1, GREY.filled())))
                 .map_err(err)?;
-            for h in &key {
+            for h in marks {
                 chart
                     .draw_series(std::iter::once(Circle::new(
                         (h.f[col], h.f[row]),
@@ -229,4 +294,21 @@ fn scatter_matrix(
         }
         Ok(())
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::compact;
+
+    #[test]
+    fn tick_labels_are_short_and_share_one_format() {
+        let shown = |ticks: &[f64]| ticks.iter().map(compact(ticks)).collect::<Vec<_>>();
+        assert_eq!(shown(&[39000.0, 39500.0]), ["39.0k", "39.5k"]);
+        assert_eq!(shown(&[39200.0, 39400.0, 39600.0]), ["39.2k", "39.4k", "39.6k"]);
+        assert_eq!(shown(&[0.16, 0.18, 0.2]), ["0.16", "0.18", "0.20"]);
+        assert_eq!(shown(&[4.5, 5.0, 5.5]), ["4.5", "5.0", "5.5"]);
+        assert_eq!(shown(&[6.0, 7.0, 8.0]), ["6", "7", "8"]);
+        assert_eq!(shown(&[-0.5, 0.0, 0.5]), ["-0.5", "0.0", "0.5"]);
+        assert_eq!(shown(&[1.5e7, 2e7]), ["15M", "20M"]);
+    }
 }
