@@ -138,6 +138,17 @@ fn report_regenerates_the_same_page_and_works_for_optimize_directories() {
     assert_eq!(std::fs::read(out.join("report.html")).unwrap(), first);
     let html = String::from_utf8(first).unwrap();
     assert!(html.contains("id=\"front-SA-TF.svg\"") && html.contains("convergence.svg"));
+    // Generations are whole numbers: ticks 0, 1, 2, not 0.0, 0.5, 1.0.
+    let svg = std::fs::read_to_string(out.join("figures/convergence.svg")).unwrap();
+    let texts: Vec<&str> = svg
+        .split("<text")
+        .skip(1)
+        .filter_map(|t| Some(t.split_once('>')?.1.split_once('<')?.0.trim()))
+        .collect();
+    assert!(["0", "1", "2", "3", "4"].iter().all(|g| texts.contains(g)), "{texts:?}");
+    let one_decimal =
+        |t: &&str| t.split_once('.').is_some_and(|(a, b)| b.len() == 1 && a.parse::<u32>().is_ok());
+    assert!(!texts.iter().any(one_decimal), "a generation tick with decimals: {texts:?}");
     // Not a study directory: a clear error, exit code 1 or 2, no report written.
     let empty = t.path().join("empty");
     std::fs::create_dir(&empty).unwrap();

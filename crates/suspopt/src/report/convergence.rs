@@ -4,7 +4,7 @@
 //! takes it above its final value) is not read as progress.
 
 use crate::error::Result;
-use crate::report::plots::{self, Band, Line};
+use crate::report::plots::{self, Band, Line, XAxis};
 use crate::report::study::Study;
 use crate::studydir::history::{is_estimated, MONTE_CARLO_SAMPLES};
 use crate::studydir::Summary;
@@ -84,6 +84,9 @@ pub fn convergence(studies: &[Study], summary: &Summary) -> Result<super::figure
         .collect();
     let exact = estimated.len() < studies.len();
     let mut caption = String::from("Hypervolume of each study's feasible first front per generation, divided by its final value (each study's reference point is in history/<study>.csv).");
+    if studies.len() > 1 {
+        caption.push_str(" Each study's line carries its own marker, so that lines that run together near 1 can be told apart.");
+    }
     if exact {
         caption.push_str(if estimated.is_empty() {
             " The hypervolume is exact: a line that stays at 1 has stopped improving."
@@ -93,7 +96,7 @@ pub fn convergence(studies: &[Study], summary: &Summary) -> Result<super::figure
     }
     if !estimated.is_empty() {
         caption.push_str(&format!(
-            " For {} (four or more objectives) it is a Monte Carlo estimate from {} seeded samples (the same seed every generation) of the box from the population's best values to the reference point, and its final value is an estimate too: the band is ±2 standard errors of each estimate (relative error √((1−p)/(n p)) for the hit fraction p of n samples; drawn from the box of the best values, which is at least the sampled one, so the band is no narrower than the estimate's), and a line within its band of 1 is as close to converged as the estimate can tell.",
+            " For {} (four or more objectives) it is a Monte Carlo estimate from {} seeded samples (the same seed every generation) of the box from the population's best values to the reference point, and its final value is an estimate too, so the line can rise above 1 by noise alone: the band is ±2 standard errors of each estimate (relative error √((1−p)/(n p)) for the hit fraction p of n samples; drawn from the box of the best values, which is at least the sampled one, so the band is no narrower than the estimate's), and a line within its band of 1 is as close to converged as the estimate can tell.",
             estimated.join(", "),
             grouped(MONTE_CARLO_SAMPLES)
         ));
@@ -107,10 +110,11 @@ pub fn convergence(studies: &[Study], summary: &Summary) -> Result<super::figure
         "convergence.svg",
         plots::lines_with_bands(
             "Convergence: hypervolume per generation",
-            "generation",
+            ("generation", XAxis::Whole),
             y_label,
             &lines,
             &bands,
+            lines.len() > 1,
         )?,
         caption,
     ))

@@ -137,6 +137,67 @@ pub enum Swatch {
     OpenTriangle(RGBColor),
     /// A shaded band.
     Band(RGBColor),
+    /// A line of this width, px, with a marker on it.
+    Marked(RGBColor, u32, Marker),
+}
+
+/// A marker shape on a line, to tell apart lines that run together.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Marker {
+    /// A filled circle.
+    Circle,
+    /// A filled triangle pointing up.
+    Triangle,
+    /// A filled square.
+    Square,
+    /// A cross (×).
+    Cross,
+    /// An open circle.
+    Ring,
+    /// An open triangle.
+    OpenTriangle,
+}
+
+/// The markers of series 0, 1, …, in turn.
+pub const MARKERS: [Marker; 6] = [
+    Marker::Circle,
+    Marker::Triangle,
+    Marker::Square,
+    Marker::Cross,
+    Marker::Ring,
+    Marker::OpenTriangle,
+];
+
+/// Draws `marker` centred at pixel `(x, y)` of `area`.
+fn draw_marker<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    marker: Marker,
+    (x, y): (i32, i32),
+    c: RGBColor,
+) -> Result<()> {
+    let r = 4;
+    match marker {
+        Marker::Circle => area.draw(&Circle::new((x, y), r, c.filled())),
+        Marker::Triangle => area.draw(&TriangleMarker::new((x, y), r + 1, c.filled())),
+        Marker::Square => area.draw(&Rectangle::new([(x - r, y - r), (x + r, y + r)], c.filled())),
+        Marker::Cross => area
+            .draw(&PathElement::new(vec![(x - r, y - r), (x + r, y + r)], c.stroke_width(2)))
+            .and_then(|_| {
+                area.draw(&PathElement::new(
+                    vec![(x - r, y + r), (x + r, y - r)],
+                    c.stroke_width(2),
+                ))
+            }),
+        Marker::Ring => area.draw(&Circle::new((x, y), r, c.stroke_width(2))),
+        Marker::OpenTriangle => area.draw(&PathElement::new(
+            open_triangle(f64::from(r + 1))
+                .into_iter()
+                .map(|(a, b)| (x + a, y + b))
+                .collect::<Vec<_>>(),
+            c.stroke_width(2),
+        )),
+    }
+    .map_err(err)
 }
 
 /// A legend entry.
@@ -226,6 +287,10 @@ pub(crate) fn draw_strip<DB: DrawingBackend>(
             Swatch::Band(c) => {
                 area.draw(&Rectangle::new([(x, y - 6), (x + 22, y + 6)], c.mix(0.25).filled()))
             }
+            Swatch::Marked(c, w, m) => {
+                draw_marker(area, m, (x + 11, y), c)?;
+                area.draw(&PathElement::new(vec![(x, y), (x + 22, y)], c.stroke_width(w)))
+            }
         }
         .map_err(err)?;
         area.draw(&Text::new(
@@ -311,18 +376,58 @@ pub struct Band {
 
 /// A line chart.
 pub fn lines(title: &str, x_label: &str, y_label: &str, series: &[Line<'_>]) -> Result<String> {
-    lines_with_bands(title, x_label, y_label, series, &[])
+    lines_with_bands(title, (x_label, XAxis::Fitted), y_label, series, &[], false)
 }
 
-/// A line chart with shaded bands behind the lines (the y range holds the bands too).
+/// What an x axis counts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum XAxis {
+    /// A continuous quantity: ticks with the decimals its span needs.
+    Fitted,
+    /// Whole numbers (generations): ticks only at whole numbers, written as integers.
+    Whole,
+}
+
+/// Tick labels of whole numbers: a whole tick as an integer, any other tick unlabelled.
+fn whole_ticks(v: &f64) -> String {
+    let k = v.round();
+    if (v - k).abs() < 1e-9 {
+        format!("{}", k as i64)
+    } else {
+        String::new()
+    }
+}
+
+/// Where series `k` of `n` carries markers: about eight points along it, each series's
+/// shifted by a fraction of the step so that lines running together do not hide each
+/// other's markers.
+fn marker_points(points: &[(f64, f64)], k: usize, n: usize) -> Vec<(f64, f64)> {
+    let step = (points.len() / 8).max(1);
+    let first = step * k / n.max(1);
+    points.iter().skip(first).step_by(step).copied().collect()
+}
+
+/// A line chart with shaded bands behind the lines (the y range holds the bands too); with
+/// `markers`, each line carries the marker of its place in [`MARKERS`], in the legend too.
 pub fn lines_with_bands(
     title: &str,
-    x_label: &str,
+    (x_label, x_axis): (&str, XAxis),
     y_label: &str,
     series: &[Line<'_>],
     bands: &[Band],
+    markers: bool,
 ) -> Result<String> {
-    let mut keys = line_keys(series);
+    let mut keys = if markers {
+        series
+            .iter()
+            .enumerate()
+            .map(|(k, s)| {
+                Key::new(s.name.clone(), Swatch::Marked(s.colour, 2, MARKERS[k % MARKERS.len()]))
+            })
+            .collect()
+    } else {
+        line_keys(series)
+    };
     keys.extend(bands.iter().map(|b| Key::new(b.name.clone(), Swatch::Band(b.colour))));
     with_strip(SIZE, &keys, |root| {
         let all = series.iter().flat_map(|s| s.points.iter().copied());
@@ -346,7 +451,13 @@ pub fn lines_with_bands(
         };
         let edges = bands.iter().flat_map(|b| b.points.iter().flat_map(|p| [p.1, p.2]));
         let yr = range(all.map(|p| p.1).chain(edges));
-        let mut chart = axes(root, title, x_label, y_label, xr, yr)?;
+        let x_ticks = ticks(xr.end - xr.start);
+        let x_ticks: &dyn Fn(&f64) -> String = match x_axis {
+            XAxis::Fitted => &x_ticks,
+            XAxis::Whole => &whole_ticks,
+        };
+        let y_ticks = ticks(yr.end - yr.start);
+        let mut chart = framed(root, title, (x_label, x_ticks), (y_label, &y_ticks), xr, yr)?;
         for b in bands {
             let mut outline: Vec<(f64, f64)> = b.points.iter().map(|p| (p.0, p.2)).collect();
             outline.extend(b.points.iter().rev().map(|p| (p.0, p.1)));
@@ -354,7 +465,16 @@ pub fn lines_with_bands(
                 .draw_series(std::iter::once(Polygon::new(outline, b.colour.mix(0.2).filled())))
                 .map_err(err)?;
         }
-        draw_lines(&mut chart, series)
+        draw_lines(&mut chart, series)?;
+        if markers {
+            for (k, s) in series.iter().enumerate() {
+                for p in marker_points(s.points, k, series.len()) {
+                    let at = chart.backend_coord(&p);
+                    draw_marker(root, MARKERS[k % MARKERS.len()], at, s.colour)?;
+                }
+            }
+        }
+        Ok(())
     })
 }
 
@@ -398,5 +518,17 @@ mod tests {
             }
         }
         assert_eq!(range([2.0, 3.0].into_iter()), 1.94..3.06);
+    }
+
+    #[test]
+    fn generations_are_whole_numbers_and_markers_are_spread_along_each_line() {
+        // The convergence figure's generation axis read 0.0, 2.0, 4.0, …
+        let shown: Vec<String> = [0.0, 2.0, 2.5, 20.0].iter().map(super::whole_ticks).collect();
+        assert_eq!(shown, ["0", "2", "", "20"]);
+        let line: Vec<(f64, f64)> = (0..=200).map(|g| (g as f64, 1.0)).collect();
+        let a = super::marker_points(&line, 0, 6);
+        let b = super::marker_points(&line, 3, 6);
+        assert_eq!(a.len(), 9);
+        assert_eq!((a[0].0, a[1].0, b[0].0), (0.0, 25.0, 12.0));
     }
 }
