@@ -157,3 +157,50 @@ fn report_regenerates_the_same_page_and_works_for_optimize_directories() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("summary.json"));
     assert!(!empty.join("report.html").exists());
 }
+
+/// The `<th>` cells of the modes section's header row.
+fn modes_header(html: &str) -> Vec<String> {
+    let section = &html[html.find("<section id=\"modes\">").unwrap()..];
+    let row = &section[..section.find("</tr>").unwrap()];
+    row.split("<th>").skip(2).map(|c| c[..c.find("</th>").unwrap()].to_string()).collect()
+}
+
+#[test]
+fn the_modal_table_orders_its_modes_as_suspopt_modes_and_names_the_car_of_a_robust_study() {
+    // The table listed heave, pitch, roll, wheel hops, seat while `suspopt modes` lists a
+    // design's modes by frequency; and a robust study's table did not say which car.
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("robust");
+    let config = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/examples/robust.toml");
+    let dir = out.to_str().unwrap();
+    let run = ["optimize", "--config", config, "--out", dir, "--pop", "8", "--generations", "2"];
+    suspopt(&[&run[..], &["--quiet"]].concat());
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let o = common::run_ok(&["modes", "--design", "w", "--config", config, "--format", "csv"]);
+    let listed: Vec<String> = String::from_utf8(o.stdout)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().to_string())
+        .collect();
+    assert_eq!(modes_header(&html), listed, "the table's columns as suspopt modes lists W's");
+    // modes.csv's W rows hold the same modes (in the car's coordinate order).
+    let csv = std::fs::read_to_string(out.join("modes.csv")).unwrap();
+    let mut in_file: Vec<String> = csv
+        .lines()
+        .filter(|l| l.starts_with("W,"))
+        .map(|l| l.split(',').nth(1).unwrap().to_string())
+        .collect();
+    in_file.sort();
+    let mut sorted = listed.clone();
+    sorted.sort();
+    assert_eq!(in_file, sorted);
+    let section = &html[html.find("<section id=\"modes\">").unwrap()..];
+    let note = &section[..section.find("</p>").unwrap()];
+    assert!(
+        note.contains("the base car, the [vehicle] of the full configuration, which scenarios driver, driver-fast use")
+            && note.contains("not for the changed car of laden, laden-fast (")
+            && note.contains("sprung_mass 2460 (base 2160)"),
+        "which car the modes are of: {note}"
+    );
+}

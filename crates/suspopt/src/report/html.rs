@@ -271,10 +271,61 @@ fn vehicle_changes(base: &ride::Vehicle, scenario: &ride::Vehicle) -> Vec<String
         .collect()
 }
 
+/// The order of the modal table's columns: by W's natural frequency, as `suspopt modes
+/// --design w` lists its modes (in modes.csv's order where W is missing). One column per
+/// mode for every design: another design's own order can differ where two modes are close.
+fn mode_order(modes: &[DesignModes]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..FULL_CAR_MODE_LABELS.len()).collect();
+    if let Some(w) = modes.iter().find(|d| d.name == "W") {
+        order.sort_by(|&a, &b| w.modes[a][0].total_cmp(&w.modes[b][0]));
+    }
+    order
+}
+
+/// Which car modes.csv's modes are of: the configuration's `[vehicle]`, which the run's
+/// scenarios may change.
+fn modes_vehicle(s: &Summary) -> String {
+    let base: Vec<&str> = s
+        .scenarios
+        .iter()
+        .filter(|sc| sc.vehicle == s.config.vehicle)
+        .map(|sc| sc.name.as_str())
+        .collect();
+    let mut others: Vec<(Vec<&str>, Vec<String>)> = Vec::new();
+    for sc in s.scenarios.iter().filter(|sc| sc.vehicle != s.config.vehicle) {
+        let changes = vehicle_changes(&s.config.vehicle, &sc.vehicle);
+        match others.iter_mut().find(|o| o.1 == changes) {
+            Some(o) => o.0.push(&sc.name),
+            None => others.push((vec![&sc.name], changes)),
+        }
+    }
+    if others.is_empty() {
+        return "Computed for the study's car (the [vehicle] of the full configuration under What was run).".into();
+    }
+    let used = match base.as_slice() {
+        [] => String::new(),
+        [one] => format!(", which scenario {one} uses"),
+        many => format!(", which scenarios {} use", many.join(", ")),
+    };
+    let other: Vec<String> = others
+        .iter()
+        .map(|(names, changes)| format!("{} ({})", names.join(", "), changes.join(", ")))
+        .collect();
+    format!(
+        "Computed for the base car, the [vehicle] of the full configuration{used}; not for the changed car of {}, whose modes differ.",
+        other.join("; ")
+    )
+}
+
 fn modes_section(h: &mut String, s: &Summary, modes: &[DesignModes]) {
-    h.push_str("<section id=\"modes\"><h2>Natural frequencies and damping ratios</h2><p>Undamped-equivalent natural frequency f<sub>n</sub> [Hz] and damping ratio ζ of each mode, labelled by its dominant coordinate.</p>");
+    let _ = write!(
+        h,
+        "<section id=\"modes\"><h2>Natural frequencies and damping ratios</h2><p>Undamped-equivalent natural frequency f<sub>n</sub> [Hz] and damping ratio ζ of each mode, labelled by its dominant coordinate; the columns in order of W's natural frequency, as <code>suspopt modes</code> lists W's (another design's modes can come in another order where two are close, as pitch and roll). {}</p>",
+        esc(&modes_vehicle(s))
+    );
+    let order = mode_order(modes);
     let mut header = vec!["point".to_string()];
-    header.extend(FULL_CAR_MODE_LABELS.iter().map(|l| l.to_string()));
+    header.extend(order.iter().map(|&k| FULL_CAR_MODE_LABELS[k].to_string()));
     // One study: its points by label alone.
     let prefix = match s.studies.as_slice() {
         [one] => format!("{} ", one.study),
@@ -284,7 +335,10 @@ fn modes_section(h: &mut String, s: &Summary, modes: &[DesignModes]) {
         .iter()
         .map(|d| {
             let mut r = vec![d.name.strip_prefix(&prefix).unwrap_or(&d.name).to_string()];
-            r.extend(d.modes.iter().map(|m| format!("{:.2} Hz\nζ {:.2}", m[0], m[2])));
+            r.extend(order.iter().map(|&k| {
+                let m = d.modes[k];
+                format!("{:.2} Hz\nζ {:.2}", m[0], m[2])
+            }));
             r
         })
         .collect();
