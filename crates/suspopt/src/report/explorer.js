@@ -45,6 +45,19 @@
     return t;
   }
   function clear(node) { while (node.firstChild) node.removeChild(node.firstChild); }
+  // A label of a marker at (x, y) kept within [left, right]: to the right of the marker
+  // (left of it if `before`), on the other side where it would cross that edge, and
+  // shifted inside where it fits on neither side.
+  function beside(svg, x, y, s, left, right, before) {
+    var t = text(svg, x, y, s, 'start', 11);
+    t.setAttribute('class', 'ex-label');
+    var w = t.getComputedTextLength() || 6 * s.length;
+    var after = x + 8 + w <= right, ahead = x - 8 - w >= left;
+    var start = before ? (ahead ? x - 8 - w : after ? x + 8 : null) : (after ? x + 8 : ahead ? x - 8 - w : null);
+    if (start === null) start = Math.max(left, Math.min(x - w / 2, right - w));
+    t.setAttribute('x', start);
+    return t;
+  }
   function name(st, c) { return st.header[c] + (st.units[c] ? ' [' + st.units[c] + ']' : ''); }
 
   function kept(st, r) {
@@ -96,7 +109,7 @@
     st.chosen.forEach(function (p) {
       if (p.row === null || !kept(st, p.row)) return;
       var row = st.values[p.row];
-      text(svg, xs(row[state.x]) + 8, ys(row[state.y]) - 7, p.label, 'start', 11);
+      beside(svg, xs(row[state.x]), ys(row[state.y]) - 7, p.label, L + 2, W - R - 2, false);
     });
     // W where both axes are values W has; at the edge when it lies off them.
     var wx = st.w[state.x], wy = st.w[state.y];
@@ -104,7 +117,7 @@
       var px = Math.min(Math.max(xs(wx), L + 6), W - R - 6), py = Math.min(Math.max(ys(wy), T + 6), H - B - 6);
       var off = px !== xs(wx) || py !== ys(wy);
       el('circle', { cx: px, cy: py, r: 6, fill: data.colours.W, 'class': 'ex-w' }, svg);
-      text(svg, px - 8, py - 8, off ? 'W (' + fmt(wx) + ', ' + fmt(wy) + '), off the axes' : 'W', 'end', 11);
+      beside(svg, px, py - 8, off ? 'W (' + fmt(wx) + ', ' + fmt(wy) + '), off the axes' : 'W', L + 2, W - R - 2, true);
     }
     $('ex-count').textContent = shown + ' of ' + st.values.length + ' designs shown';
     $('ex-count').setAttribute('data-shown', shown);
@@ -114,7 +127,7 @@
     var st = state.study, svg = $('ex-parallel');
     clear(svg);
     var W = +svg.getAttribute('width'), H = +svg.getAttribute('height');
-    var T = 34, B = 30, axes = state.axes, n = axes.length;
+    var T = 46, B = 30, axes = state.axes, n = axes.length;
     var gap = (W - 80) / Math.max(n - 1, 1);
     var ax = function (k) { return 40 + k * gap; };
     var ys = axes.map(function (c) { return scale(st.lo[c], st.hi[c], H - B, T); });
@@ -136,7 +149,8 @@
     axes.forEach(function (c, k) {
       var x = ax(k);
       el('line', { x1: x, x2: x, y1: T, y2: H - B, stroke: '#444' }, svg);
-      text(svg, x, T - 18, st.header[c], 'middle', 11);
+      text(svg, x, T - 30, st.header[c], 'middle', 11);
+      if (st.units[c]) text(svg, x, T - 18, '[' + st.units[c] + ']', 'middle', 10).setAttribute('fill', '#555');
       text(svg, x, T - 5, fmt(st.hi[c]), 'middle', 10);
       text(svg, x, H - B + 14, fmt(st.lo[c]), 'middle', 10);
       var b = state.brushes[c];
@@ -146,6 +160,31 @@
       }
       var hit = el('rect', { x: x - 12, y: T, width: 24, height: H - B - T, fill: 'transparent', 'class': 'ex-axis', 'data-col': c, cursor: 'ns-resize' }, svg);
       hit.addEventListener('mousedown', function (e) { startBrush(e, c, ys[k], svg); });
+    });
+    legend(st);
+  }
+
+  // The parallel coordinates' legend, below the plot: what each colour of line is.
+  function legend(st) {
+    var box = $('ex-legend'), keys = [];
+    var seen = {};
+    st.chosen.forEach(function (p) {
+      if (p.row === null || seen[p.row]) return;
+      seen[p.row] = true;
+      var names = st.chosen.filter(function (q) { return q.row === p.row; }).map(function (q) { return q.label; });
+      keys.push([st.chosenAt[p.row].colour, 2.5, names.join(', ')]);
+    });
+    keys.push(['#bbb', 1, 'the other designs of the front']);
+    if (state.selected !== null) keys.push(['#000', 2, 'the selected design']);
+    clear(box);
+    keys.forEach(function (k) {
+      var item = document.createElement('span'), sw = document.createElement('span');
+      item.className = 'ex-key';
+      sw.className = 'ex-swatch';
+      sw.style.borderTop = k[1] + 'px solid ' + k[0];
+      item.appendChild(sw);
+      item.appendChild(document.createTextNode(k[2]));
+      box.appendChild(item);
     });
   }
 
