@@ -1,0 +1,339 @@
+//! The lock of a study directory and the replacement of a previous run: [`DirLock`] holds
+//! `.suspopt-lock` while a run writes, [`Workspace`] is where the run writes (the directory
+//! or its staging directory), and [`DirLock::finish`] moves a staged run in, checked first
+//! and undone if a move fails (see [`crate::studydir::state`] for the rules).
+
+use std::fs::File;
+use std::path::{Path, PathBuf};
+
+use crate::error::{Error, Result};
+use crate::output::{file_kind, read_limited, write_atomic};
+use crate::studydir::runfiles::{
+    check_destinations, previous_files, remove_any, remove_stale_temporaries, run_files,
+};
+use crate::studydir::state::{Marker, RunState, LOCK, MARKER, PREVIOUS, STAGING, SUBDIRS};
+use crate::studydir::summary::RunKind;
+use crate::studydir::StudyDir;
+
+/// The held lock of a directory being written; released when dropped.
+#[derive(Debug)]
+pub struct DirLock {
+    _file: File,
+    dir: StudyDir,
+}
+
+/// Where a run writes: the directory itself, or its staging directory `.suspopt-next/`
+/// when a previous run's result must stay until the new run has succeeded.
+#[derive(Debug, Clone)]
+pub struct Workspace {
+    dir: StudyDir,
+    staged: bool,
+    /// Files that were in the directory when a run continued in it and that its run had
+    /// not written (the user's): never counted among the run's files.
+    foreign: Vec<String>,
+}
+
+impl Workspace {
+    /// The study directory the run writes.
+    pub fn dir(&self) -> &StudyDir {
+        &self.dir
+    }
+
+    /// Whether it is the staging directory of a directory that holds a previous run.
+    pub fn is_staged(&self) -> bool {
+        self.staged
+    }
+
+    /// The files the run wrote: those in the directory but the user's.
+    fn own_files(&self) -> Result<Vec<String>> {
+        let mut files = run_files(self.dir.root())?;
+        files.retain(|f| !self.foreign.contains(f));
+        Ok(files)
+    }
+}
+
+impl DirLock {
+    /// The lock of `dir`, held by `file`.
+    pub(super) fn held(file: File, dir: StudyDir) -> Self {
+        Self { _file: file, dir }
+    }
+
+    /// Where a run writes: a resumed run continues where it was (the staging directory if
+    /// it holds an interrupted run, else the directory); a fresh run writes into the staging
+    /// directory when the directory holds anything (a previous run, or files of the user's
+    /// with `--force`), else into the directory.
+    pub fn workspace(&self, resume: bool) -> Result<Workspace> {
+        let root = self.dir.root();
+        let staging = StudyDir::new(root.join(STAGING));
+        let staged = if resume {
+            staging.marker()?.is_some()
+        } else {
+            let mut entries = std::fs::read_dir(root).map_err(|e| Error::io("read", root, e))?;
+            self.dir.marker()?.is_some() || entries.any(|e| e.is_ok_and(|e| e.file_name() != LOCK))
+        };
+        if staged {
+            return Ok(Workspace { dir: staging, staged, foreign: Vec::new() });
+        }
+        let foreign = match self.dir.marker()?.and_then(|m| m.files) {
+            Some(ours) => run_files(root)?.into_iter().filter(|f| !ours.contains(f)).collect(),
+            None => Vec::new(),
+        };
+        Ok(Workspace { dir: self.dir.clone(), staged, foreign })
+    }
+
+    /// Starts a run of `command` with the `settings` digest in `ws`: a resumed run must
+    /// have the settings of the run it continues; a fresh staged run starts from an empty
+    /// staging directory; either way the temporaries of an interrupted write go, and the
+    /// marker says `running`.
+    pub fn start(
+        &self,
+        ws: &Workspace,
+        command: RunKind,
+        resume: bool,
+        settings: &str,
+    ) -> Result<()> {
+        let root = ws.dir.root();
+        if resume {
+            let recorded = ws.dir.marker()?.and_then(|m| m.settings);
+            if recorded.is_some_and(|r| r != settings) {
+                return Err(Error::input(format!(
+                    "--resume: {} was made with other settings (command, vehicle, bounds, road, scenarios, objectives, constraints, seed, population, scheme or algorithm); run without --resume to start a new study there",
+                    self.dir.root().display()
+                )));
+            }
+        } else if ws.staged {
+            remove_any(root)?;
+            std::fs::create_dir(root).map_err(|e| Error::io("create", root, e))?;
+        }
+        remove_stale_temporaries(root)?;
+        mark(&ws.dir, command, RunState::Running, None, settings, None)
+    }
+
+    /// Records how the run in `ws` ended, with the files it wrote. A staged run that
+    /// succeeded replaces the previous run's files ([`DirLock::promote`]); one that failed
+    /// is removed, leaving the directory as it was (the error is the caller's to report).
+    pub fn finish<T>(
+        &self,
+        ws: &Workspace,
+        command: RunKind,
+        settings: &str,
+        outcome: &Result<T>,
+    ) -> Result<()> {
+        let root = ws.dir.root();
+        match outcome {
+            // A staged run that failed goes: the directory keeps the previous run as it was.
+            Err(_) if ws.staged => {
+                std::fs::remove_dir_all(root).map_err(|e| Error::io("remove", root, e))
+            }
+            Err(e) => {
+                let files = ws.own_files().ok();
+                mark(&ws.dir, command, RunState::Failed, Some(e.to_string()), settings, files)
+            }
+            Ok(_) if !ws.staged => {
+                mark(&ws.dir, command, RunState::Complete, None, settings, Some(ws.own_files()?))
+            }
+            Ok(_) => {
+                let files = ws.own_files()?;
+                // Complete where it was written first: if the replacement below is
+                // interrupted, `--resume` finishes it from there.
+                mark(&ws.dir, command, RunState::Complete, None, settings, Some(files.clone()))?;
+                self.promote(ws, command, settings, &files)
+            }
+        }
+    }
+
+    /// Replaces the previous run's files in the directory by the `new` files of the staged
+    /// run in `ws`, and removes the staging directory. Nothing is moved before every file
+    /// to replace is known to be a regular file; the previous files are moved aside into
+    /// [`PREVIOUS`] and the new ones in, and if a move or the marker fails every move is
+    /// undone and the earlier marker put back: the error then says that the directory
+    /// keeps its previous result ([`Error::Kept`]).
+    fn promote(
+        &self,
+        ws: &Workspace,
+        command: RunKind,
+        settings: &str,
+        new: &[String],
+    ) -> Result<()> {
+        let root = self.dir.root();
+        let staging = ws.dir.root();
+        let aside = root.join(PREVIOUS);
+        let marker_path = root.join(MARKER);
+        let kept = |e: Error| {
+            let _ = std::fs::remove_dir_all(staging);
+            Error::Kept(Box::new(e))
+        };
+        let earlier_marker = match file_kind(&marker_path) {
+            Some(_) => Some(read_limited(&marker_path, 64 << 10).map_err(kept)?),
+            None => None,
+        };
+        let earlier =
+            previous_files(root, self.dir.marker().map_err(kept)?.as_ref()).map_err(kept)?;
+        let mut replaced: Vec<String> = earlier.iter().chain(new).cloned().collect();
+        replaced.sort();
+        replaced.dedup();
+        check_destinations(root, replaced.iter().map(String::as_str)).map_err(kept)?;
+        // A leftover of a replacement that was killed: the run it held was being replaced.
+        remove_any(&aside).map_err(kept)?;
+        let mut moves = Moves::default();
+        let result = (|| {
+            std::fs::create_dir(&aside).map_err(|e| Error::io("create", &aside, e))?;
+            let marked = Some(replaced.clone());
+            mark(&self.dir, command, RunState::Running, None, settings, marked)?;
+            for rel in &replaced {
+                let p = root.join(rel);
+                if file_kind(&p).is_some() {
+                    moves.rename(&p, &aside.join(rel))?;
+                }
+            }
+            for rel in new {
+                moves.rename(&staging.join(rel), &root.join(rel))?;
+            }
+            mark(&self.dir, command, RunState::Complete, None, settings, Some(new.to_vec()))
+        })();
+        if let Err(e) = result {
+            let undone = moves.undo();
+            let restored = match &earlier_marker {
+                Some(bytes) => write_atomic(&marker_path, bytes),
+                None => std::fs::remove_file(&marker_path)
+                    .or_else(
+                        |e| if e.kind() == std::io::ErrorKind::NotFound { Ok(()) } else { Err(e) },
+                    )
+                    .map_err(|e| Error::io("remove", &marker_path, e)),
+            };
+            return match undone.and(restored) {
+                Ok(()) => {
+                    let _ = std::fs::remove_dir_all(&aside);
+                    Err(kept(e))
+                }
+                // The earlier files could not all be put back: what is left of them stays
+                // in `.suspopt-prev/`, and the marker says what happened.
+                Err(u) => {
+                    let message = format!(
+                        "{e}; then putting the previous result back failed ({u}): its files are in {}",
+                        aside.display()
+                    );
+                    let _ = mark(
+                        &self.dir,
+                        command,
+                        RunState::Failed,
+                        Some(message.clone()),
+                        settings,
+                        None,
+                    );
+                    Err(Error::Failed(message))
+                }
+            };
+        }
+        std::fs::remove_dir_all(&aside).map_err(|e| Error::io("remove", &aside, e))?;
+        std::fs::remove_dir_all(staging).map_err(|e| Error::io("remove", staging, e))?;
+        for sub in SUBDIRS {
+            if !new.iter().any(|f| f.split_once('/').is_some_and(|(d, _)| d == sub)) {
+                // Left in place if the user keeps something of their own there.
+                let _ = std::fs::remove_dir(root.join(sub));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn mark(
+    dir: &StudyDir,
+    command: RunKind,
+    state: RunState,
+    error: Option<String>,
+    settings: &str,
+    files: Option<Vec<String>>,
+) -> Result<()> {
+    let m = Marker {
+        suspopt: env!("CARGO_PKG_VERSION").into(),
+        command: Some(command),
+        state,
+        error,
+        settings: Some(settings.to_string()),
+        files,
+    };
+    let text =
+        serde_json::to_string_pretty(&m).map_err(|e| Error::Failed(format!("marker: {e}")))?;
+    write_atomic(&dir.root().join(MARKER), (text + "\n").as_bytes())
+}
+
+/// Renames done so far, and the directories made for them, to undo in reverse order.
+#[derive(Default)]
+struct Moves {
+    done: Vec<(PathBuf, PathBuf)>,
+    made: Vec<PathBuf>,
+}
+
+impl Moves {
+    fn rename(&mut self, from: &Path, to: &Path) -> Result<()> {
+        if let Some(parent) = to.parent().filter(|p| !p.exists()) {
+            std::fs::create_dir_all(parent).map_err(|e| Error::io("create", parent, e))?;
+            self.made.push(parent.to_path_buf());
+        }
+        std::fs::rename(from, to).map_err(|e| Error::io("move", from, e))?;
+        self.done.push((from.to_path_buf(), to.to_path_buf()));
+        Ok(())
+    }
+
+    /// Moves everything back (each move is tried; the first failure is given).
+    fn undo(self) -> Result<()> {
+        let mut first = None;
+        for (from, to) in self.done.into_iter().rev() {
+            if let Err(e) = std::fs::rename(&to, &from) {
+                first.get_or_insert(Error::io("move back", &to, e));
+            }
+        }
+        for dir in self.made.into_iter().rev() {
+            let _ = std::fs::remove_dir(dir);
+        }
+        first.map_or(Ok(()), Err)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::studydir::runfiles::is_run_file;
+    use crate::studydir::state::RunState;
+
+    /// A replacement whose move fails midway (a staged file has gone) undoes every move and
+    /// puts the earlier marker back: the directory is as it was, with nothing left aside.
+    #[test]
+    fn a_move_that_fails_puts_the_earlier_result_back() {
+        let t = tempfile::tempdir().unwrap();
+        let root = t.path().join("o");
+        let dir = StudyDir::new(&root);
+        let lock = dir.lock().unwrap();
+        std::fs::create_dir_all(root.join("fronts")).unwrap();
+        std::fs::write(root.join("summary.json"), "old summary").unwrap();
+        std::fs::write(root.join("fronts/A-B.csv"), "old front").unwrap();
+        let old = vec!["fronts/A-B.csv".to_string(), "summary.json".to_string()];
+        mark(&dir, RunKind::Optimize, RunState::Complete, None, "s0", Some(old)).unwrap();
+        let marker = std::fs::read(root.join(MARKER)).unwrap();
+        let ws = lock.workspace(false).unwrap();
+        assert!(ws.is_staged());
+        lock.start(&ws, RunKind::Optimize, false, "s1").unwrap();
+        std::fs::write(ws.dir().root().join("summary.json"), "new summary").unwrap();
+        // Listed but not there: its move fails after the others were done.
+        let new = vec!["summary.json".to_string(), "zz.csv".to_string()];
+        let err = lock.promote(&ws, RunKind::Optimize, "s1", &new).unwrap_err();
+        assert!(matches!(err, Error::Kept(_)), "{err}");
+        assert!(err.to_string().ends_with("; the directory keeps its previous result"), "{err}");
+        assert_eq!(std::fs::read_to_string(root.join("summary.json")).unwrap(), "old summary");
+        assert_eq!(std::fs::read_to_string(root.join("fronts/A-B.csv")).unwrap(), "old front");
+        assert_eq!(std::fs::read(root.join(MARKER)).unwrap(), marker);
+        assert!(!root.join(STAGING).exists() && !root.join(PREVIOUS).exists());
+    }
+
+    #[test]
+    fn run_file_names_stay_in_the_directory() {
+        for ok in ["summary.json", "fronts/SA-TF.csv", "figures/front-SA_max-TF.svg"] {
+            assert!(is_run_file(ok), "{ok}");
+        }
+        for bad in ["../x", "fronts/../../x", "/etc/passwd", ".suspopt-study", "fronts", "a/b.csv"]
+        {
+            assert!(!is_run_file(bad), "{bad}");
+        }
+    }
+}
