@@ -3,15 +3,18 @@
 //! or its staging directory), and [`DirLock::finish`] moves a staged run in, checked first
 //! and undone if a move fails (see [`crate::studydir::state`] for the rules).
 
-use std::fs::File;
+use std::fs::{File, OpenOptions, TryLockError};
+use std::os::unix::fs::OpenOptionsExt;
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
 use crate::output::{file_kind, read_limited, write_atomic};
 use crate::studydir::runfiles::{
-    check_destinations, previous_files, remove_any, remove_stale_temporaries, run_files,
+    check_destinations, previous_files, remove_any, remove_stale_temporaries, run_files, TOP_FILES,
 };
-use crate::studydir::state::{Marker, RunState, LOCK, MARKER, PREVIOUS, STAGING, SUBDIRS};
+use crate::studydir::state::{
+    command_name, Marker, RunState, LOCK, MARKER, PREVIOUS, STAGING, SUBDIRS,
+};
 use crate::studydir::summary::RunKind;
 use crate::studydir::StudyDir;
 
@@ -288,6 +291,133 @@ impl Moves {
             let _ = std::fs::remove_dir(dir);
         }
         first.map_or(Ok(()), Err)
+    }
+}
+
+impl StudyDir {
+    /// Checks, reading only, that a run of `command` may write here: a directory (or
+    /// nothing yet) that is not a symbolic link, no link where suspopt writes, ours or
+    /// empty unless `force`, for `resume` a run of the same command to continue, and for a
+    /// fresh run nothing but regular files where it will replace files
+    /// (`check_destinations`).
+    pub fn check_for_run(&self, command: RunKind, resume: bool, force: bool) -> Result<()> {
+        let dir = self.root();
+        self.check_not_a_link("--out ")?;
+        if !dir.exists() {
+            if resume {
+                return Err(Error::input(format!(
+                    "--resume: {} does not exist: there is no run to resume",
+                    dir.display()
+                )));
+            }
+            return Ok(());
+        }
+        if !dir.is_dir() {
+            return Err(Error::input(format!(
+                "--out {}: exists and is a file, not a directory: give a directory to write the study into",
+                dir.display()
+            )));
+        }
+        self.check_no_links()?;
+        let marker = match self.marker()? {
+            // A run staged in a directory that was not ours has its marker there alone.
+            None if resume => StudyDir::new(dir.join(STAGING)).marker()?,
+            m => m,
+        };
+        let empty = std::fs::read_dir(dir).map_err(|e| Error::io("read", dir, e))?.next().is_none();
+        match (&marker, resume) {
+            (None, true) => Err(Error::input(format!(
+                "--resume: {} holds no suspopt study to resume",
+                dir.display()
+            ))),
+            (None, false) if !empty && !force => Err(Error::input(format!(
+                "--out {}: the directory is not empty and was not written by suspopt; give --force to write into it anyway",
+                dir.display()
+            ))),
+            (Some(m), true) if m.command.is_some_and(|c| c != command) => {
+                Err(Error::input(format!(
+                    "--resume: {} holds a `{}` run, not an `{}` one: resume it with suspopt {} --resume, or give another --out",
+                    dir.display(),
+                    m.command_name(),
+                    command_name(command),
+                    m.command_name()
+                )))
+            }
+            // Whatever a fresh run will replace must be replaceable.
+            (m, false) => {
+                let earlier = previous_files(dir, m.as_ref())?;
+                let files = TOP_FILES.iter().copied().chain(earlier.iter().map(String::as_str));
+                check_destinations(dir, files)
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Refuses a directory that is itself a symbolic link (`flag` names where it came
+    /// from, e.g. `"--out "`): suspopt never writes through a link.
+    pub fn check_not_a_link(&self, flag: &str) -> Result<()> {
+        // Without a trailing `/`, which would resolve the link.
+        let path: PathBuf = self.root().components().collect();
+        if file_kind(&path) == Some("a symbolic link") {
+            return Err(Error::input(format!(
+                "{flag}{}: is a symbolic link; suspopt never writes through links: give the directory it points to, or another directory",
+                self.root().display()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Refuses a symbolic link where suspopt writes (its files and subdirectories).
+    fn check_no_links(&self) -> Result<()> {
+        let names = SUBDIRS.iter().chain(&TOP_FILES).chain(&[MARKER, LOCK, STAGING, PREVIOUS]);
+        for name in names {
+            let p = self.root().join(name);
+            if std::fs::symlink_metadata(&p).is_ok_and(|m| m.file_type().is_symlink()) {
+                return Err(Error::input(format!(
+                    "{}: is a symbolic link; suspopt never writes through links: remove it or give another --out",
+                    p.display()
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Takes the directory's lock (creating the directory), or says that another run
+    /// holds it.
+    pub fn lock(&self) -> Result<DirLock> {
+        let dir = self.root();
+        std::fs::create_dir_all(dir).map_err(|e| Error::io("create", dir, e))?;
+        self.check_no_links()?;
+        let path = dir.join(LOCK);
+        let not_regular = |kind: &str| {
+            Error::input(format!(
+                "{}: is {kind}, not the regular file suspopt locks; remove it and run again",
+                path.display()
+            ))
+        };
+        match file_kind(&path) {
+            None | Some("a regular file") => {}
+            Some(kind) => return Err(not_regular(kind)),
+        }
+        // Never blocks (a FIFO swapped in since the look above) nor follows a link.
+        let file = OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .custom_flags(libc::O_NONBLOCK | libc::O_NOFOLLOW)
+            .open(&path)
+            .map_err(|e| Error::io("open", &path, e))?;
+        if !file.metadata().map_err(|e| Error::io("open", &path, e))?.is_file() {
+            return Err(not_regular("not a regular file"));
+        }
+        match file.try_lock() {
+            Ok(()) => Ok(DirLock::held(file, self.clone())),
+            Err(TryLockError::WouldBlock) => Err(Error::input(format!(
+                "{}: another suspopt run is writing this directory; wait for it to finish or give another --out",
+                dir.display()
+            ))),
+            Err(TryLockError::Error(e)) => Err(Error::io("lock", &path, e)),
+        }
     }
 }
 

@@ -40,10 +40,11 @@ use std::path::{Path, PathBuf};
 
 pub use fronts::{Front, FrontRow};
 pub use history::HistoryRow;
+pub use lock::{DirLock, Workspace};
 pub use modes::DesignModes;
 pub use points::{Point, PointLabel};
 pub use series::Series;
-pub use state::{DirLock, Marker, RunState, Workspace};
+pub use state::{Marker, RunState};
 pub use summary::{Summary, SUMMARY_FORMAT};
 
 /// A study directory: where each of its files is.

@@ -26,10 +26,6 @@
 //!   lock, marker or file in the way that is not a regular file (a FIFO, a device) is
 //!   refused too, without opening it.
 
-use std::fs::{OpenOptions, TryLockError};
-use std::os::unix::fs::OpenOptionsExt;
-use std::path::PathBuf;
-
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
@@ -92,7 +88,7 @@ impl Marker {
     }
 }
 
-fn command_name(kind: RunKind) -> &'static str {
+pub(super) fn command_name(kind: RunKind) -> &'static str {
     match kind {
         RunKind::Reproduce => "reproduce",
         RunKind::Optimize => "optimize",
@@ -130,131 +126,6 @@ impl StudyDir {
             .map_err(|e| Error::damaged(&path, format!("not a suspopt marker ({e})")))
     }
 
-    /// Checks, reading only, that a run of `command` may write here: a directory (or
-    /// nothing yet) that is not a symbolic link, no link where suspopt writes, ours or
-    /// empty unless `force`, for `resume` a run of the same command to continue, and for a
-    /// fresh run nothing but regular files where it will replace files
-    /// (`check_destinations`).
-    pub fn check_for_run(&self, command: RunKind, resume: bool, force: bool) -> Result<()> {
-        let dir = self.root();
-        self.check_not_a_link("--out ")?;
-        if !dir.exists() {
-            if resume {
-                return Err(Error::input(format!(
-                    "--resume: {} does not exist: there is no run to resume",
-                    dir.display()
-                )));
-            }
-            return Ok(());
-        }
-        if !dir.is_dir() {
-            return Err(Error::input(format!(
-                "--out {}: exists and is a file, not a directory: give a directory to write the study into",
-                dir.display()
-            )));
-        }
-        self.check_no_links()?;
-        let marker = match self.marker()? {
-            // A run staged in a directory that was not ours has its marker there alone.
-            None if resume => StudyDir::new(dir.join(STAGING)).marker()?,
-            m => m,
-        };
-        let empty = std::fs::read_dir(dir).map_err(|e| Error::io("read", dir, e))?.next().is_none();
-        match (&marker, resume) {
-            (None, true) => Err(Error::input(format!(
-                "--resume: {} holds no suspopt study to resume",
-                dir.display()
-            ))),
-            (None, false) if !empty && !force => Err(Error::input(format!(
-                "--out {}: the directory is not empty and was not written by suspopt; give --force to write into it anyway",
-                dir.display()
-            ))),
-            (Some(m), true) if m.command.is_some_and(|c| c != command) => {
-                Err(Error::input(format!(
-                    "--resume: {} holds a `{}` run, not an `{}` one: resume it with suspopt {} --resume, or give another --out",
-                    dir.display(),
-                    m.command_name(),
-                    command_name(command),
-                    m.command_name()
-                )))
-            }
-            // Whatever a fresh run will replace must be replaceable.
-            (m, false) => {
-                let earlier = previous_files(dir, m.as_ref())?;
-                let files = TOP_FILES.iter().copied().chain(earlier.iter().map(String::as_str));
-                check_destinations(dir, files)
-            }
-            _ => Ok(()),
-        }
-    }
-
-    /// Refuses a directory that is itself a symbolic link (`flag` names where it came
-    /// from, e.g. `"--out "`): suspopt never writes through a link.
-    pub fn check_not_a_link(&self, flag: &str) -> Result<()> {
-        // Without a trailing `/`, which would resolve the link.
-        let path: PathBuf = self.root().components().collect();
-        if file_kind(&path) == Some("a symbolic link") {
-            return Err(Error::input(format!(
-                "{flag}{}: is a symbolic link; suspopt never writes through links: give the directory it points to, or another directory",
-                self.root().display()
-            )));
-        }
-        Ok(())
-    }
-
-    /// Refuses a symbolic link where suspopt writes (its files and subdirectories).
-    fn check_no_links(&self) -> Result<()> {
-        let names = SUBDIRS.iter().chain(&TOP_FILES).chain(&[MARKER, LOCK, STAGING, PREVIOUS]);
-        for name in names {
-            let p = self.root().join(name);
-            if std::fs::symlink_metadata(&p).is_ok_and(|m| m.file_type().is_symlink()) {
-                return Err(Error::input(format!(
-                    "{}: is a symbolic link; suspopt never writes through links: remove it or give another --out",
-                    p.display()
-                )));
-            }
-        }
-        Ok(())
-    }
-
-    /// Takes the directory's lock (creating the directory), or says that another run
-    /// holds it.
-    pub fn lock(&self) -> Result<DirLock> {
-        let dir = self.root();
-        std::fs::create_dir_all(dir).map_err(|e| Error::io("create", dir, e))?;
-        self.check_no_links()?;
-        let path = dir.join(LOCK);
-        let not_regular = |kind: &str| {
-            Error::input(format!(
-                "{}: is {kind}, not the regular file suspopt locks; remove it and run again",
-                path.display()
-            ))
-        };
-        match file_kind(&path) {
-            None | Some("a regular file") => {}
-            Some(kind) => return Err(not_regular(kind)),
-        }
-        // Never blocks (a FIFO swapped in since the look above) nor follows a link.
-        let file = OpenOptions::new()
-            .create(true)
-            .truncate(false)
-            .write(true)
-            .custom_flags(libc::O_NONBLOCK | libc::O_NOFOLLOW)
-            .open(&path)
-            .map_err(|e| Error::io("open", &path, e))?;
-        if !file.metadata().map_err(|e| Error::io("open", &path, e))?.is_file() {
-            return Err(not_regular("not a regular file"));
-        }
-        match file.try_lock() {
-            Ok(()) => Ok(DirLock::held(file, self.clone())),
-            Err(TryLockError::WouldBlock) => Err(Error::input(format!(
-                "{}: another suspopt run is writing this directory; wait for it to finish or give another --out",
-                dir.display()
-            ))),
-            Err(TryLockError::Error(e)) => Err(Error::io("lock", &path, e)),
-        }
-    }
-
     /// Checks that the directory holds a finished run to read (for `report`), naming its
     /// state otherwise.
     pub fn check_complete(&self) -> Result<()> {
@@ -273,6 +144,3 @@ impl StudyDir {
         }
     }
 }
-
-pub use crate::studydir::lock::{DirLock, Workspace};
-use crate::studydir::runfiles::{check_destinations, previous_files, TOP_FILES};
