@@ -124,7 +124,7 @@ impl FullCar {
         });
         // Valid by construction from a valid vehicle and design; the simulator and the modal
         // analysis validate every mechanism they are given.
-        let mechanism = Mechanism { coordinates, springs, tyres };
+        let mechanism = Mechanism { coordinates, springs, tyres, ..Mechanism::default() };
         Ok(Self { vehicle: *vehicle, design: *design, mechanism })
     }
 
@@ -158,6 +158,7 @@ pub fn quarter_car(ms: f64, mu: f64, k: f64, c: f64, kt: f64) -> Mechanism {
             damping: c,
         }],
         tyres: vec![Tyre { name: "tyre".into(), wheel: 1, road: 0, stiffness: kt, damping: 0.0 }],
+        ..Mechanism::default()
     }
 }
 
@@ -209,5 +210,6 @@ pub fn half_car(p: &HalfCarParams) -> Mechanism {
                 damping: 0.0,
             })
             .collect(),
+        ..Mechanism::default()
     }
 }

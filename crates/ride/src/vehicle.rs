@@ -87,27 +87,30 @@ pub struct Vehicle {
 }
 
 impl Default for Vehicle {
-    /// The paper's car (Table 1, Panzade 2005).
+    /// The paper's car (Table 1, Panzade 2005): [`Vehicle::PAPER`].
     fn default() -> Self {
-        Self {
-            track_width: 1.450,
-            cg_to_front_axle: 1.524,
-            cg_to_rear_axle: 1.156,
-            sprung_mass: 2160.0,
-            pitch_inertia: 4140.0,
-            roll_inertia: 946.0,
-            seat_mass: 100.0,
-            front_wheel_mass: 85.0,
-            rear_wheel_mass: 60.0,
-            tyre_stiffness: 200_000.0,
-            tyre_damping: 0.0,
-            seat_lateral_offset: 0.375,
-            seat_longitudinal_offset: 0.234,
-        }
+        Self::PAPER
     }
 }
 
 impl Vehicle {
+    /// The paper's car (Table 1, Panzade 2005).
+    pub const PAPER: Vehicle = Vehicle {
+        track_width: 1.450,
+        cg_to_front_axle: 1.524,
+        cg_to_rear_axle: 1.156,
+        sprung_mass: 2160.0,
+        pitch_inertia: 4140.0,
+        roll_inertia: 946.0,
+        seat_mass: 100.0,
+        front_wheel_mass: 85.0,
+        rear_wheel_mass: 60.0,
+        tyre_stiffness: 200_000.0,
+        tyre_damping: 0.0,
+        seat_lateral_offset: 0.375,
+        seat_longitudinal_offset: 0.234,
+    };
+
     /// Checks every parameter against its physically plausible range (see [`LIMITS`]);
     /// the error names the field, the value and the range.
     pub fn validate(&self) -> Result<(), RideError> {

@@ -8,7 +8,7 @@ pub mod file;
 pub mod pieces;
 pub mod spectrum;
 
-pub use pieces::{Piece, RoadInput};
+pub use pieces::{Piece, RoadInput, Track};
 
 use serde::{Deserialize, Serialize};
 

@@ -113,10 +113,11 @@ impl Road {
         }
     }
 
-    /// Per wheel: the pieces of r(s) in distance and the level before s = 0; and the
-    /// wavenumber κ (rad/m) of the harmonic terms.
-    fn distance_pieces(&self) -> ([(f64, Vec<Piece>); 4], f64) {
-        let same = |p: (f64, Vec<Piece>)| [p.clone(), p.clone(), p.clone(), p];
+    /// The pieces of r(s) in distance and the level before s = 0 of the right and the left
+    /// track (the same for a road of one track); and the wavenumber κ (rad/m) of the
+    /// harmonic terms.
+    fn distance_pieces(&self) -> ([(f64, Vec<Piece>); 2], f64) {
+        let same = |p: (f64, Vec<Piece>)| [p.clone(), p];
         match &self.profile {
             RoadProfile::Step { height, ramp_length } => {
                 let pieces = if *ramp_length == 0.0 {
@@ -140,23 +141,36 @@ impl Road {
             RoadProfile::TwoTrack { points } => {
                 let left = polyline(points.iter().map(|p| (p.0, p.1)));
                 let right = polyline(points.iter().map(|p| (p.0, p.2)));
-                // Wheels FR and RR run on the right track, FL and RL on the left.
-                ([right.clone(), left.clone(), right, left], 0.0)
+                ([right, left], 0.0)
             }
         }
     }
 
-    /// The per-wheel inputs in time for a vehicle (its geometry sets the delays).
+    /// Whether the road has two tracks (a `distance,left,right` profile).
+    pub fn is_two_track(&self) -> bool {
+        matches!(self.profile, RoadProfile::TwoTrack { .. })
+    }
+
+    /// The per-wheel inputs in time for a vehicle (its geometry sets the delays): wheels
+    /// FR and RR on the right track, FL and RL on the left.
     pub fn input(&self, vehicle: &Vehicle) -> RoadInput {
+        let delays = self.wheel_delays(vehicle);
+        let sides = [Track::Right, Track::Left, Track::Right, Track::Left];
+        self.input_at(&[0, 1, 2, 3].map(|w| (delays[w], sides[w])))
+    }
+
+    /// The inputs in time of wheels that meet the road's start after the given delays (s),
+    /// each on its track (a road of one track is under both sides).
+    pub fn input_at(&self, wheels: &[(f64, Track)]) -> RoadInput {
         let v = self.speed;
         let (tracks, kappa) = self.distance_pieces();
-        let delays = self.wheel_delays(vehicle);
-        let initial = tracks.iter().map(|t| t.0).collect();
-        let wheels = tracks
+        let track = |side: Track| &tracks[side as usize];
+        let initial = wheels.iter().map(|&(_, side)| track(side).0).collect();
+        let wheels = wheels
             .iter()
-            .zip(delays)
-            .map(|((_, pieces), delay)| {
-                pieces
+            .map(|&(delay, side)| {
+                track(side)
+                    .1
                     .iter()
                     .map(|p| Piece {
                         start: delay + p.start / v,
@@ -170,4 +184,13 @@ impl Road {
             .collect();
         RoadInput { omega: kappa * v, initial, wheels }
     }
+}
+
+/// The track a wheel runs on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Track {
+    /// The right track (wheels FR and RR).
+    Right,
+    /// The left track (wheels FL and RL).
+    Left,
 }

@@ -6,6 +6,7 @@
 //!
 //! `|y(t)| ≤ |y_∞| + ‖cA⁻ᵏ‖_{P⁻¹} · √(2E(f_k))`.
 //!
+//! (With inerters M is dense and the energy's kinetic part `½ q̇ᵀM q̇` includes theirs.)
 //! The simulation takes the least of these for k = 0…[`ORDERS`]−1. k = 0 is the plain energy
 //! bound; the higher ones weigh the fast modes more, and for accelerations they prove decay in
 //! a fraction of the time (design W on the step road: from 1.58 s to under 0.8 s).
@@ -33,8 +34,14 @@ fn energy_norm<const N: usize, const S: usize, const W: usize>(
     q.copy_from_slice(&c[..N]);
     let kq = sys.k_solve(&q);
     let mut s = 0.0;
-    for i in 0..N {
-        s += q[i] * kq[i] + c[N + i] * c[N + i] / sys.m[i];
+    if sys.mass.is_diagonal() {
+        for i in 0..N {
+            s += q[i] * kq[i] + c[N + i] * c[N + i] / sys.m[i];
+        }
+    } else {
+        let mut cv = [0.0; N];
+        cv.copy_from_slice(&c[N..]);
+        s = crate::linear::dot(&q, &kq) + sys.mass.inverse_quadratic(&cv);
     }
     s.max(0.0).sqrt()
 }
@@ -46,12 +53,23 @@ pub fn energy2<const N: usize, const S: usize, const W: usize>(
     e: &[f64; S],
 ) -> f64 {
     let mut s = 0.0;
-    for j in 0..N {
-        let mut kq = 0.0;
-        for i in 0..N {
-            kq += sys.k[j][i] * e[i];
+    if sys.mass.is_diagonal() {
+        for j in 0..N {
+            let mut kq = 0.0;
+            for i in 0..N {
+                kq += sys.k[j][i] * e[i];
+            }
+            s += kq * e[j] + sys.m[j] * e[N + j] * e[N + j];
         }
-        s += kq * e[j] + sys.m[j] * e[N + j] * e[N + j];
+    } else {
+        for j in 0..N {
+            let (mut kq, mut mv) = (0.0, 0.0);
+            for i in 0..N {
+                kq += sys.k[j][i] * e[i];
+                mv += sys.mass.entry(i, j) * e[N + i];
+            }
+            s += kq * e[j] + mv * e[N + j];
+        }
     }
     s
 }

@@ -33,6 +33,7 @@
 pub mod decay;
 pub mod hermite;
 mod history;
+pub mod mass;
 pub mod particular;
 mod peaks;
 pub mod scan;
@@ -300,12 +301,11 @@ impl<const N: usize, const S: usize, const O: usize, const W: usize> Simulator<N
 }
 
 /// 5 % above the largest undamped natural frequency √λ_max(M^{-½}KM^{-½}), rad/s, by power
-/// iteration (the Rayleigh quotient converges from below; the margin covers the rest).
+/// iteration (the Rayleigh quotient converges from below; the margin covers the rest). With
+/// a dense M the congruence `L⁻¹ K L⁻ᵀ` (M = L Lᵀ) has the same eigenvalues.
 #[inline(always)]
 fn frequency_scale<const N: usize, const S: usize, const W: usize>(sys: &System<N, S, W>) -> f64 {
-    let m = &sys.m;
-    let kt: Mat<N, N> =
-        std::array::from_fn(|j| std::array::from_fn(|i| sys.k[j][i] / (m[i] * m[j]).sqrt()));
+    let kt: Mat<N, N> = sys.mass.normalised(&sys.k);
     let mut v: [f64; N] = std::array::from_fn(|i| 1.0 + 0.01 * i as f64);
     let mut lambda = 0.0;
     for _ in 0..40 {
@@ -322,10 +322,15 @@ fn frequency_scale<const N: usize, const S: usize, const W: usize>(sys: &System<
     1.05 * lambda.max(0.0).sqrt()
 }
 
-/// A Gershgorin bound of M^{-½}CM^{-½}: the fastest decay an overdamped mode can have, rad/s.
+/// A Gershgorin bound of M^{-½}CM^{-½} (with a dense M, of `L⁻¹ C L⁻ᵀ`): the fastest decay
+/// an overdamped mode can have, rad/s.
 #[inline(always)]
 fn damping_scale<const N: usize, const S: usize, const W: usize>(sys: &System<N, S, W>) -> f64 {
     let m = &sys.m;
+    if !sys.mass.is_diagonal() {
+        let ct = sys.mass.normalised(&sys.c);
+        return (0..N).map(|i| (0..N).map(|j| ct[j][i].abs()).sum::<f64>()).fold(0.0, f64::max);
+    }
     (0..N)
         .map(|i| (0..N).map(|j| sys.c[j][i].abs() / (m[i] * m[j]).sqrt()).sum::<f64>())
         .fold(0.0, f64::max)

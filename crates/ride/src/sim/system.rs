@@ -6,19 +6,26 @@
 //!   one Cholesky solve with K;
 //! - `(iωI − A) z = r`: `(K − ω²M + iωC) z_q = M r_v + (iωM + C) r_q`, `z_v = iω z_q − r_q`,
 //!   one complex n × n solve with the dynamic stiffness.
+//!
+//! M is diagonal unless the mechanism has inerters ([`MassMatrix`]): then `M⁻¹K`, `M⁻¹C` and
+//! `M⁻¹B` come from its Cholesky factor, and every product with M is the dense one.
 
 use num_complex::Complex64;
 
 use crate::elements::Mechanism;
 use crate::error::RideError;
 use crate::linear::{mul, Mat};
+pub use crate::sim::mass::MassMatrix;
+use crate::sim::mass::{cholesky, cholesky_solve};
 
 /// The system matrices of a mechanism with `N` coordinates, `S = 2N` states and `W` road
 /// inputs.
 #[derive(Debug, Clone)]
 pub struct System<const N: usize, const S: usize, const W: usize> {
-    /// Masses and inertias (the diagonal of M).
+    /// Masses and inertias: the diagonal of M.
     pub m: [f64; N],
+    /// M itself, diagonal or (with inerters) dense.
+    pub mass: MassMatrix<N>,
     /// Stiffness matrix K.
     pub k: Mat<N, N>,
     /// Damping matrix C.
@@ -31,31 +38,6 @@ pub struct System<const N: usize, const S: usize, const W: usize> {
     pub b_v: Mat<S, W>,
     /// K⁻¹ (symmetric), from the Cholesky factor of K.
     pub k_inv: Mat<N, N>,
-}
-
-/// The Cholesky factor of a symmetric matrix, or `None` if it is not positive definite.
-#[inline(always)]
-fn cholesky<const N: usize>(k: &Mat<N, N>) -> Option<Mat<N, N>> {
-    let mut l = [[0.0; N]; N];
-    for j in 0..N {
-        let mut d = k[j][j];
-        for p in 0..j {
-            d -= l[p][j] * l[p][j];
-        }
-        if d.is_nan() || d <= 0.0 {
-            return None;
-        }
-        let d = d.sqrt();
-        l[j][j] = d;
-        for i in j + 1..N {
-            let mut v = k[j][i];
-            for p in 0..j {
-                v -= l[p][i] * l[p][j];
-            }
-            l[j][i] = v / d;
-        }
-    }
-    Some(l)
 }
 
 impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
@@ -71,10 +53,12 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
                 mech.roads()
             )));
         }
-        let mut m = [0.0; N];
-        for (mi, c) in m.iter_mut().zip(&mech.coordinates) {
-            *mi = c.inertia;
-        }
+        let mut full = [[0.0; N]; N];
+        mech.mass_into(full.as_flattened_mut());
+        let mass = MassMatrix::new(&full).ok_or_else(|| {
+            RideError::InvalidModel("the mass matrix is not positive definite".into())
+        })?;
+        let m = mass.diagonal;
         let mut k = [[0.0; N]; N];
         let mut c = [[0.0; N]; N];
         mech.assemble_stiffness_damping_into(k.as_flattened_mut(), c.as_flattened_mut());
@@ -85,23 +69,43 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
                     .into(),
             )
         })?;
-        let mut minv = [0.0; N];
-        for (v, mi) in minv.iter_mut().zip(&m) {
-            *v = 1.0 / mi;
-        }
         let mut a = [[0.0; S]; S];
-        for i in 0..N {
-            a[N + i][i] = 1.0;
-            for j in 0..N {
-                a[j][N + i] = -minv[i] * k[j][i];
-                a[N + j][N + i] = -minv[i] * c[j][i];
-            }
-        }
         let mut b_r = [[0.0; S]; W];
         let mut b_v = [[0.0; S]; W];
-        for t in &mech.tyres {
-            b_r[t.road][N + t.wheel] += minv[t.wheel] * t.stiffness;
-            b_v[t.road][N + t.wheel] += minv[t.wheel] * t.damping;
+        if mass.is_diagonal() {
+            let mut minv = [0.0; N];
+            for (v, mi) in minv.iter_mut().zip(&m) {
+                *v = 1.0 / mi;
+            }
+            for i in 0..N {
+                a[N + i][i] = 1.0;
+                for j in 0..N {
+                    a[j][N + i] = -minv[i] * k[j][i];
+                    a[N + j][N + i] = -minv[i] * c[j][i];
+                }
+            }
+            for t in &mech.tyres {
+                b_r[t.road][N + t.wheel] += minv[t.wheel] * t.stiffness;
+                b_v[t.road][N + t.wheel] += minv[t.wheel] * t.damping;
+            }
+        } else {
+            for j in 0..N {
+                a[N + j][j] = 1.0;
+                let (mk, mc) = (mass.solve_dense(&k[j]), mass.solve_dense(&c[j]));
+                for i in 0..N {
+                    a[j][N + i] = -mk[i];
+                    a[N + j][N + i] = -mc[i];
+                }
+            }
+            let (mut fr, mut fv) = ([[0.0; N]; W], [[0.0; N]; W]);
+            for t in &mech.tyres {
+                fr[t.road][t.wheel] += t.stiffness;
+                fv[t.road][t.wheel] += t.damping;
+            }
+            for w in 0..W {
+                b_r[w][N..].copy_from_slice(&mass.solve_dense(&fr[w]));
+                b_v[w][N..].copy_from_slice(&mass.solve_dense(&fv[w]));
+            }
         }
         let mut k_inv = [[0.0; N]; N];
         for (j, col) in k_inv.iter_mut().enumerate() {
@@ -109,7 +113,7 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
             unit[j] = 1.0;
             *col = cholesky_solve(&k_chol, &unit);
         }
-        Ok(Self { m, k, c, a, b_r, b_v, k_inv })
+        Ok(Self { m, mass, k, c, a, b_r, b_v, k_inv })
     }
 
     /// `K⁻¹ r`.
@@ -121,10 +125,9 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
     /// The solution of `A x = b`.
     #[inline(always)]
     pub fn solve(&self, b: &[f64; S]) -> [f64; S] {
-        let mut rhs = [0.0; N];
-        for i in 0..N {
-            rhs[i] = self.m[i] * b[N + i];
-        }
+        let mut bv = [0.0; N];
+        bv.copy_from_slice(&b[N..]);
+        let mut rhs = self.mass.mul(&bv);
         for (col, &bj) in self.c.iter().zip(b) {
             for i in 0..N {
                 rhs[i] += col[i] * bj;
@@ -147,10 +150,11 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
         cq.copy_from_slice(&c[..N]);
         let w = self.k_solve(&cq);
         let cw = mul(&self.c, &w);
+        let mw = self.mass.mul(&w);
         let mut u = [0.0; S];
         for i in 0..N {
             u[i] = c[N + i] - cw[i];
-            u[N + i] = -self.m[i] * w[i];
+            u[N + i] = -mw[i];
         }
         u
     }
@@ -179,12 +183,20 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
         // Rows of the dynamic stiffness K − ω²M + iωC.
         let mut d: [[Complex64; N]; N] = std::array::from_fn(|i| {
             std::array::from_fn(|j| {
-                let mass = if i == j { -omega * omega * self.m[i] } else { 0.0 };
+                let mass = -omega * omega * self.mass.entry(i, j);
                 Complex64::new(self.k[j][i] + mass, 0.0) + iw * self.c[j][i]
             })
         });
         let mut rhs: [Complex64; N] = std::array::from_fn(|i| {
-            let mut v = r[N + i] * self.m[i] + iw * self.m[i] * r[i];
+            let mut v = if self.mass.is_diagonal() {
+                r[N + i] * self.m[i] + iw * self.m[i] * r[i]
+            } else {
+                let mut v = Complex64::new(0.0, 0.0);
+                for j in 0..N {
+                    v += (r[N + j] + iw * r[j]) * self.mass.entry(i, j);
+                }
+                v
+            };
             for j in 0..N {
                 v += r[j] * self.c[j][i];
             }
@@ -197,25 +209,6 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
         })?;
         Ok(std::array::from_fn(|i| if i < N { zq[i] } else { iw * zq[i - N] - r[i - N] }))
     }
-}
-
-/// `K⁻¹ r` by forward and back substitution with the Cholesky factor `l`.
-#[inline(always)]
-fn cholesky_solve<const N: usize>(l: &Mat<N, N>, r: &[f64; N]) -> [f64; N] {
-    let mut y = *r;
-    for j in 0..N {
-        y[j] /= l[j][j];
-        for i in j + 1..N {
-            y[i] -= l[j][i] * y[j];
-        }
-    }
-    for j in (0..N).rev() {
-        for i in j + 1..N {
-            y[j] -= l[j][i] * y[i];
-        }
-        y[j] /= l[j][j];
-    }
-    y
 }
 
 /// Solves `D z = b` (D given by rows) by Gaussian elimination with partial pivoting;
@@ -261,8 +254,27 @@ mod tests {
 
     #[test]
     fn block_solves_agree_with_dense_ones() {
-        let mech = quarter_car(400.0, 40.0, 20_000.0, 1_500.0, 180_000.0);
-        let sys = System::<2, 4, 1>::new(&mech).unwrap();
+        let mut mech = quarter_car(400.0, 40.0, 20_000.0, 1_500.0, 180_000.0);
+        block_solves_agree_for(&mech);
+        // With an inerter in the strut M is dense.
+        mech.inerters.push(crate::elements::Inerter {
+            name: "inerter".into(),
+            upper: crate::elements::Point::coordinate(0),
+            lower: crate::elements::Point::coordinate(1),
+            inertance: 55.0,
+        });
+        block_solves_agree_for(&mech);
+    }
+
+    fn block_solves_agree_for(mech: &Mechanism) {
+        let sys = System::<2, 4, 1>::new(mech).unwrap();
+        assert_eq!(sys.mass.is_diagonal(), mech.inerters.is_empty());
+        let ss = mech.state_space();
+        for i in 0..4 {
+            for j in 0..4 {
+                assert!((sys.a[j][i] - ss.a[(i, j)]).abs() <= 1e-12 * ss.a.amax());
+            }
+        }
         let b = [0.3, -1.2, 2.5, 0.7];
         let x = sys.solve(&b);
         let ax = dense(&sys.a) * nalgebra::Vector4::from_column_slice(&x);

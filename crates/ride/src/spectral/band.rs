@@ -9,20 +9,34 @@ use nalgebra::{DMatrix, SymmetricEigen};
 use crate::elements::Mechanism;
 use crate::error::RideError;
 use crate::spectral::lanes::{exp_lanes, padded};
-use crate::spectral::quadrature::{integrate, Integral, Points};
+use crate::spectral::quadrature::{integrate_driving, Integral, Points};
 
 /// Undamped natural frequencies (Hz) with their modal damping ratios `φᵀCφ/(2ω)` of the
-/// mass-normalised modes of a mechanism of `N` coordinates: where its response peaks, and
-/// how sharply.
+/// mass-normalised modes (`Kφ = ω²Mφ`, `φᵀMφ = 1`) of a mechanism of `N` coordinates: where
+/// its response peaks, and how sharply.
 pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, RideError> {
     if mech.dof() != N {
         return Err(RideError::InvalidModel(format!("{} coordinates, expected {N}", mech.dof())));
     }
     let (mut k, mut c) = ([[0.0; N]; N], [[0.0; N]; N]);
     mech.assemble_stiffness_damping_into(k.as_flattened_mut(), c.as_flattened_mut());
-    let s: [f64; N] = std::array::from_fn(|i| 1.0 / mech.coordinates[i].inertia.sqrt());
-    let kt = DMatrix::<f64>::from_fn(N, N, |i, j| k[j][i] * s[i] * s[j]);
-    let ct: [[f64; N]; N] = std::array::from_fn(|i| std::array::from_fn(|j| c[j][i] * s[i] * s[j]));
+    let (kt, ct) = if mech.has_diagonal_mass() {
+        let s: [f64; N] = std::array::from_fn(|i| 1.0 / mech.coordinates[i].inertia.sqrt());
+        let kt = DMatrix::<f64>::from_fn(N, N, |i, j| k[j][i] * s[i] * s[j]);
+        let ct: [[f64; N]; N] =
+            std::array::from_fn(|i| std::array::from_fn(|j| c[j][i] * s[i] * s[j]));
+        (kt, ct)
+    } else {
+        // M = L Lᵀ with inerters: the congruences L⁻¹ K L⁻ᵀ and L⁻¹ C L⁻ᵀ.
+        let l = mech.mass_matrix().cholesky().ok_or_else(not_definite)?.l();
+        let congruent = |x: &[[f64; N]; N]| {
+            let x = DMatrix::from_fn(N, N, |i, j| x[j][i]);
+            let y = l.solve_lower_triangular(&x).ok_or_else(not_definite)?;
+            l.solve_lower_triangular(&y.transpose()).ok_or_else(not_definite)
+        };
+        let (kt, cd) = (congruent(&k)?, congruent(&c)?);
+        (kt, std::array::from_fn(|i| std::array::from_fn(|j| cd[(i, j)])))
+    };
     let eig = SymmetricEigen::new(kt);
     let mut out = Vec::with_capacity(N);
     for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
@@ -41,6 +55,10 @@ pub fn resonances<const N: usize>(mech: &Mechanism) -> Result<Vec<(f64, f64)>, R
         out.push((w / (2.0 * std::f64::consts::PI), zeta));
     }
     Ok(out)
+}
+
+fn not_definite() -> RideError {
+    RideError::InvalidModel("the mass matrix is not positive definite".into())
 }
 
 /// `∫ psd(f) df` over `band` (Hz) for a vector of one-sided PSDs, in `ln f` from panels
@@ -107,6 +125,21 @@ pub fn band_integral_ln<const K: usize>(
     tol: f64,
     integrand: impl FnMut(&[f64], &mut [[f64; K]]),
 ) -> Integral<K> {
+    band_integral_ln_driving(band, peaks, poles, period, tol, K, integrand)
+}
+
+/// [`band_integral_ln`] in which only the first `driving` components drive the refinement
+/// (the rest ride along on the same panels: [`integrate_driving`]).
+#[inline(always)]
+pub fn band_integral_ln_driving<const K: usize>(
+    band: (f64, f64),
+    peaks: &[(f64, f64)],
+    poles: &[(f64, f64)],
+    period: f64,
+    tol: f64,
+    driving: usize,
+    integrand: impl FnMut(&[f64], &mut [[f64; K]]),
+) -> Integral<K> {
     let breaks = breakpoints(band, peaks, period);
     // A shorter rule where the integrand is smooth on the panel's scale: every pole far
     // enough (`ρ ≥ SEVEN_POINT_RHO`, `ELEVEN_POINT_RHO`) and the oscillating factor
@@ -125,7 +158,7 @@ pub fn band_integral_ln<const K: usize>(
             Points::Fifteen
         }
     };
-    integrate(integrand, &breaks, tol, 1e-12, 400, points)
+    integrate_driving(integrand, &breaks, tol, 1e-12, 400, points, driving)
 }
 
 /// The Bernstein-ellipse parameter ρ of its nearest pole above which a panel takes the

@@ -19,8 +19,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         for l in 0..L {
             let w = omega[l];
             let z = DMatrix::from_fn(N, N, |i, j| {
-                let m = if i == j { self.m[i] } else { 0.0 };
-                Complex64::new(self.k[j][i] - w * w * m, w * self.c[j][i])
+                Complex64::new(self.k[j][i] - w * w * self.mm[j][i], w * self.c[j][i])
             });
             let lu = z.lu();
             for (x, input) in out.iter_mut().zip(inputs) {

@@ -31,30 +31,30 @@ pub(super) const MAX_CORE: usize = 3;
 /// road inputs.
 #[derive(Debug, Clone)]
 pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
-    /// M (diagonal), K and C in solve order: the leaves first, then the core.
+    /// M's diagonal, M, K and C in solve order: the leaves first, then the core.
     pub(super) m: [f64; N],
+    pub(super) mm: [[f64; N]; N],
     pub(super) k: [[f64; N]; N],
     pub(super) c: [[f64; N]; N],
     /// `perm[p]` is the coordinate at position p.
     perm: [usize; N],
     /// Positions `0..leaves` are leaves: coordinates coupled to no other leaf.
     pub(super) leaves: usize,
-    /// Per leaf, its coupling to the core as `(β + jωγ)·g`: `g` per core coordinate (zero
-    /// past the core: dense, so that the condensation runs unrolled) and `(β, γ)`. A leaf
-    /// hangs on the core by elements of one geometry (a spring and a damper at one point),
-    /// so that its condensation is a rank-one update by a real `g gᵀ`.
+    /// Per leaf, its coupling to the core as `(β + jωγ − ω²μ)·g`: `g` per core coordinate
+    /// (zero past the core: dense, so that the condensation runs unrolled) and `(β, γ, μ)`.
+    /// A leaf hangs on the core by elements of one geometry (a spring, a damper and an
+    /// inerter at one point), so that its condensation is a rank-one update by a real `g gᵀ`.
     pub(super) link_g: [[f64; MAX_CORE]; N],
     /// Per leaf, `−g gᵀ` (its condensation's pattern, formed once).
     pub(super) link_gg: [[[f64; MAX_CORE]; MAX_CORE]; N],
-    pub(super) link_scale: [(f64, f64); N],
+    pub(super) link_scale: [(f64, f64, f64); N],
     /// Per road input, its tyre's coordinate (position), stiffness and damping: the road
     /// force `(k_t + jω c_t) r`.
     pub(super) road: [(usize, f64, f64); W],
     outputs: [OutputForm; O],
-    /// The distinct polynomials `P(jω)` of the outputs (the first `kinds`; outputs of one
-    /// kind share theirs), and each output's.
+    /// The distinct polynomials `P(jω)` of the outputs (outputs of one kind share theirs),
+    /// and each output's.
     factors: [[f64; 3]; O],
-    kinds: usize,
     kind: [usize; O],
 }
 
@@ -70,10 +70,12 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 mech.tyres.len()
             )));
         }
-        let (mut k0, mut c0) = ([[0.0; N]; N], [[0.0; N]; N]);
+        let (mut k0, mut c0, mut m0) = ([[0.0; N]; N], [[0.0; N]; N], [[0.0; N]; N]);
         mech.assemble_stiffness_damping_into(k0.as_flattened_mut(), c0.as_flattened_mut());
+        mech.mass_into(m0.as_flattened_mut());
         let coupled = |i: usize, j: usize| {
-            i != j && (k0[j][i] != 0.0 || c0[j][i] != 0.0 || k0[i][j] != 0.0 || c0[i][j] != 0.0)
+            let any = |x: &[[f64; N]; N]| x[j][i] != 0.0 || x[i][j] != 0.0;
+            i != j && (any(&k0) || any(&c0) || any(&m0))
         };
         // Leaves, fewest couplings first, each coupled to no leaf chosen before it and to
         // the rest by elements of one geometry.
@@ -81,7 +83,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         let mut by_degree: [usize; N] = std::array::from_fn(|i| i);
         by_degree.sort_by_key(|&i| (degree[i], i));
         let geometry: [Option<Link<N>>; N] =
-            std::array::from_fn(|i| one_geometry(&k0[i], &c0[i], i));
+            std::array::from_fn(|i| one_geometry(&k0[i], &c0[i], &m0[i], i));
         let mut is_leaf = [false; N];
         for &i in &by_degree {
             if geometry[i].is_some() && (0..N).all(|j| !(is_leaf[j] && coupled(i, j))) {
@@ -102,15 +104,16 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         for (p, &i) in perm.iter().enumerate() {
             pos[i] = p;
         }
-        let (mut m, mut k, mut c) = ([0.0; N], [[0.0; N]; N], [[0.0; N]; N]);
+        let (mut m, mut mm, mut k, mut c) = ([0.0; N], [[0.0; N]; N], [[0.0; N]; N], [[0.0; N]; N]);
         for p in 0..N {
-            m[p] = mech.coordinates[perm[p]].inertia;
+            m[p] = m0[perm[p]][perm[p]];
             for q in 0..N {
+                mm[q][p] = m0[perm[q]][perm[p]];
                 k[q][p] = k0[perm[q]][perm[p]];
                 c[q][p] = c0[perm[q]][perm[p]];
             }
         }
-        let (mut link_g, mut link_scale) = ([[0.0; MAX_CORE]; N], [(0.0, 0.0); N]);
+        let (mut link_g, mut link_scale) = ([[0.0; MAX_CORE]; N], [(0.0, 0.0, 0.0); N]);
         if N - leaves <= MAX_CORE {
             for l in 0..leaves {
                 let (scale, g) = geometry[perm[l]].expect("chosen so");
@@ -146,6 +149,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         }
         Ok(Self {
             m,
+            mm,
             k,
             c,
             perm,
@@ -156,7 +160,6 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             road,
             outputs: terms,
             factors,
-            kinds,
             kind,
         })
     }
@@ -242,15 +245,16 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     ) -> [[f64; L]; O] {
         let mut q = [[Lanes::ZERO; N]; 2];
         self.coordinates_at(omega, inputs, &mut q);
-        // |P|² once per kind of output.
-        let mut powers = [[0.0; L]; O];
-        for (pw, p) in powers.iter_mut().zip(&self.factors[..self.kinds]) {
-            *pw = OutputForm::factor_of(p, omega).norm_sqr();
-        }
         let mut out = [[0.0; L]; O];
-        for ((o, t), &kind) in out.iter_mut().zip(&self.outputs).zip(&self.kind) {
+        // |P|² once per run of outputs of one kind (outputs of one kind share their
+        // polynomial).
+        let (mut kind, mut pw) = (usize::MAX, [0.0; L]);
+        for ((o, t), &k) in out.iter_mut().zip(&self.outputs).zip(&self.kind) {
+            if k != kind {
+                (kind, pw) = (k, OutputForm::factor_of(&self.factors[k], omega).norm_sqr());
+            }
             let [a, b] = t.combination_pair(&q, inputs);
-            let (a2, b2, x, pw) = (a.norm_sqr(), b.norm_sqr(), a.dot_conj_re(&b), &powers[kind]);
+            let (a2, b2, x) = (a.norm_sqr(), b.norm_sqr(), a.dot_conj_re(&b));
             for l in 0..L {
                 o[l] = psd[l] * (pw[l] * (a2[l] + b2[l] + 2.0 * gamma[l] * x[l]));
             }
@@ -264,28 +268,43 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     }
 }
 
-/// A coordinate's coupling to the others, `(β + jωγ)·g`: `((β, γ), g)`.
-type Link<const N: usize> = ((f64, f64), [f64; N]);
+/// A coordinate's coupling to the others, `(β + jωγ − ω²μ)·g`: `((β, γ, μ), g)`.
+type Link<const N: usize> = ((f64, f64, f64), [f64; N]);
 
-/// Whether coordinate `i`, of stiffness and damping rows `k` and `c`, is coupled to the
-/// others by elements of one geometry: its off-diagonal couplings `(β + jωγ)·g` for one
-/// real `g` (to rounding). Gives `(β, γ)` and `g` (zero at `i`).
-fn one_geometry<const N: usize>(k: &[f64; N], c: &[f64; N], i: usize) -> Option<Link<N>> {
+/// Whether coordinate `i`, of stiffness, damping and mass rows `k`, `c` and `m`, is coupled
+/// to the others by elements of one geometry: its off-diagonal couplings
+/// `(β + jωγ − ω²μ)·g` for one real `g` (to rounding). Gives `(β, γ, μ)` and `g` (zero at
+/// `i`), `g` the stiffness row where there is one, else the damping row, else the mass row.
+fn one_geometry<const N: usize>(
+    k: &[f64; N],
+    c: &[f64; N],
+    m: &[f64; N],
+    i: usize,
+) -> Option<Link<N>> {
     let off = |row: &[f64; N]| {
         let mut g = *row;
         g[i] = 0.0;
         g
     };
-    let (gk, gc) = (off(k), off(c));
-    let r = (0..N).max_by(|&a, &b| gk[a].abs().total_cmp(&gk[b].abs()))?;
+    let (gk, gc, gm) = (off(k), off(c), off(m));
+    let largest = |g: &[f64; N]| (0..N).max_by(|&a, &b| g[a].abs().total_cmp(&g[b].abs()));
+    // `row = ratio · g` entry by entry, to rounding.
+    let proportional = |row: &[f64; N], ratio: f64, g: &[f64; N]| {
+        (0..N).all(|j| {
+            let expected = ratio * g[j];
+            (row[j] - expected).abs() <= 1e-12 * (row[j].abs() + expected.abs())
+        })
+    };
+    let r = largest(&gk)?;
     if gk[r] == 0.0 {
-        // Coupled by dampers alone (or not at all): jω·c.
-        return Some(((0.0, 1.0), gc));
+        // Coupled by dampers and inerters alone (or not at all): (jωγ − ω²μ)·g.
+        let r = largest(&gc)?;
+        if gc[r] == 0.0 && gm.iter().any(|v| *v != 0.0) {
+            return Some(((0.0, 0.0, 1.0), gm));
+        }
+        let mu = if gc[r] == 0.0 { 0.0 } else { gm[r] / gc[r] };
+        return proportional(&gm, mu, &gc).then_some(((0.0, 1.0, mu), gc));
     }
-    let gamma = gc[r] / gk[r];
-    let proportional = (0..N).all(|j| {
-        let expected = gamma * gk[j];
-        (gc[j] - expected).abs() <= 1e-12 * (gc[j].abs() + expected.abs())
-    });
-    proportional.then_some(((1.0, gamma), gk))
+    let (gamma, mu) = (gc[r] / gk[r], gm[r] / gk[r]);
+    (proportional(&gc, gamma, &gk) && proportional(&gm, mu, &gk)).then_some(((1.0, gamma, mu), gk))
 }

@@ -1,6 +1,8 @@
 //! Where a car's response spectra peak, estimated from the structure the frequency response
 //! already found: each leaf (a wheel, the seat) on its own with the core held still, and the
-//! core's modes on the leaves' springs in series (the static condensation of the leaves).
+//! core's modes on the leaves' springs in series (the static condensation of the leaves),
+//! with the core's own mass block (inerters between the leaves and the core are left out of
+//! the estimate but for their share of the leaves' own mass).
 //! These place the quadrature's panel edges near the peaks; the adaptive quadrature does
 //! not need them exact (docs/MODEL.md, "The integral and its error").
 
@@ -42,6 +44,28 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 }
                 kc[a][b] = k * s[a] * s[b];
                 cc[a][b] = self.c[nl + b][nl + a] * s[a] * s[b];
+            }
+        }
+        // With inerters between core coordinates the core's mass block is dense: normalise
+        // by its Cholesky factor instead, `L⁻¹ X L⁻ᵀ` (the same eigenvalues as `M⁻¹X`).
+        let core_mass = |a: usize, b: usize| self.mm[nl + b][nl + a];
+        if (0..nc).any(|a| (0..nc).any(|b| a != b && core_mass(a, b) != 0.0)) {
+            let raw = |x: &[[f64; MAX_CORE]; MAX_CORE]| {
+                // Undo the diagonal scaling: X_ab = x_ab / (s_a s_b).
+                DMatrix::from_fn(nc, nc, |a, b| x[a][b] / (s[a] * s[b]))
+            };
+            let chol = DMatrix::from_fn(nc, nc, core_mass).cholesky()?;
+            let l = chol.l();
+            let congruent = |x: DMatrix<f64>| {
+                let y = l.solve_lower_triangular(&x)?;
+                l.solve_lower_triangular(&y.transpose())
+            };
+            let (kd, cd) = (congruent(raw(&kc))?, congruent(raw(&cc))?);
+            for a in 0..nc {
+                for b in 0..nc {
+                    kc[a][b] = kd[(a, b)];
+                    cc[a][b] = cd[(a, b)];
+                }
             }
         }
         // The undamped modes of the condensed core and their damping `φᵀCφ/(2ω)`.

@@ -141,9 +141,16 @@ fn abscissae(a: f64, b: f64, rule: &Rule, x: &mut Vec<f64>) {
     x.extend_from_slice(&out[..rule.nodes()]);
 }
 
-/// The Kronrod and Gauss estimates of a panel from its integrand values.
+/// The Kronrod and Gauss estimates of a panel from its integrand values; the Gauss rule
+/// (and so an error estimate) only for the first `driving` components.
 #[inline(always)]
-fn combine<const K: usize>(a: f64, b: f64, rule: &Rule, y: &[[f64; K]]) -> Panel<K> {
+fn combine<const K: usize>(
+    a: f64,
+    b: f64,
+    rule: &Rule,
+    y: &[[f64; K]],
+    driving: usize,
+) -> Panel<K> {
     let h = 0.5 * (b - a);
     let centre = rule.x.len() - 1;
     let mut kron = [0.0; K];
@@ -152,7 +159,9 @@ fn combine<const K: usize>(a: f64, b: f64, rule: &Rule, y: &[[f64; K]]) -> Panel
         let j = if i == 2 * centre { centre } else { i / 2 };
         for k in 0..K {
             kron[k] = rule.wk[j].mul_add(yi[k], kron[k]);
-            if j % 2 == 1 {
+        }
+        if j % 2 == 1 {
+            for k in 0..driving {
                 gauss[k] = rule.wg[j / 2].mul_add(yi[k], gauss[k]);
             }
         }
@@ -160,6 +169,8 @@ fn combine<const K: usize>(a: f64, b: f64, rule: &Rule, y: &[[f64; K]]) -> Panel
     let mut error = [0.0; K];
     for k in 0..K {
         kron[k] *= h;
+    }
+    for k in 0..driving {
         gauss[k] *= h;
         error[k] = (kron[k] - gauss[k]).abs();
     }
@@ -175,9 +186,9 @@ fn push_panels<const K: usize>(
     intervals: &[(f64, f64)],
     f: &mut impl FnMut(&[f64], &mut [[f64; K]]),
     points: &impl Fn(f64, f64) -> Points,
-    x: &mut Vec<f64>,
-    y: &mut Vec<[f64; K]>,
+    (x, y): (&mut Vec<f64>, &mut Vec<[f64; K]>),
     out: &mut Vec<Panel<K>>,
+    driving: usize,
 ) -> usize {
     let mut evaluations = 0;
     for group in intervals.chunks(PANELS_AT_ONCE) {
@@ -195,9 +206,9 @@ fn push_panels<const K: usize>(
             let y = &y[at..at + rule.rule().nodes()];
             // (Each rule a constant at its call, so that the loops unroll with its weights.)
             out.push(match rule {
-                Points::Fifteen => combine(a, b, &K15, y),
-                Points::Eleven => combine(a, b, &K11, y),
-                Points::Seven => combine(a, b, &K7, y),
+                Points::Fifteen => combine(a, b, &K15, y, driving),
+                Points::Eleven => combine(a, b, &K11, y, driving),
+                Points::Seven => combine(a, b, &K7, y, driving),
             });
             at += rule.rule().nodes();
         }
@@ -227,19 +238,38 @@ pub struct Integral<const K: usize> {
 /// (Always inlined, so that a caller compiled for a vector unit has its loop compiled so.)
 #[inline(always)]
 pub fn integrate<const K: usize>(
-    mut f: impl FnMut(&[f64], &mut [[f64; K]]),
+    f: impl FnMut(&[f64], &mut [[f64; K]]),
     breaks: &[f64],
     tol: f64,
     floor: f64,
     max_panels: usize,
     points: impl Fn(f64, f64) -> Points,
 ) -> Integral<K> {
+    integrate_driving(f, breaks, tol, floor, max_panels, points, K)
+}
+
+/// [`integrate`] in which only the first `driving` components drive the refinement: the
+/// others (*passengers*) are integrated on the same panels, by the same rules, with no error
+/// estimate of their own — and the driving components' values are those [`integrate`] would
+/// give them alone, to the bit. `relative_error` is the driving components'.
+#[inline(always)]
+pub fn integrate_driving<const K: usize>(
+    mut f: impl FnMut(&[f64], &mut [[f64; K]]),
+    breaks: &[f64],
+    tol: f64,
+    floor: f64,
+    max_panels: usize,
+    points: impl Fn(f64, f64) -> Points,
+    driving: usize,
+) -> Integral<K> {
+    let driving = driving.min(K);
     let start: Vec<(f64, f64)> =
         breaks.windows(2).filter(|w| w[1] > w[0]).map(|w| (w[0], w[1])).collect();
     let nodes = NODES * PANELS_AT_ONCE;
     let (mut x, mut y) = (Vec::with_capacity(nodes), Vec::with_capacity(nodes));
     let mut panels: Vec<Panel<K>> = Vec::with_capacity(start.len() + 8);
-    let mut evaluations = push_panels(&start, &mut f, &points, &mut x, &mut y, &mut panels);
+    let mut evaluations =
+        push_panels(&start, &mut f, &points, (&mut x, &mut y), &mut panels, driving);
     loop {
         let mut total = [0.0; K];
         let mut error = [0.0; K];
@@ -249,24 +279,26 @@ pub fn integrate<const K: usize>(
                 error[k] += p.error[k];
             }
         }
-        let largest = total.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let largest = total[..driving].iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let scale: [f64; K] =
             std::array::from_fn(|k| total[k].abs().max(floor * largest).max(f64::MIN_POSITIVE));
-        let relative = (0..K).map(|k| error[k] / scale[k]).fold(0.0, f64::max);
+        let relative = (0..driving).map(|k| error[k] / scale[k]).fold(0.0, f64::max);
         if relative <= tol || panels.len() >= max_panels {
             return Integral { value: total, relative_error: relative, evaluations };
         }
         // Halve the panel that contributes most to the worst relative error.
         let worst = (0..panels.len())
             .max_by(|&i, &j| {
-                let r = |p: &Panel<K>| (0..K).map(|k| p.error[k] / scale[k]).fold(0.0, f64::max);
+                let r =
+                    |p: &Panel<K>| (0..driving).map(|k| p.error[k] / scale[k]).fold(0.0, f64::max);
                 r(&panels[i]).total_cmp(&r(&panels[j]))
             })
             .expect("at least one panel");
         let p = panels.swap_remove(worst);
         let mid = 0.5 * (p.a + p.b);
+        let halves = [(p.a, mid), (mid, p.b)];
         evaluations +=
-            push_panels(&[(p.a, mid), (mid, p.b)], &mut f, &points, &mut x, &mut y, &mut panels);
+            push_panels(&halves, &mut f, &points, (&mut x, &mut y), &mut panels, driving);
     }
 }
 
@@ -351,6 +383,28 @@ mod tests {
         let r = integrate_mixed(&[0.0, 0.1, 1.0]);
         assert_eq!(r.evaluations, 7 + 15);
         assert!((r.value[0] - (1.0f64.exp() - 1.0)).abs() < 1e-14, "{r:?}");
+    }
+
+    #[test]
+    fn passengers_leave_the_driving_components_as_they_are_alone() {
+        // A narrow peak drives; a passenger peaking elsewhere is carried on the same panels.
+        let eps: f64 = 2e-3;
+        let peak = |x: f64, at: f64| eps / ((x - at).powi(2) + eps * eps);
+        let breaks = [0.0, 0.3, 1.0];
+        let rule = |a: f64, b: f64| if b - a < 0.5 { Points::Eleven } else { Points::Fifteen };
+        let alone = integrate(pointwise(|x| [peak(x, 0.4)]), &breaks, 1e-6, 0.0, 300, rule);
+        let both = pointwise(|x| [peak(x, 0.4), peak(x, 0.8), x.exp()]);
+        let with = integrate_driving(both, &breaks, 1e-6, 0.0, 300, rule, 1);
+        assert_eq!(with.value[0].to_bits(), alone.value[0].to_bits());
+        assert_eq!(
+            (with.evaluations, with.relative_error),
+            (alone.evaluations, alone.relative_error)
+        );
+        // A smooth passenger comes out as exactly as the panels allow; a sharp one elsewhere
+        // is not resolved (nothing refines for it).
+        assert!((with.value[2] - (1.0f64.exp() - 1.0)).abs() < 1e-14, "{}", with.value[2]);
+        let exact = (0.2 / eps).atan() + (0.8 / eps).atan();
+        assert!((with.value[1] / exact - 1.0).abs() > 0.1, "{} vs {exact}", with.value[1]);
     }
 
     fn integrate_mixed(breaks: &[f64]) -> Integral<1> {

@@ -1,5 +1,5 @@
-//! The frequency response's solve at each frequency: the leaves condensed onto the core by
-//! a rank-one update each, a dense LDLᵀ of the core, the leaves back from it (the dense LU
+//! The frequency response's solve at each frequency, `Z(jω) = K − ω²M + jωC`: the leaves
+//! condensed onto the core by a rank-one update each, a dense LDLᵀ of the core, the leaves back from it (the dense LU
 //! of [`super::dense`] where a pivot is tiny for its size).
 
 use crate::spectral::frf::{FrequencyResponse, MAX_CORE};
@@ -37,7 +37,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     ) {
         let w2: [f64; L] = omega.map(|w| w * w);
         let entry = |p: usize, q: usize| {
-            let m = if p == q { self.m[p] } else { 0.0 };
+            let m = self.mm[q][p];
             let mut z = Lanes::ZERO;
             for l in 0..L {
                 z.re[l] = (-w2[l]).mul_add(m, self.k[q][p]);
@@ -58,10 +58,11 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             *out = self.dense_fallback(omega, inputs);
             return;
         }
-        // A leaf's coupling to the core is `λ·g`, `λ = β + jωγ`.
+        // A leaf's coupling to the core is `λ·g`, `λ = β − ω²μ + jωγ` (μ = 0 without an
+        // inerter: then `β − ω²·0` is β to the bit).
         let lambda = |l: usize| {
-            let (beta, gamma) = self.link_scale[l];
-            Lanes::new([beta; L], omega.map(|w| w * gamma))
+            let (beta, gamma, mu) = self.link_scale[l];
+            Lanes::new(w2.map(|w2| (-w2).mul_add(mu, beta)), omega.map(|w| w * gamma))
         };
         // The core block (upper triangle over core coordinates), padded to MAX_CORE with
         // an identity: fixed in size, so the loops below are unrolled and nothing N × N is

@@ -307,6 +307,7 @@ fn a_core_too_large_to_condense_is_solved_densely_and_exactly() {
             .collect(),
         springs,
         tyres: vec![Tyre { name: "t".into(), wheel: 0, road: 0, stiffness: kt, damping: ct }],
+        ..Mechanism::default()
     };
     let outputs: [Output; 6] = std::array::from_fn(Output::Displacement);
     let frf = FrequencyResponse::<6, 6, 1>::new(&mech, &outputs).unwrap();

@@ -1,0 +1,192 @@
+//! The mass matrix of a system in fixed-size form: diagonal (the coordinates' masses and
+//! inertias) unless the mechanism has inerters, which add `b g gᵀ` and make it dense. Every
+//! operation on a diagonal M is the plain per-coordinate one (`m_i v_i`, `v_i/m_i`); on a
+//! dense M it goes through its Cholesky factor `M = L Lᵀ`: `M⁻¹v` by two triangular solves,
+//! `vᵀM⁻¹v = |L⁻¹v|²`, and the congruence `L⁻¹ X L⁻ᵀ` that stands for `M^{-½} X M^{-½}`
+//! (the same eigenvalues as `M⁻¹X`).
+
+use crate::linear::Mat;
+
+/// The mass matrix M of `N` coordinates: its diagonal, and where it is not diagonal M
+/// itself and its Cholesky factor, on the heap (a diagonal M, the paper's car's, costs its
+/// simulator nothing more than its masses).
+#[derive(Debug, Clone)]
+pub struct MassMatrix<const N: usize> {
+    /// The diagonal of M (the masses and inertias themselves when M is diagonal).
+    pub diagonal: [f64; N],
+    dense: Option<Box<Dense<N>>>,
+}
+
+/// A dense M (column-major) and its Cholesky factor L (lower, column-major).
+#[derive(Debug, Clone)]
+struct Dense<const N: usize> {
+    full: Mat<N, N>,
+    chol: Mat<N, N>,
+}
+
+/// The Cholesky factor of a symmetric matrix, or `None` if it is not positive definite.
+#[inline(always)]
+pub(crate) fn cholesky<const N: usize>(k: &Mat<N, N>) -> Option<Mat<N, N>> {
+    let mut l = [[0.0; N]; N];
+    for j in 0..N {
+        let mut d = k[j][j];
+        for p in 0..j {
+            d -= l[p][j] * l[p][j];
+        }
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        let d = d.sqrt();
+        l[j][j] = d;
+        for i in j + 1..N {
+            let mut v = k[j][i];
+            for p in 0..j {
+                v -= l[p][i] * l[p][j];
+            }
+            l[j][i] = v / d;
+        }
+    }
+    Some(l)
+}
+
+/// `L⁻¹ r` by forward substitution.
+#[inline(always)]
+pub(crate) fn forward<const N: usize>(l: &Mat<N, N>, r: &[f64; N]) -> [f64; N] {
+    let mut y = *r;
+    for j in 0..N {
+        y[j] /= l[j][j];
+        for i in j + 1..N {
+            y[i] -= l[j][i] * y[j];
+        }
+    }
+    y
+}
+
+/// `(L Lᵀ)⁻¹ r` by forward and back substitution with the Cholesky factor `l`.
+#[inline(always)]
+pub(crate) fn cholesky_solve<const N: usize>(l: &Mat<N, N>, r: &[f64; N]) -> [f64; N] {
+    let mut y = forward(l, r);
+    for j in (0..N).rev() {
+        for i in j + 1..N {
+            y[j] -= l[j][i] * y[i];
+        }
+        y[j] /= l[j][j];
+    }
+    y
+}
+
+impl<const N: usize> MassMatrix<N> {
+    /// From M (column-major); `None` if a dense M is not positive definite.
+    #[inline(always)]
+    pub fn new(full: &Mat<N, N>) -> Option<Self> {
+        let diagonal: [f64; N] = std::array::from_fn(|i| full[i][i]);
+        let is_diagonal = (0..N).all(|j| (0..N).all(|i| i == j || full[j][i] == 0.0));
+        let dense = if is_diagonal {
+            None
+        } else {
+            Some(Box::new(Dense { full: *full, chol: cholesky(full)? }))
+        };
+        Some(Self { diagonal, dense })
+    }
+
+    /// Whether every off-diagonal entry is zero.
+    #[inline(always)]
+    pub fn is_diagonal(&self) -> bool {
+        self.dense.is_none()
+    }
+
+    /// `M_ij`.
+    #[inline(always)]
+    pub fn entry(&self, i: usize, j: usize) -> f64 {
+        match &self.dense {
+            None if i == j => self.diagonal[i],
+            None => 0.0,
+            Some(d) => d.full[j][i],
+        }
+    }
+
+    /// `M v`.
+    #[inline(always)]
+    pub fn mul(&self, v: &[f64; N]) -> [f64; N] {
+        match &self.dense {
+            None => std::array::from_fn(|i| self.diagonal[i] * v[i]),
+            Some(d) => crate::linear::mul(&d.full, v),
+        }
+    }
+
+    /// `M⁻¹ v` for a dense M (the diagonal case is written where it is used, as the
+    /// product with the reciprocal of each mass).
+    #[inline(always)]
+    pub fn solve_dense(&self, v: &[f64; N]) -> [f64; N] {
+        let d = self.dense.as_ref().expect("a dense mass matrix");
+        cholesky_solve(&d.chol, v)
+    }
+
+    /// `vᵀ M⁻¹ v`.
+    #[inline(always)]
+    pub fn inverse_quadratic(&self, v: &[f64; N]) -> f64 {
+        match &self.dense {
+            None => {
+                let mut s = 0.0;
+                for i in 0..N {
+                    s += v[i] * v[i] / self.diagonal[i];
+                }
+                s
+            }
+            Some(d) => {
+                let y = forward(&d.chol, v);
+                crate::linear::dot(&y, &y)
+            }
+        }
+    }
+
+    /// `M^{-½} X M^{-½}` of a symmetric X: `X_ij/√(m_i m_j)` for a diagonal M, the
+    /// congruence `L⁻¹ X L⁻ᵀ` (the same eigenvalues as `M⁻¹X`) for a dense one.
+    #[inline(always)]
+    pub fn normalised(&self, x: &Mat<N, N>) -> Mat<N, N> {
+        let m = &self.diagonal;
+        match &self.dense {
+            None => {
+                std::array::from_fn(|j| std::array::from_fn(|i| x[j][i] / (m[i] * m[j]).sqrt()))
+            }
+            Some(d) => {
+                // Y = L⁻¹ X column by column; then L⁻¹ Yᵀ = L⁻¹ X L⁻ᵀ (X symmetric).
+                let y: Mat<N, N> = std::array::from_fn(|j| forward(&d.chol, &x[j]));
+                let yt = crate::linear::transpose(&y);
+                std::array::from_fn(|j| forward(&d.chol, &yt[j]))
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dense_operations_agree_with_nalgebra() {
+        let a: Mat<3, 3> = [[4.0, 1.0, 0.5], [1.0, 3.0, -0.4], [0.5, -0.4, 2.0]];
+        let m = MassMatrix::new(&a).unwrap();
+        assert!(!m.is_diagonal());
+        let dense = nalgebra::Matrix3::from_fn(|i, j| a[j][i]);
+        let v = [0.3, -1.1, 2.0];
+        let nv = nalgebra::Vector3::from_column_slice(&v);
+        let solved = dense.try_inverse().unwrap() * nv;
+        let ours = m.solve_dense(&v);
+        for i in 0..3 {
+            assert!((ours[i] - solved[i]).abs() < 1e-14);
+        }
+        assert!((m.inverse_quadratic(&v) - nv.dot(&solved)).abs() < 1e-13);
+        // The congruence has the eigenvalues of M⁻¹X.
+        let x: Mat<3, 3> = [[5.0, -2.0, 0.0], [-2.0, 6.0, 1.0], [0.0, 1.0, 3.0]];
+        let xn = nalgebra::Matrix3::from_fn(|i, j| m.normalised(&x)[j][i]);
+        let mut ours = xn.symmetric_eigenvalues().as_slice().to_vec();
+        let general = dense.try_inverse().unwrap() * nalgebra::Matrix3::from_fn(|i, j| x[j][i]);
+        let mut theirs: Vec<f64> = general.complex_eigenvalues().iter().map(|c| c.re).collect();
+        ours.sort_by(f64::total_cmp);
+        theirs.sort_by(f64::total_cmp);
+        for (a, b) in ours.iter().zip(&theirs) {
+            assert!((a - b).abs() < 1e-12 * b.abs(), "{ours:?} vs {theirs:?}");
+        }
+    }
+}
