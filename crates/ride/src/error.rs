@@ -19,6 +19,48 @@ pub enum RideError {
     /// The model cannot be simulated as given (e.g. a coordinate not held by any spring).
     #[error("invalid model: {0}")]
     InvalidModel(String),
+    /// A model family that does not exist.
+    #[error("unknown model {name:?}: the models are {valid}")]
+    UnknownFamily {
+        /// The name given.
+        name: String,
+        /// The families' names.
+        valid: String,
+    },
+    /// A parameter, metric or road feature that the model's family does not have.
+    #[error("model {model} has no {name}: its {what} are {valid}")]
+    NotInModel {
+        /// The family's name.
+        model: &'static str,
+        /// What was asked for, as given.
+        name: String,
+        /// What kind of thing it is: `parameters`, `peak metrics`, …
+        what: &'static str,
+        /// What the family has, comma-separated.
+        valid: String,
+    },
+    /// A design variable without bounds (a `[vehicle]` key has no default bounds).
+    #[error(
+        "the design variable {name} is a vehicle key of model {model}: it needs explicit bounds"
+    )]
+    MissingBounds {
+        /// The family's name.
+        model: &'static str,
+        /// The variable.
+        name: String,
+    },
+    /// A design given as numbers has the wrong count for its variables.
+    #[error("a design of model {model} has {expected} variables ({names}), got {got}")]
+    VariableCount {
+        /// The family's name.
+        model: &'static str,
+        /// How many variables there are.
+        expected: usize,
+        /// Their names, comma-separated.
+        names: String,
+        /// How many values were given.
+        got: usize,
+    },
     /// A design given as numbers has the wrong count.
     #[error(
         "a design has 6 variables (k_front, k_rear, c_front, c_rear, k_seat, c_seat), got {got}"

@@ -1,7 +1,12 @@
 //! Vehicle ride models and their exact simulation.
 //!
-//! - [`elements`]: linear multibody elements assembled into M, C, K and a state space;
-//! - [`models`]: the 8-DOF full car with seat of SPEC §1, and quarter/half cars;
+//! - [`elements`]: linear multibody elements (points, spring–dampers, tyres, inerters,
+//!   anti-roll bars) assembled into M, C, K and a state space;
+//! - [`model`]: models as data — the families `quarter`, `half`, `full`, `full-seat`, each a
+//!   table of parameters; a [`Model`] of any family evaluated for peaks, stochastic metrics,
+//!   histories, comfort, modes, frequency response and statics; design variables from `x`;
+//! - [`models`]: the paper's car as [`models::FullCar`] (the `full-seat` model), and bare
+//!   quarter/half car mechanisms;
 //! - [`vehicle`]: the paper's parameters, design variables, bounds and design W;
 //! - [`road`]: step, cosine bumps and measured profiles with per-wheel delays (SPEC §2);
 //! - [`outputs`]: linear outputs, and [`RideOutput`], the names of the fifteen ride outputs;
@@ -10,6 +15,14 @@
 //! - [`modal`]: natural frequencies, damping ratios and mode labels;
 //! - [`spectral`]: random roads (ISO 8608), ISO 2631 weightings, frequency response and the
 //!   stochastic ride metrics of SPEC §7.
+//!
+//! ```
+//! use ride::{Family, Model, PeakMetric, Road, SimOptions};
+//! let half = Model::with(Family::Half, &[("b_front", 30.0)])?;
+//! let p = half.peaks(&Road::paper_step(), SimOptions::default())?;
+//! println!("BA = {:.3} m/s²", p.metric(PeakMetric::BodyAcceleration).unwrap());
+//! # Ok::<(), ride::RideError>(())
+//! ```
 //!
 //! ```
 //! use ride::{evaluate, Design, Road, SimOptions, Vehicle};
@@ -27,6 +40,7 @@ pub mod error;
 pub mod linear;
 pub mod metrics;
 pub mod modal;
+pub mod model;
 pub mod models;
 pub mod names;
 pub mod outputs;
@@ -40,6 +54,7 @@ pub use error::RideError;
 pub use metrics::{
     evaluate, simulator, Metric, PeakEvaluation, RideMetrics, PAPER_TABLE_4, W_STEP_REGRESSION,
 };
+pub use model::{DesignVariables, Family, Model, PeakMetric, RmsMetric, Signal};
 pub use models::{FullCarHistory, FullCarSimulator};
 pub use outputs::{RideOutput, Wheel};
 pub use road::{AnyRoad, Road, RoadProfile};

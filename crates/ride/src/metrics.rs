@@ -7,6 +7,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::RideError;
+use crate::model::evaluate::{outputs_of, peaks_of};
+use crate::model::Family;
 use crate::models::{FullCar, FullCarSimulator};
 use crate::outputs::{RideOutput, RIDE_OUTPUTS};
 use crate::road::Road;
@@ -110,10 +112,13 @@ pub struct PeakEvaluation {
 }
 
 impl PeakEvaluation {
-    fn from_peaks(r: PeakResult<RIDE_OUTPUTS>) -> Self {
+    /// From the `full-seat` evaluator's peaks: its first fifteen outputs are the paper's
+    /// ([`RideOutput::ALL`]), `BA` the sixteenth.
+    fn from_paper(r: &PeakResult<16>) -> Self {
+        let peaks: [Peak; RIDE_OUTPUTS] = std::array::from_fn(|j| r.peaks[j]);
         Self {
-            metrics: RideMetrics::from_outputs(&r.peaks.map(|p| p.value)),
-            peaks: r.peaks,
+            metrics: RideMetrics::from_outputs(&peaks.map(|p| p.value)),
+            peaks,
             decay_time: r.decay_time,
             step: r.step,
             steps: r.steps,
@@ -137,6 +142,7 @@ pub fn simulator(
 }
 
 /// Evaluates one design on one road: the six ride metrics (SPEC §3), exact in continuous time.
+/// The `full-seat` model's evaluator ([`crate::model::Model::peaks`]) on the paper's car.
 ///
 /// ```
 /// use ride::{evaluate, Design, Road, SimOptions, Vehicle};
@@ -151,38 +157,8 @@ pub fn evaluate(
     opts: SimOptions,
 ) -> Result<PeakEvaluation, RideError> {
     road.validate(vehicle.tyre_damping)?;
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU supports AVX2, checked just above.
-        return unsafe { evaluate_avx2(vehicle, design, road, opts) };
-    }
-    evaluate_impl(vehicle, design, road, opts)
-}
-
-/// [`evaluate_impl`] compiled for AVX2 (wider vectors, no FMA: the same bits).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn evaluate_avx2(
-    vehicle: &Vehicle,
-    design: &Design,
-    road: &Road,
-    opts: SimOptions,
-) -> Result<PeakEvaluation, RideError> {
-    evaluate_impl(vehicle, design, road, opts)
-}
-
-#[inline(always)]
-fn evaluate_impl(
-    vehicle: &Vehicle,
-    design: &Design,
-    road: &Road,
-    opts: SimOptions,
-) -> Result<PeakEvaluation, RideError> {
-    // The simulator (about 18 kB) is used where it was built: `?` would copy it out first.
-    let built = simulator(vehicle, design, opts);
-    let sim = match &built {
-        Ok(sim) => sim,
-        Err(e) => return Err(e.clone()),
-    };
-    Ok(PeakEvaluation::from_peaks(sim.peaks(&road.input(vehicle))?))
+    let car = FullCar::new(vehicle, design)?;
+    let outputs = outputs_of::<16>(Family::FullSeat);
+    let r = peaks_of::<8, 16, 16, 4>(&car.mechanism, &outputs, &road.input(vehicle), opts)?;
+    Ok(PeakEvaluation::from_paper(&r))
 }

@@ -1,9 +1,11 @@
-//! Vehicle ride models built from elements: the 8-DOF full car with seat (SPEC §1), and the
-//! quarter car (2-DOF) and half car (4-DOF pitch plane) used to check the assembly against
-//! closed-form natural frequencies.
+//! The paper's car as the crate has always named it: [`FullCar`] (a vehicle and a design,
+//! the `full-seat` model of [`crate::model`] without inerters or anti-roll bars), its
+//! simulator of the fifteen ride outputs and their histories; and the quarter car (2-DOF)
+//! and half car (4-DOF pitch plane) as bare mechanisms, for tests against closed forms.
 
-use crate::elements::{Coordinate, Mechanism, Point, SpringDamper, Tyre};
+use crate::elements::Mechanism;
 use crate::error::RideError;
+use crate::model::{Family, Model, Parameter};
 use crate::outputs::{Output, RideOutput, Wheel, RIDE_OUTPUTS};
 use crate::sim::{History, SimOptions, Simulator};
 use crate::vehicle::{Design, Vehicle};
@@ -69,63 +71,20 @@ pub struct FullCar {
 }
 
 impl FullCar {
-    /// Builds the full car from elements after validating the vehicle and the design.
+    /// Builds the full car from elements after validating the vehicle and the design: the
+    /// `full-seat` model of [`Model::paper`] (no inerters, no anti-roll bars).
     pub fn new(vehicle: &Vehicle, design: &Design) -> Result<Self, RideError> {
         vehicle.validate()?;
         design.validate()?;
-        let v = vehicle;
-        let coordinates = [
-            ("z", v.sprung_mass),
-            ("theta", v.pitch_inertia),
-            ("phi", v.roll_inertia),
-            ("z1", v.front_wheel_mass),
-            ("z2", v.front_wheel_mass),
-            ("z3", v.rear_wheel_mass),
-            ("z4", v.rear_wheel_mass),
-            ("zp", v.seat_mass),
-        ]
-        .into_iter()
-        .map(|(name, inertia)| Coordinate { name: name.into(), inertia })
-        .collect();
-        let mut springs = Vec::with_capacity(5);
-        let mut tyres = Vec::with_capacity(4);
-        const SUSPENSIONS: [&str; 4] =
-            ["suspension FR", "suspension FL", "suspension RR", "suspension RL"];
-        const TYRES: [&str; 4] = ["tyre FR", "tyre FL", "tyre RR", "tyre RL"];
-        for (w, (l, s)) in Wheel::ALL.into_iter().zip(wheel_points(v)) {
-            let i = w.index();
-            springs.push(SpringDamper {
-                name: SUSPENSIONS[i].into(),
-                upper: Point::on_body(coord::HEAVE, coord::PITCH, coord::ROLL, l, s),
-                lower: Point::coordinate(coord::WHEEL + i),
-                stiffness: if w.is_front() { design.k_front } else { design.k_rear },
-                damping: if w.is_front() { design.c_front } else { design.c_rear },
-            });
-            tyres.push(Tyre {
-                name: TYRES[i].into(),
-                wheel: coord::WHEEL + i,
-                road: i,
-                stiffness: v.tyre_stiffness,
-                damping: v.tyre_damping,
-            });
-        }
-        springs.push(SpringDamper {
-            name: "seat".into(),
-            upper: Point::on_body(
-                coord::HEAVE,
-                coord::PITCH,
-                coord::ROLL,
-                v.seat_longitudinal_offset,
-                v.seat_lateral_offset,
-            ),
-            lower: Point::coordinate(coord::SEAT),
-            stiffness: design.k_seat,
-            damping: design.c_seat,
-        });
         // Valid by construction from a valid vehicle and design; the simulator and the modal
         // analysis validate every mechanism they are given.
-        let mechanism = Mechanism { coordinates, springs, tyres, ..Mechanism::default() };
+        let mechanism = Model::paper(vehicle, design).mechanism();
         Ok(Self { vehicle: *vehicle, design: *design, mechanism })
+    }
+
+    /// The `full-seat` model of this car.
+    pub fn model(&self) -> Model {
+        Model::paper(&self.vehicle, &self.design)
     }
 
     /// The simulator of this car with its fifteen ride outputs ([`RideOutput::ALL`]).
@@ -143,23 +102,21 @@ pub fn wheel_points(v: &Vehicle) -> [(f64, f64); 4] {
     [(a, h), (a, -h), (-b, h), (-b, -h)]
 }
 
-/// A quarter car: sprung mass `ms` on suspension (k, c), unsprung mass `mu` on a tyre `kt`.
+/// A quarter car: sprung mass `ms` on suspension (k, c), unsprung mass `mu` on a tyre `kt`:
+/// the `quarter` model's elements (its values not checked).
 pub fn quarter_car(ms: f64, mu: f64, k: f64, c: f64, kt: f64) -> Mechanism {
-    Mechanism {
-        coordinates: vec![
-            Coordinate { name: "z".into(), inertia: ms },
-            Coordinate { name: "z1".into(), inertia: mu },
-        ],
-        springs: vec![SpringDamper {
-            name: "suspension".into(),
-            upper: Point::coordinate(0),
-            lower: Point::coordinate(1),
-            stiffness: k,
-            damping: c,
-        }],
-        tyres: vec![Tyre { name: "tyre".into(), wheel: 1, road: 0, stiffness: kt, damping: 0.0 }],
-        ..Mechanism::default()
+    let mut m = Model::new(Family::Quarter);
+    for (p, v) in [
+        (Parameter::SprungMass, ms),
+        (Parameter::FrontWheelMass, mu),
+        (Parameter::FrontStiffness, k),
+        (Parameter::FrontDamping, c),
+        (Parameter::TyreStiffness, kt),
+        (Parameter::TyreDamping, 0.0),
+    ] {
+        m.put(p, v);
     }
+    m.mechanism()
 }
 
 /// Parameters of the 4-DOF half car (pitch plane): body heave/pitch, front and rear wheel.
@@ -183,33 +140,26 @@ pub struct HalfCarParams {
     pub kt: f64,
 }
 
-/// The half car as elements: coordinates z, θ, z_front, z_rear.
+/// The half car as elements: coordinates z, θ, z_front, z_rear (the `half` model's, its
+/// values not checked).
 pub fn half_car(p: &HalfCarParams) -> Mechanism {
-    let names = [("z", p.ms), ("theta", p.iy), ("zf", p.mu[0]), ("zr", p.mu[1])];
-    let lever = [p.a, -p.b];
-    Mechanism {
-        coordinates: names
-            .iter()
-            .map(|&(n, i)| Coordinate { name: n.into(), inertia: i })
-            .collect(),
-        springs: (0..2)
-            .map(|i| SpringDamper {
-                name: format!("suspension {i}").into(),
-                upper: Point::on_beam(0, 1, lever[i]),
-                lower: Point::coordinate(2 + i),
-                stiffness: p.k[i],
-                damping: p.c[i],
-            })
-            .collect(),
-        tyres: (0..2)
-            .map(|i| Tyre {
-                name: format!("tyre {i}").into(),
-                wheel: 2 + i,
-                road: i,
-                stiffness: p.kt,
-                damping: 0.0,
-            })
-            .collect(),
-        ..Mechanism::default()
+    let mut m = Model::new(Family::Half);
+    use Parameter::*;
+    for (q, v) in [
+        (SprungMass, p.ms),
+        (PitchInertia, p.iy),
+        (FrontAxle, p.a),
+        (RearAxle, p.b),
+        (FrontWheelMass, p.mu[0]),
+        (RearWheelMass, p.mu[1]),
+        (FrontStiffness, p.k[0]),
+        (RearStiffness, p.k[1]),
+        (FrontDamping, p.c[0]),
+        (RearDamping, p.c[1]),
+        (TyreStiffness, p.kt),
+        (TyreDamping, 0.0),
+    ] {
+        m.put(q, v);
     }
+    m.mechanism()
 }

@@ -262,6 +262,39 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         out
     }
 
+    /// Per output, its PSD under `P` tracks of PSD G (per lane): on one track
+    /// (`P = 1`, its wheels' inputs combined in `inputs[0]`) `G·|y|²`, on two that of
+    /// [`FrequencyResponse::coherent_psd_lanes_inline`] with coherence γ. Inlined into a
+    /// caller compiled for the vector unit.
+    #[inline(always)]
+    pub(crate) fn track_psd_lanes_inline<const P: usize, const L: usize>(
+        &self,
+        omega: &[f64; L],
+        inputs: &[[Lanes<L>; W]; P],
+        gamma: &[f64; L],
+        psd: &[f64; L],
+    ) -> [[f64; L]; O] {
+        if let Ok(two) = <&[[Lanes<L>; W]; 2]>::try_from(&inputs[..]) {
+            return self.coherent_psd_lanes_inline(omega, two, gamma, psd);
+        }
+        assert_eq!(P, 1, "one track or two");
+        let one = <&[[Lanes<L>; W]; 1]>::try_from(&inputs[..]).expect("one track");
+        let mut q = [[Lanes::ZERO; N]; 1];
+        self.coordinates_at(omega, one, &mut q);
+        let mut out = [[0.0; L]; O];
+        let (mut kind, mut pw) = (usize::MAX, [0.0; L]);
+        for ((o, t), &k) in out.iter_mut().zip(&self.outputs).zip(&self.kind) {
+            if k != kind {
+                (kind, pw) = (k, OutputForm::factor_of(&self.factors[k], omega).norm_sqr());
+            }
+            let a2 = t.combination(&q[0], &one[0]).norm_sqr();
+            for l in 0..L {
+                o[l] = psd[l] * (pw[l] * a2[l]);
+            }
+        }
+        out
+    }
+
     /// The coordinates in solve order, and how many of them (the first) are leaves.
     pub fn solve_order(&self) -> ([usize; N], usize) {
         (self.perm, self.leaves)

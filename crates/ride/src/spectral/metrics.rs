@@ -1,13 +1,10 @@
-//! The ten stochastic metrics of SPEC §7: their codes, units and names, and how they follow
-//! from the variances the band integral gives.
+//! The ten stochastic metrics of SPEC §7: their codes, units and names (the paper's car's,
+//! as the crate has always named them; every family's are [`crate::model::RmsMetric`]).
 
 use serde::{Deserialize, Serialize};
 
-use crate::outputs::{RideOutput, RIDE_OUTPUTS};
+use crate::outputs::RideOutput;
 use crate::weighting::Weighting;
-
-/// Integrands: SA, aw SA, PA, aw PA, RA, aw RA, then TF1..4, TV1..4, SD1..4.
-pub(crate) const K: usize = 18;
 
 /// The ISO 2631-1 weighting SPEC §7 applies to an output's PSD, if any: Wk on the seat's
 /// acceleration, We on pitch and roll.
@@ -17,24 +14,6 @@ pub fn iso_weighting(o: RideOutput) -> Option<Weighting> {
         RideOutput::PitchAcc | RideOutput::RollAcc => Some(Weighting::We),
         _ => None,
     }
-}
-
-/// The [`K`] integrands at one frequency from the output PSDs `g(o)` (in the order of
-/// [`RideOutput::ALL`]) and the ISO 2631 weightings' powers there, weighted by
-/// [`iso_weighting`]'s rule written out for the hot path (test: the two agree).
-#[inline(always)]
-pub(crate) fn integrands(g: impl Fn(usize) -> f64, wk: f64, we: f64) -> [f64; K] {
-    let mut y = [0.0; K];
-    y[0] = g(0);
-    y[1] = g(0) * wk;
-    y[2] = g(1);
-    y[3] = g(1) * we;
-    y[4] = g(2);
-    y[5] = g(2) * we;
-    for o in 3..RIDE_OUTPUTS {
-        y[o + 3] = g(o);
-    }
-    y
 }
 
 /// The codes of the ten stochastic metrics, in the order of [`StochasticMetrics::to_array`].
@@ -163,55 +142,26 @@ impl StochasticMetrics {
     }
 }
 
-impl StochasticMetrics {
-    /// The metrics and the per-output RMS values ([`crate::outputs::RideOutput::ALL`]) from
-    /// the [`K`] variances in the integrands' order.
-    pub(crate) fn from_variances(value: &[f64; K]) -> (Self, [f64; RIDE_OUTPUTS]) {
-        let rms = |k: usize| value[k].sqrt();
-        let worst = |from: usize| (from..from + 4).map(rms).fold(0.0, f64::max);
-        let (aw_sa, aw_pa, aw_ra) = (rms(1), rms(3), rms(5));
-        let (fp, fr) = AV_FACTORS;
-        let metrics = StochasticMetrics {
-            aw_SA: aw_sa,
-            aw_PA: aw_pa,
-            aw_RA: aw_ra,
-            av: (aw_sa * aw_sa + (fp * aw_pa).powi(2) + (fr * aw_ra).powi(2)).sqrt(),
-            rms_SA: rms(0),
-            rms_PA: rms(2),
-            rms_RA: rms(4),
-            rms_TF: worst(6),
-            rms_TV: worst(10),
-            rms_SD: worst(14),
-        };
-        let mut per_output = [0.0; RIDE_OUTPUTS];
-        per_output[0] = rms(0);
-        per_output[1] = rms(2);
-        per_output[2] = rms(4);
-        for k in 3..RIDE_OUTPUTS {
-            per_output[k] = rms(k + 3);
-        }
-        (metrics, per_output)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::spectral::layouts::{Layout, PaperLayout, Weight};
 
     #[test]
-    fn the_integrands_weight_each_output_as_iso_weighting_says() {
-        // Distinct stand-ins for the powers of Wk and We; each output alone has PSD 1.
-        let (wk, we) = (2.0, 3.0);
+    fn the_papers_integrands_weight_each_output_as_iso_weighting_says() {
+        // Each output once unweighted, and once more weighted where iso_weighting says.
         for (o, output) in RideOutput::ALL.into_iter().enumerate() {
-            let y = integrands(|i| if i == o { 1.0 } else { 0.0 }, wk, we);
-            let weighted: f64 = [y[1], y[3], y[5]].iter().sum();
+            let of: Vec<Weight> = PaperLayout::INTEGRANDS
+                .iter()
+                .filter(|i| i.output == o && !i.rate)
+                .map(|i| i.weight)
+                .collect();
             let expected = match iso_weighting(output) {
-                Some(Weighting::Wk) => wk,
-                Some(Weighting::We) => we,
-                None => 0.0,
+                Some(Weighting::Wk) => vec![Weight::Plain, Weight::Wk],
+                Some(Weighting::We) => vec![Weight::Plain, Weight::We],
+                None => vec![Weight::Plain],
             };
-            assert_eq!(weighted, expected, "{output}");
-            assert_eq!(y.iter().sum::<f64>(), 1.0 + expected, "{output}: once unweighted");
+            assert_eq!(of, expected, "{output}");
         }
     }
 }

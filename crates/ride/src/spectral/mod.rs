@@ -9,9 +9,12 @@ mod coherence;
 mod dense;
 pub mod frf;
 pub mod lanes;
+mod layouts;
 mod metrics;
+mod outcome;
 mod output_form;
 mod peaks;
+mod prepared;
 pub mod quadrature;
 mod reference;
 mod solve;
@@ -24,11 +27,14 @@ pub mod synthesis;
 pub use crate::{road::spectrum, weighting};
 
 pub use frf::FrequencyResponse;
-pub use reference::{accuracy_over, stochastic_reference, Accuracy};
+pub use reference::{
+    accuracy_over, family_accuracy, stochastic_reference, Accuracy, FamilyAccuracy,
+};
 pub use spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
 pub use stochastic::{
-    iso_weighting, stochastic, stochastic_on, FullCarResponse, PreparedRoad, StochasticEvaluation,
-    StochasticMetric, StochasticMetrics, STOCHASTIC_CODES, STOCHASTIC_UNITS,
+    iso_weighting, stochastic, stochastic_on, FullCarResponse, ModelStochastic, PreparedRoad,
+    StochasticEvaluation, StochasticMetric, StochasticMetrics, WheelRms, STOCHASTIC_CODES,
+    STOCHASTIC_UNITS,
 };
 pub use weighting::Weighting;
 

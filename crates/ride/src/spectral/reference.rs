@@ -1,52 +1,125 @@
 //! A converged reference for the stochastic metrics, by a path independent of the fast one:
 //! the scalar complex solve ([`FrequencyResponse::combined`]), the library's sine, cosine and
-//! Bessel function, the weightings' magnitudes, on 600 fixed panels refined to 10⁻¹¹. For
-//! tests and accuracy studies (`cargo run --release -p ride --example stochastic_accuracy`);
-//! about a hundred times the cost of [`stochastic_on`]. [`accuracy_over`] measures the one
+//! Bessel function, the weightings' magnitudes, a rate's PSD from `jω·H`, on 600 fixed panels
+//! refined to 10⁻¹¹ of every integrand (passengers included). For tests and accuracy studies
+//! (`cargo run --release -p ride --example stochastic_accuracy`); about a hundred times the
+//! cost of [`stochastic_on`]. [`accuracy_over`] and [`family_accuracy`] measure the one
 //! against the other over random designs and roads.
 
+use num_complex::Complex64;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
+use crate::elements::Mechanism;
 use crate::error::RideError;
+use crate::model::{DesignVariables, Family, Model, ParamKind};
 use crate::models::FullCar;
 use crate::outputs::RideOutput;
 use crate::road::spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
-#[cfg(doc)]
 use crate::spectral::frf::FrequencyResponse;
-use crate::spectral::metrics::{integrands, StochasticMetrics, STOCHASTIC_CODES};
+use crate::spectral::layouts::{
+    scalar_inputs, FullLayout, FullSeatLayout, HalfLayout, Integrand, Layout, QuarterLayout, Weight,
+};
+use crate::spectral::metrics::STOCHASTIC_CODES;
+use crate::spectral::outcome::ModelStochastic;
 use crate::spectral::quadrature::{integrate_each, Integral};
-use crate::spectral::stochastic::{stochastic_on, PreparedRoad, StochasticEvaluation};
+use crate::spectral::stochastic::{
+    by_layout, integrals_of, layout_outputs, stochastic_on, PreparedRoad, StochasticEvaluation,
+};
 use crate::vehicle::{DesignBounds, Vehicle};
 use crate::weighting::Weighting;
 
 /// Panels, evenly spaced in `ln f` over the band, before refinement.
 const PANELS: usize = 600;
 
-/// The ten metrics of a car on a prepared road, converged to 10⁻¹¹ of every variance.
-pub fn stochastic_reference(
+/// The converged integrals of a layout's integrands for a mechanism on a prepared road.
+fn reference_integrals<
+    Lay: Layout<N, O, W, P, K>,
+    const N: usize,
+    const O: usize,
+    const W: usize,
+    const P: usize,
+    const K: usize,
+>(
     road: &PreparedRoad,
-    car: &FullCar,
-) -> Result<StochasticEvaluation, RideError> {
-    let frf = car.frequency_response()?;
+    mech: &Mechanism,
+) -> Result<Integral<K>, RideError> {
+    let frf = FrequencyResponse::<N, O, W>::new(mech, &layout_outputs::<Lay, N, O, W, P, K>())?;
     let (lo, hi) = road.band();
     let (lo, hi) = (lo.ln(), hi.ln());
     let breaks: Vec<f64> =
         (0..=PANELS).map(|i| lo + (hi - lo) * i as f64 / PANELS as f64).collect();
-    let Integral { value, relative_error, evaluations } = integrate_each(
+    Ok(integrate_each(
         |u| {
             let f = u.exp();
-            let g = road.response_psd(&frf, f);
+            let omega = 2.0 * std::f64::consts::PI * f;
+            let h =
+                frf.combined(omega, &scalar_inputs::<Lay, N, O, W, P, K>(road.delay_phasor(omega)));
+            let jw = Complex64::new(0.0, omega);
+            let (g, rate) = (road.psd_of(&h, f), road.psd_of(&h.map(|p| p.map(|c| c * jw)), f));
             let (wk, we) = (Weighting::Wk.magnitude(f).powi(2), Weighting::We.magnitude(f).powi(2));
-            integrands(|o| g[o], wk, we).map(|y| y * f)
+            Lay::INTEGRANDS.map(|Integrand { output, weight, rate: r }| {
+                let g = if r { rate[output] } else { g[output] };
+                let w = match weight {
+                    Weight::Plain => 1.0,
+                    Weight::Wk => wk,
+                    Weight::We => we,
+                };
+                g * w * f
+            })
         },
         &breaks,
         1e-11,
         1e-12,
         20 * PANELS,
+    ))
+}
+
+/// The ten metrics of a car on a prepared road, converged to 10⁻¹¹ of every variance.
+pub fn stochastic_reference(
+    road: &PreparedRoad,
+    car: &FullCar,
+) -> Result<StochasticEvaluation, RideError> {
+    let r = reference_integrals::<FullSeatLayout, 8, 17, 4, 2, 25>(road, &car.mechanism)?;
+    let model = ModelStochastic::from_variances::<FullSeatLayout, 8, 17, 4, 2, 25>(
+        &r.value,
+        r.relative_error,
+        r.evaluations,
     );
-    let (metrics, rms) = StochasticMetrics::from_variances(&value);
-    Ok(StochasticEvaluation { metrics, rms, relative_error, frequencies: evaluations })
+    let (metrics, rms) = model.paper().expect("a full-seat model");
+    Ok(StochasticEvaluation {
+        metrics,
+        rms,
+        relative_error: r.relative_error,
+        frequencies: r.evaluations,
+    })
+}
+
+impl Model {
+    /// [`Model::stochastic_on`] by the converged reference: for tests and accuracy studies.
+    pub fn stochastic_reference(&self, road: &PreparedRoad) -> Result<ModelStochastic, RideError> {
+        self.validate()?;
+        let road = road.at_geometry(self.wheelbase(), self.track_width().unwrap_or(0.0));
+        fn run<
+            Lay: Layout<N, O, W, P, K>,
+            const N: usize,
+            const O: usize,
+            const W: usize,
+            const P: usize,
+            const K: usize,
+        >(
+            road: &PreparedRoad,
+            mech: &Mechanism,
+        ) -> Result<ModelStochastic, RideError> {
+            let r = reference_integrals::<Lay, N, O, W, P, K>(road, mech)?;
+            Ok(ModelStochastic::from_variances::<Lay, N, O, W, P, K>(
+                &r.value,
+                r.relative_error,
+                r.evaluations,
+            ))
+        }
+        by_layout!(self.family(), run(&road, &self.mechanism()))
+    }
 }
 
 /// The worst error of the fast path against [`stochastic_reference`] over random cases.
@@ -106,4 +179,114 @@ pub fn accuracy_over(
         }
     }
     Ok(out)
+}
+
+/// The fast path's accuracy on one family against the reference, integrand by integrand.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FamilyAccuracy {
+    /// The family.
+    pub family: Family,
+    /// The worst relative error of the RMS value of a driving integrand, and where.
+    pub driving: (f64, String),
+    /// Per passenger integrand (by name, e.g. `rms_SD1'` for the first strut's deflection
+    /// velocity), the worst relative error of its RMS value, and where.
+    pub passengers: Vec<(String, f64, String)>,
+    /// Frequencies the fast path evaluated per design, on average.
+    pub frequencies: f64,
+}
+
+/// An integrand's name: `rms_<output>` (unweighted), `aw_<output>` (weighted), `rms_<output>'`
+/// (its rate's).
+fn integrand_name(outputs: &[crate::model::Signal], i: &Integrand) -> String {
+    let code = outputs[i.output].code();
+    match (i.weight, i.rate) {
+        (Weight::Plain, false) => format!("rms_{code}"),
+        (Weight::Plain, true) => format!("rms_{code}'"),
+        (_, _) => format!("aw_{code}"),
+    }
+}
+
+/// The fast path against the reference for `family` over `cases` designs: its default
+/// design variables drawn within their default bounds, and on every other case also its
+/// inerters and anti-roll bars within theirs; on class-C roads (of the three coherences in
+/// turn, for two tracks) at the speed and waviness `road(case, rng)` draws.
+pub fn family_accuracy(
+    family: Family,
+    cases: usize,
+    seed: u64,
+    mut road: impl FnMut(usize, &mut ChaCha8Rng) -> (f64, f64),
+) -> Result<FamilyAccuracy, RideError> {
+    fn run<
+        Lay: Layout<N, O, W, P, K>,
+        const N: usize,
+        const O: usize,
+        const W: usize,
+        const P: usize,
+        const K: usize,
+    >(
+        family: Family,
+        cases: usize,
+        seed: u64,
+        road: &mut dyn FnMut(usize, &mut ChaCha8Rng) -> (f64, f64),
+    ) -> Result<FamilyAccuracy, RideError> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let vars = DesignVariables::default_for(family);
+        let extras: Vec<&str> = family
+            .parameters()
+            .iter()
+            .filter(|p| p.kind == ParamKind::Suspension && p.default == 0.0)
+            .map(|p| p.name)
+            .collect();
+        let extras = DesignVariables::new(family, &extras, |_| None)?;
+        let names: Vec<String> =
+            Lay::INTEGRANDS.iter().map(|i| integrand_name(&Lay::OUTPUTS, i)).collect();
+        let mut worst = vec![(0.0f64, String::new()); K];
+        let mut frequencies = 0.0;
+        for case in 0..cases {
+            let mut model = vars.with(&Model::new(family), &vars.sample(&mut rng))?;
+            if case % 2 == 1 {
+                extras.apply(&mut model, &extras.sample(&mut rng))?;
+            }
+            let (speed, waviness) = road(case, &mut rng);
+            let coherence =
+                [Coherence::Isotropic, Coherence::Independent, Coherence::Identical][case % 3];
+            let spectrum =
+                RoadSpectrum { coherence, waviness, ..RoadSpectrum::class(RoadClass::C) };
+            let prepared = PreparedRoad::for_model(&model, &RandomRoad { speed, spectrum })?;
+            let mech = model.mechanism();
+            let ours = integrals_of::<Lay, N, O, W, P, K>(&prepared, &mech)?;
+            let reference = reference_integrals::<Lay, N, O, W, P, K>(&prepared, &mech)?;
+            if reference.relative_error > 1e-11 {
+                return Err(RideError::InvalidModel(format!(
+                    "the reference of {family} case {case} did not converge"
+                )));
+            }
+            frequencies += ours.evaluations as f64 / cases as f64;
+            for (k, w) in worst.iter_mut().enumerate() {
+                let e = ((ours.value[k] / reference.value[k]).sqrt() - 1.0).abs();
+                if e > w.0 || e.is_nan() {
+                    let x = vars
+                        .values(&model)
+                        .iter()
+                        .chain(&extras.values(&model))
+                        .map(|v| format!("{v:.4}"))
+                        .collect::<Vec<_>>()
+                        .join(",");
+                    *w = (e, format!("case {case} [{x}], {speed:.1} m/s, waviness {waviness:.2}, {coherence:?}"));
+                }
+            }
+        }
+        let (d, at) = worst[..Lay::DRIVING]
+            .iter()
+            .zip(&names)
+            .map(|((e, at), n)| (*e, format!("{n}, {at}")))
+            .fold((0.0, String::new()), |m, x| if x.0 > m.0 || x.0.is_nan() { x } else { m });
+        let passengers = names[Lay::DRIVING..]
+            .iter()
+            .zip(&worst[Lay::DRIVING..])
+            .map(|(n, (e, at))| (n.clone(), *e, at.clone()))
+            .collect();
+        Ok(FamilyAccuracy { family, driving: (d, at), passengers, frequencies })
+    }
+    by_layout!(family, run(family, cases, seed, &mut road))
 }

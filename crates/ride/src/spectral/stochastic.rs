@@ -1,45 +1,52 @@
-//! The stochastic ride metrics of SPEC §7: stationary RMS values of the full car's outputs
-//! on a random road, the integrals of their response spectra over the road's band.
+//! The stochastic ride metrics of SPEC §7 and §8: stationary RMS values of a model's
+//! outputs on a random road, the integrals of their response spectra over the road's band.
 //!
-//! For output y with frequency response `H_w(jω)` to wheel input w (FR, FL, RR, RL), the
-//! right track feeds wheels FR and RR, the left FL and RL, and a rear wheel sees its front
-//! wheel's track `τ = (a+b)/v` later. With each track's one-sided PSD `G_t(f)` and their
-//! coherence γ, the output's one-sided PSD is
+//! For output y with frequency response `H_w(jω)` to wheel input w, the full cars' right
+//! track feeds wheels FR and RR, the left FL and RL, and a rear wheel sees its front wheel's
+//! track `τ = (a+b)/v` later. With each track's one-sided PSD `G_t(f)` and their coherence γ,
+//! the output's one-sided PSD is
 //!
 //! `G_y(f) = G_t(f) · (|h_R|² + |h_L|² + 2γ Re(h_R h̄_L))`,
-//! `h_R = H_FR + e^{−jωτ} H_RR`, `h_L = H_FL + e^{−jωτ} H_RL`,
+//! `h_R = H_FR + e^{−jωτ} H_RR`, `h_L = H_FL + e^{−jωτ} H_RL`;
 //!
-//! exact for the linear model: the delay and the coherence enter as they are, with no
-//! rational approximation. Weighted metrics multiply `G_y` by `|W(f)|²` (ISO 2631-1). The
-//! variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in `ln f` by adaptive
-//! Gauss–Kronrod ([`super::quadrature`]), from panels with an edge near every peak of the
-//! response ([`FrequencyResponse::peaks`]) and none spanning more than eight periods `1/τ`
-//! of the delay's cross term — a 7- or 11-point rule where every pole is far from a panel,
-//! the 15-point one elsewhere — until the difference of each panel's Kronrod and Gauss rules
-//! is 1.5 % of every variance ([`VARIANCE_TOLERANCE`]). The Kronrod estimate returned is far
-//! better: within 1.1·10⁻⁴ of a converged integral for every RMS value over 1000 random
-//! designs and roads, within 10⁻⁴ of a brute-force integral of the definition (tests). The
-//! response is evaluated at four frequencies at once, in the lanes of a vector register.
+//! on one track (the quarter and half car) `G_y = G_t |h|²`, `h = H_front + e^{−jωτ} H_rear`
+//! (the quarter car's `h = H`). Exact for the linear model: the delay and the coherence enter
+//! as they are, with no rational approximation. Weighted metrics multiply `G_y` by `|W(f)|²`
+//! (ISO 2631-1), a rate's PSD is `ω² G_y`. Each family's integrands are one table
+//! ([`super::layouts`]). The variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in
+//! `ln f` by adaptive Gauss–Kronrod ([`super::quadrature`]), from panels with an edge near
+//! every peak of the response ([`FrequencyResponse::peaks`]) and none spanning more than
+//! eight periods `1/τ` of the delay's cross term — a 7- or 11-point rule where every pole is
+//! far from a panel, the 15-point one elsewhere — until the difference of each panel's
+//! Kronrod and Gauss rules is 1.5 % of every driving variance ([`VARIANCE_TOLERANCE`]). The
+//! Kronrod estimate returned is far better: within 1.1·10⁻⁴ of a converged integral for every
+//! RMS value of the paper's car over 1000 random designs and roads, within 10⁻⁴ of a
+//! brute-force integral of the definition (tests). The response is evaluated at four
+//! frequencies at once, in the lanes of a vector register.
 
-use num_complex::Complex64;
-
+use crate::elements::Mechanism;
 use crate::error::RideError;
+use crate::model::{Family, Model};
 use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
-use crate::road::spectrum::{Coherence, RandomRoad, N0};
+use crate::road::spectrum::RandomRoad;
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
-use crate::spectral::band::{band_integral_ln, in_ln_f, pole_in_ln_f};
-use crate::spectral::coherence::{isotropic_table, IsotropicTable};
+use crate::spectral::band::{band_integral_ln_driving, in_ln_f};
 use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::Lanes;
-use crate::spectral::metrics::{integrands, K};
+#[cfg(test)]
+use crate::spectral::layouts::PaperLayout;
+use crate::spectral::layouts::{
+    FullLayout, FullSeatLayout, HalfLayout, Layout, QuarterLayout, Weight,
+};
 pub use crate::spectral::metrics::{
     iso_weighting, StochasticMetric, StochasticMetrics, AV_FACTORS, STOCHASTIC_CODES,
     STOCHASTIC_UNITS,
 };
+pub use crate::spectral::outcome::{ModelStochastic, WheelRms};
+pub use crate::spectral::prepared::PreparedRoad;
 use crate::spectral::quadrature::Integral;
 use crate::vehicle::{Design, Vehicle};
-use crate::weighting::{PowerForm, Weighting};
 
 /// The frequency response of the full car's fifteen ride outputs to its four wheels.
 pub type FullCarResponse = FrequencyResponse<8, RIDE_OUTPUTS, 4>;
@@ -76,165 +83,110 @@ pub struct StochasticEvaluation {
 /// acceleration's 1.1–1.4 %: 177 instead of 165 frequencies per design).
 pub const VARIANCE_TOLERANCE: f64 = 1.5e-2;
 
-/// A random road prepared for one vehicle: the band, the delay, the track width.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PreparedRoad {
-    road: RandomRoad,
-    delay: f64,
-    track: f64,
-    /// The band in Hz, and `G_t(f) = scale·f^(−w)` inside it: `scale = G_d(n0)·(v·n0)^w / v`.
-    band_hz: (f64, f64),
-    psd_scale: f64,
-    /// `x = 2π·n·d = f·(2π·d/v)` of the coherence.
-    coherence_x: f64,
-    /// The isotropic coherence's table, for a road of that coherence.
-    isotropic: Option<&'static IsotropicTable>,
-    /// The ISO 2631 weightings' powers: Wk (seat), We (pitch, roll).
-    wk: PowerForm,
-    we: PowerForm,
-    /// The weightings' poles in `ln f` ([`pole_in_ln_f`]), for the quadrature's choice of rule:
-    /// at most four sections each, so eight at most.
-    weighting_poles: ([(f64, f64); 8], usize),
+/// `$body` for every `$k` in `0..$n` (at most 32), unrolled: each `$k` a constant.
+macro_rules! unrolled {
+    ($n:expr, |$k:ident| $body:block) => {
+        unrolled!(@each $n, $k, $body;
+            0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31)
+    };
+    (@each $n:expr, $k:ident, $body:block; $($i:literal)*) => {
+        const { assert!($n <= 32) };
+        $( if $i < $n { let $k: usize = $i; $body } )*
+    };
 }
 
 impl PreparedRoad {
-    /// Checks the road and takes the vehicle's wheelbase and track width.
-    pub fn new(vehicle: &Vehicle, road: &RandomRoad) -> Result<Self, RideError> {
-        road.validate()?;
-        vehicle.validate()?;
-        let (v, w) = (road.speed, road.spectrum.waviness);
-        let (wk, we) = (Weighting::Wk.power_form(), Weighting::We.power_form());
-        let mut weighting_poles = ([(0.0, 0.0); 8], 0);
-        for (slot, pole) in weighting_poles.0.iter_mut().zip(wk.poles().chain(we.poles())) {
-            *slot = pole_in_ln_f(pole);
-            weighting_poles.1 += 1;
-        }
-        Ok(Self {
-            road: *road,
-            delay: vehicle.wheelbase() / v,
-            track: vehicle.track_width,
-            band_hz: road.frequency_band(),
-            psd_scale: road.spectrum.gd0 * (v * N0).powf(w) / v,
-            coherence_x: 2.0 * std::f64::consts::PI * vehicle.track_width / v,
-            isotropic: (road.spectrum.coherence == Coherence::Isotropic).then(isotropic_table),
-            wk,
-            we,
-            weighting_poles,
-        })
-    }
-
-    /// The band in Hz, `[v·n_min, v·n_max]`.
-    pub fn band(&self) -> (f64, f64) {
-        self.band_hz
-    }
-
-    /// [`RandomRoad::temporal_psd`] with no division but one (test: the same to rounding).
-    #[inline(always)]
-    pub fn temporal_psd(&self, f: f64) -> f64 {
-        self.temporal_psd_lanes(&[f])[0]
-    }
-
-    /// The tracks' coherence at `f` (Hz): [`Coherence::at`] of `n = f/v` (the isotropic
-    /// one from its table, test: the same within 4·10⁻¹⁵).
-    #[inline(always)]
-    pub fn coherence(&self, f: f64) -> f64 {
-        self.coherence_lanes(&[f])[0]
-    }
-
-    /// [`PreparedRoad::coherence`] at `L` frequencies at once (the same bits).
-    #[inline(always)]
-    fn coherence_lanes<const L: usize>(&self, f: &[f64; L]) -> [f64; L] {
-        let x = f.map(|f| f * self.coherence_x);
-        match self.isotropic {
-            Some(table) => table.at_lanes(&x),
-            None => x.map(|x| self.road.spectrum.coherence.at_argument(x)),
-        }
-    }
-
-    /// [`PreparedRoad::temporal_psd`] at `L` frequencies at once (the same bits).
-    #[inline(always)]
-    fn temporal_psd_lanes<const L: usize>(&self, f: &[f64; L]) -> [f64; L] {
-        let (w, (lo, hi)) = (self.road.spectrum.waviness, self.band_hz);
-        let mut g = if w == 2.0 {
-            f.map(|f| self.psd_scale / (f * f))
-        } else {
-            f.map(|f| self.psd_scale * f.powf(-w))
-        };
-        for (g, f) in g.iter_mut().zip(f) {
-            if *f < lo || *f > hi {
-                *g = 0.0;
-            }
-        }
-        g
-    }
-
-    /// The complex amplitudes at the four wheels of a unit harmonic on the right track
-    /// (FR now, RR τ later) and on the left track (FL, RL), at angular frequency ω.
-    pub fn track_inputs(&self, omega: f64) -> [[Complex64; 4]; 2] {
-        let (zero, one) = (Complex64::new(0.0, 0.0), Complex64::new(1.0, 0.0));
-        let delay = Complex64::from_polar(1.0, -omega * self.delay);
-        [[one, zero, delay, zero], [zero, one, zero, delay]]
-    }
-
-    /// The output PSDs at frequency `f` (Hz), unweighted, from the responses to the two
-    /// tracks ([`PreparedRoad::track_inputs`]).
-    pub fn output_psd(&self, h: &[[Complex64; 2]; RIDE_OUTPUTS], f: f64) -> [f64; RIDE_OUTPUTS] {
-        let gt = self.road.temporal_psd(f);
-        let gamma = self.road.spectrum.coherence.at(f / self.road.speed, self.track);
-        let mut out = [0.0; RIDE_OUTPUTS];
-        for (o, [hr, hl]) in out.iter_mut().zip(h) {
-            *o = gt * (hr.norm_sqr() + hl.norm_sqr() + 2.0 * gamma * (hr * hl.conj()).re);
-        }
-        out
-    }
-
-    /// The output PSDs of a car's response at frequency `f` (Hz).
-    #[inline(always)]
-    pub fn response_psd(&self, frf: &FullCarResponse, f: f64) -> [f64; RIDE_OUTPUTS] {
-        let omega = 2.0 * std::f64::consts::PI * f;
-        self.output_psd(&frf.combined(omega, &self.track_inputs(omega)), f)
-    }
-
-    /// The band integral of the [`K`] integrands for a car's response with panels on its
+    /// The band integral of a layout's integrands for a car's response with panels on its
     /// `peaks`, the quadrature's own arithmetic compiled for AVX2 and FMA too where the CPU
     /// has them (dispatched once per design; the same bits either way).
-    pub(crate) fn integrate(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
+    pub(crate) fn integrate_layout<
+        Lay: Layout<N, O, W, P, K>,
+        const N: usize,
+        const O: usize,
+        const W: usize,
+        const P: usize,
+        const K: usize,
+    >(
+        &self,
+        frf: &FrequencyResponse<N, O, W>,
+        peaks: &[(f64, f64)],
+    ) -> Integral<K> {
         #[cfg(target_arch = "x86_64")]
         if crate::spectral::lanes::has_avx2_fma() {
             // SAFETY: the CPU supports AVX2 and FMA, checked just above.
-            return unsafe { self.integrate_avx2(frf, peaks) };
+            return unsafe { self.integrate_avx2::<Lay, N, O, W, P, K>(frf, peaks) };
         }
-        self.integrate_portable(frf, peaks)
+        self.integrate_portable_layout::<Lay, N, O, W, P, K>(frf, peaks)
+    }
+
+    /// [`PreparedRoad::integrate_layout`] compiled for the baseline instruction set.
+    pub(crate) fn integrate_portable_layout<
+        Lay: Layout<N, O, W, P, K>,
+        const N: usize,
+        const O: usize,
+        const W: usize,
+        const P: usize,
+        const K: usize,
+    >(
+        &self,
+        frf: &FrequencyResponse<N, O, W>,
+        peaks: &[(f64, f64)],
+    ) -> Integral<K> {
+        self.integrate_with(peaks, Lay::DRIVING, |u, out| {
+            in_ln_f(u, out, |f, y| self.integrands_lanes_inline::<Lay, N, O, W, P, K, 4>(frf, f, y))
+        })
+    }
+
+    /// The paper's car's eighteen integrands ([`PaperLayout`]) for its fifteen-output
+    /// response, as [`PreparedRoad::integrate_layout`].
+    #[cfg(test)]
+    pub(crate) fn integrate(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<18> {
+        self.integrate_layout::<PaperLayout, 8, 15, 4, 2, 18>(frf, peaks)
     }
 
     /// [`PreparedRoad::integrate`] compiled for the baseline instruction set.
+    #[cfg(test)]
     pub(crate) fn integrate_portable(
         &self,
         frf: &FullCarResponse,
         peaks: &[(f64, f64)],
-    ) -> Integral<K> {
-        self.integrate_with(peaks, |u, out| {
-            in_ln_f(u, out, |f, y| self.integrands_lanes_inline(frf, f, y))
-        })
+    ) -> Integral<18> {
+        self.integrate_portable_layout::<PaperLayout, 8, 15, 4, 2, 18>(frf, peaks)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn integrate_avx2(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
+    unsafe fn integrate_avx2<
+        Lay: Layout<N, O, W, P, K>,
+        const N: usize,
+        const O: usize,
+        const W: usize,
+        const P: usize,
+        const K: usize,
+    >(
+        &self,
+        frf: &FrequencyResponse<N, O, W>,
+        peaks: &[(f64, f64)],
+    ) -> Integral<K> {
         // SAFETY (of the call): this function runs only where AVX2 and FMA are.
-        self.integrate_with(peaks, |u, out| unsafe { self.integrands_ln_avx2(frf, u, out) })
+        self.integrate_with(peaks, Lay::DRIVING, |u, out| unsafe {
+            self.integrands_ln_avx2::<Lay, N, O, W, P, K>(frf, u, out)
+        })
     }
 
-    /// The quadrature over the band in `ln f` with `integrand` for `f·G(f)` at `f = e^u`.
+    /// The quadrature over the band in `ln f` with `integrand` for `f·G(f)` at `f = e^u`,
+    /// its first `driving` components driving the refinement.
     #[inline(always)]
-    fn integrate_with(
+    fn integrate_with<const K: usize>(
         &self,
         peaks: &[(f64, f64)],
+        driving: usize,
         integrand: impl FnMut(&[f64], &mut [[f64; K]]),
     ) -> Integral<K> {
         let (poles, count) = &self.weighting_poles;
         let (band, period) = (self.band_hz, 1.0 / self.delay);
-        band_integral_ln(band, peaks, &poles[..*count], period, VARIANCE_TOLERANCE, integrand)
+        let tol = VARIANCE_TOLERANCE;
+        band_integral_ln_driving(band, peaks, &poles[..*count], period, tol, driving, integrand)
     }
 
     /// The integrands in `ln f` at the abscissae `u`, into `out`, compiled for AVX2 and FMA:
@@ -243,45 +195,84 @@ impl PreparedRoad {
     /// quadrature it was compiled for the baseline.)
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn integrands_ln_avx2(&self, frf: &FullCarResponse, u: &[f64], out: &mut [[f64; K]]) {
+    unsafe fn integrands_ln_avx2<
+        Lay: Layout<N, O, W, P, K>,
+        const N: usize,
+        const O: usize,
+        const W: usize,
+        const P: usize,
+        const K: usize,
+    >(
+        &self,
+        frf: &FrequencyResponse<N, O, W>,
+        u: &[f64],
+        out: &mut [[f64; K]],
+    ) {
         // SAFETY (of the kernel's call): this function runs only where AVX2 and FMA are.
-        in_ln_f(u, out, |f, y| unsafe { self.integrands_lanes_avx2(frf, f, y) })
+        in_ln_f(u, out, |f, y| unsafe {
+            self.integrands_lanes_avx2::<Lay, N, O, W, P, K>(frf, f, y)
+        })
     }
 
-    /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at four
-    /// frequencies at once, into `out`: [`PreparedRoad::response_psd`] and the ISO 2631
-    /// weightings in one piece of vector code, the entry that the AVX2 loop of
-    /// `integrands_ln_avx2` calls (the same body inlined into the quadrature's own loop once cost 45 %
-    /// more instructions).
+    /// The integrands of a layout (output PSDs, weighted and not, and rates) at four
+    /// frequencies at once, into `out`: the response's PSDs and the ISO 2631 weightings in
+    /// one piece of vector code, the entry that the AVX2 loop of `integrands_ln_avx2` calls
+    /// (the same body inlined into the quadrature's own loop once cost 45 % more
+    /// instructions).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn integrands_lanes_avx2<const L: usize>(
+    unsafe fn integrands_lanes_avx2<
+        Lay: Layout<N, O, W, P, K>,
+        const N: usize,
+        const O: usize,
+        const W: usize,
+        const P: usize,
+        const K: usize,
+    >(
         &self,
-        frf: &FullCarResponse,
-        f: &[f64; L],
-        out: &mut [[f64; K]; L],
+        frf: &FrequencyResponse<N, O, W>,
+        f: &[f64; 4],
+        out: &mut [[f64; K]; 4],
     ) {
-        self.integrands_lanes_inline(frf, f, out)
+        self.integrands_lanes_inline::<Lay, N, O, W, P, K, 4>(frf, f, out)
     }
 
     #[inline(always)]
-    fn integrands_lanes_inline<const L: usize>(
+    fn integrands_lanes_inline<
+        Lay: Layout<N, O, W, P, K>,
+        const N: usize,
+        const O: usize,
+        const W: usize,
+        const P: usize,
+        const K: usize,
+        const L: usize,
+    >(
         &self,
-        frf: &FullCarResponse,
+        frf: &FrequencyResponse<N, O, W>,
         f: &[f64; L],
         out: &mut [[f64; K]; L],
     ) {
         let omega = f.map(|f| 2.0 * std::f64::consts::PI * f);
         let delay = Lanes::unit_phasor(&omega.map(|w| -w * self.delay));
-        let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
-        let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
-        let gamma = self.coherence_lanes(f);
+        let inputs = Lay::inputs(delay);
+        let gamma = if P == 2 { self.coherence_lanes(f) } else { [0.0; L] };
         let gt = self.temporal_psd_lanes(f);
-        let g = frf.coherent_psd_lanes_inline(&omega, &inputs, &gamma, &gt);
+        let g = frf.track_psd_lanes_inline(&omega, &inputs, &gamma, &gt);
         let (wk, we) = (self.wk.lanes(f), self.we.lanes(f));
-        for (l, out) in out.iter_mut().enumerate() {
-            *out = integrands(|o| g[o][l], wk[l], we[l]);
-        }
+        let w2 = omega.map(|w| w * w);
+        // Integrand by integrand, unrolled (each one's table entry a constant).
+        unrolled!(K, |k| {
+            let it = Lay::INTEGRANDS[k];
+            let g = &g[it.output];
+            for l in 0..L {
+                let weighted = match it.weight {
+                    Weight::Plain => g[l],
+                    Weight::Wk => g[l] * wk[l],
+                    Weight::We => g[l] * we[l],
+                };
+                out[l][k] = if it.rate { weighted * w2[l] } else { weighted };
+            }
+        });
     }
 }
 
@@ -304,22 +295,121 @@ pub fn stochastic(
     stochastic_on(&prepared, &FullCar::new(vehicle, design)?)
 }
 
-/// [`stochastic`] on a prepared road (the vehicle it was prepared for).
+/// [`stochastic`] on a prepared road (the vehicle it was prepared for): the `full-seat`
+/// model's evaluation ([`Model::stochastic_on`]), its ten SPEC §7 metrics and fifteen
+/// outputs' RMS values.
 pub fn stochastic_on(
     road: &PreparedRoad,
     car: &FullCar,
 ) -> Result<StochasticEvaluation, RideError> {
-    let frf = car.frequency_response()?;
+    let r = integrals_of::<FullSeatLayout, 8, 17, 4, 2, 25>(road, &car.mechanism)?;
+    let model = ModelStochastic::from_variances::<FullSeatLayout, 8, 17, 4, 2, 25>(
+        &r.value,
+        r.relative_error,
+        r.evaluations,
+    );
+    let (metrics, rms) = model.paper().expect("a full-seat model");
+    Ok(StochasticEvaluation {
+        metrics,
+        rms,
+        relative_error: r.relative_error,
+        frequencies: r.evaluations,
+    })
+}
+
+/// The band integrals of a layout's integrands for a mechanism of its family on a prepared
+/// road: its frequency response, the panels on its peaks (estimated, or the exact undamped
+/// modes where the response is not condensed), the adaptive quadrature.
+pub(crate) fn integrals_of<
+    Lay: Layout<N, O, W, P, K>,
+    const N: usize,
+    const O: usize,
+    const W: usize,
+    const P: usize,
+    const K: usize,
+>(
+    road: &PreparedRoad,
+    mech: &Mechanism,
+) -> Result<Integral<K>, RideError> {
+    let frf = FrequencyResponse::<N, O, W>::new(mech, &layout_outputs::<Lay, N, O, W, P, K>())?;
     let peaks = match frf.peaks() {
         Some(peaks) => peaks,
-        None => resonances::<8>(&car.mechanism)?,
+        None => resonances::<N>(mech)?,
     };
-    let Integral { value, relative_error, evaluations } = road.integrate(&frf, &peaks);
-    if !value.iter().all(|v| v.is_finite() && *v >= 0.0) {
+    let r = road.integrate_layout::<Lay, N, O, W, P, K>(&frf, &peaks);
+    if !r.value.iter().all(|v| v.is_finite() && *v >= 0.0) {
         return Err(RideError::InvalidModel(
             "the response spectrum is not finite on the road's band".into(),
         ));
     }
-    let (metrics, per_output) = StochasticMetrics::from_variances(&value);
-    Ok(StochasticEvaluation { metrics, rms: per_output, relative_error, frequencies: evaluations })
+    Ok(r)
+}
+
+/// A layout's outputs as the frequency response's.
+pub(crate) fn layout_outputs<
+    Lay: Layout<N, O, W, P, K>,
+    const N: usize,
+    const O: usize,
+    const W: usize,
+    const P: usize,
+    const K: usize,
+>() -> [Output; O] {
+    let f = Lay::FAMILY;
+    let (first, wheels, seat) = (f.first_wheel(), f.wheels(), f.seat().unwrap_or(0));
+    Lay::OUTPUTS.map(|s| s.output(first, wheels, seat))
+}
+
+/// Runs `$f` with a family's spectral layout and sizes.
+macro_rules! by_layout {
+    ($family:expr, $f:ident($($arg:expr),*)) => {
+        match $family {
+            Family::Quarter => $f::<QuarterLayout, 2, 4, 1, 1, 6>($($arg),*),
+            Family::Half => $f::<HalfLayout, 4, 8, 2, 1, 12>($($arg),*),
+            Family::Full => $f::<FullLayout, 7, 15, 4, 2, 22>($($arg),*),
+            Family::FullSeat => $f::<FullSeatLayout, 8, 17, 4, 2, 25>($($arg),*),
+        }
+    };
+}
+pub(crate) use by_layout;
+
+impl Model {
+    /// The stochastic metrics of the model's family on a random road (SPEC §7, §8) and its
+    /// outputs' RMS values.
+    ///
+    /// ```
+    /// use ride::model::{Family, Model, RmsMetric};
+    /// use ride::spectral::{RandomRoad, RoadClass};
+    /// let e = Model::new(Family::Half).stochastic(&RandomRoad::class(RoadClass::C, 20.0))?;
+    /// assert!(e.metric(RmsMetric::WeightedBody).unwrap() > 0.1);
+    /// assert_eq!(e.metric(RmsMetric::WeightedRoll), None);
+    /// # Ok::<(), ride::RideError>(())
+    /// ```
+    pub fn stochastic(&self, road: &RandomRoad) -> Result<ModelStochastic, RideError> {
+        self.stochastic_on(&PreparedRoad::for_model(self, road)?)
+    }
+
+    /// [`Model::stochastic`] on a prepared road (its geometry taken from this model).
+    pub fn stochastic_on(&self, road: &PreparedRoad) -> Result<ModelStochastic, RideError> {
+        self.validate()?;
+        let road = road.at_geometry(self.wheelbase(), self.track_width().unwrap_or(0.0));
+        fn run<
+            Lay: Layout<N, O, W, P, K>,
+            const N: usize,
+            const O: usize,
+            const W: usize,
+            const P: usize,
+            const K: usize,
+        >(
+            road: &PreparedRoad,
+            mech: &Mechanism,
+        ) -> Result<ModelStochastic, RideError> {
+            let r = integrals_of::<Lay, N, O, W, P, K>(road, mech)?;
+            Ok(ModelStochastic::from_variances::<Lay, N, O, W, P, K>(
+                &r.value,
+                r.relative_error,
+                r.evaluations,
+            ))
+        }
+        by_layout!(self.family(), run(&road, &self.mechanism()))
+    }
 }

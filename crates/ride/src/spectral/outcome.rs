@@ -1,0 +1,149 @@
+//! A model's stochastic metrics on a random road (SPEC §7, §8) and the RMS values of its
+//! outputs, from the variances of its layout's integrands: `rms = √σ²`; `aw_*` of the
+//! weighted ones; the safety metrics the worst wheel's; `av` the comfort total of the seat's
+//! (else the body's) weighted acceleration with the pitch and roll terms where the model has
+//! them, `√(aw² + (0.40·aw_PA)² + (0.63·aw_RA)²)`.
+
+use crate::model::{Family, RmsMetric, Signal, MAX_WHEELS};
+use crate::outputs::{RideOutput, RIDE_OUTPUTS};
+use crate::spectral::layouts::{Integrand, Layout, Weight};
+use crate::spectral::metrics::{StochasticMetric, StochasticMetrics, AV_FACTORS};
+
+/// One wheel's RMS values on a random road.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelRms {
+    /// σ of the dynamic tyre force, N.
+    pub tyre_force: f64,
+    /// σ of the wheel's velocity, m/s.
+    pub wheel_velocity: f64,
+    /// σ of the strut deflection, m.
+    pub deflection: f64,
+    /// σ' of the strut deflection: the RMS of its velocity, m/s.
+    pub deflection_velocity: f64,
+}
+
+/// A model's stochastic evaluation on a random road.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelStochastic {
+    family: Family,
+    metrics: [f64; RmsMetric::ALL.len()],
+    wheels: [WheelRms; MAX_WHEELS],
+    /// σ' of the seat strut's deflection (the RMS of its velocity), m/s, where the model has
+    /// a seat.
+    pub seat_deflection_velocity: Option<f64>,
+    /// The quadrature's stopping measure, `|K − G|` relative to each driving variance (the
+    /// worst).
+    pub relative_error: f64,
+    /// Frequencies at which the response was evaluated.
+    pub frequencies: usize,
+}
+
+impl ModelStochastic {
+    /// From the variances of a layout's integrands.
+    pub(crate) fn from_variances<
+        Lay: Layout<N, O, W, P, K>,
+        const N: usize,
+        const O: usize,
+        const W: usize,
+        const P: usize,
+        const K: usize,
+    >(
+        value: &[f64; K],
+        relative_error: f64,
+        frequencies: usize,
+    ) -> Self {
+        let f = Lay::FAMILY;
+        let mut wheels = [WheelRms::default(); MAX_WHEELS];
+        let mut seat_deflection_velocity = None;
+        // By metric, in RmsMetric::ALL's order; those of no integrand stay 0.
+        let mut by = [0.0; RmsMetric::ALL.len()];
+        for (&Integrand { output, weight, rate }, &v) in Lay::INTEGRANDS.iter().zip(value) {
+            let rms = v.sqrt();
+            let set = |by: &mut [f64; 12], m: RmsMetric| by[m as usize] = rms;
+            match (Lay::OUTPUTS[output], weight, rate) {
+                (Signal::SeatAcc, Weight::Wk, false) => set(&mut by, RmsMetric::WeightedSeat),
+                (Signal::SeatAcc, Weight::Plain, false) => set(&mut by, RmsMetric::Seat),
+                (Signal::PitchAcc, Weight::We, false) => set(&mut by, RmsMetric::WeightedPitch),
+                (Signal::PitchAcc, Weight::Plain, false) => set(&mut by, RmsMetric::Pitch),
+                (Signal::RollAcc, Weight::We, false) => set(&mut by, RmsMetric::WeightedRoll),
+                (Signal::RollAcc, Weight::Plain, false) => set(&mut by, RmsMetric::Roll),
+                (Signal::BodyAcc, Weight::Wk, false) => set(&mut by, RmsMetric::WeightedBody),
+                (Signal::BodyAcc, Weight::Plain, false) => set(&mut by, RmsMetric::Body),
+                (Signal::TyreForce(i), Weight::Plain, false) => wheels[i as usize].tyre_force = rms,
+                (Signal::WheelVel(i), Weight::Plain, false) => {
+                    wheels[i as usize].wheel_velocity = rms
+                }
+                (Signal::SuspDefl(i), Weight::Plain, false) => wheels[i as usize].deflection = rms,
+                (Signal::SuspDefl(i), Weight::Plain, true) => {
+                    wheels[i as usize].deflection_velocity = rms
+                }
+                (Signal::SeatDefl, Weight::Plain, true) => seat_deflection_velocity = Some(rms),
+                (s, w, r) => unreachable!("no metric of {s:?} weighted {w:?}, rate {r}"),
+            }
+        }
+        let worst =
+            |of: fn(&WheelRms) -> f64| wheels[..f.wheels()].iter().map(of).fold(0.0, f64::max);
+        by[RmsMetric::TyreForce as usize] = worst(|w| w.tyre_force);
+        by[RmsMetric::WheelVelocity as usize] = worst(|w| w.wheel_velocity);
+        by[RmsMetric::SuspensionDeflection as usize] = worst(|w| w.deflection);
+        let aw = if f.has_seat() {
+            by[RmsMetric::WeightedSeat as usize]
+        } else {
+            by[RmsMetric::WeightedBody as usize]
+        };
+        let (aw_pa, aw_ra) =
+            (by[RmsMetric::WeightedPitch as usize], by[RmsMetric::WeightedRoll as usize]);
+        let (fp, fr) = AV_FACTORS;
+        by[RmsMetric::ComfortTotal as usize] =
+            (aw * aw + (fp * aw_pa).powi(2) + (fr * aw_ra).powi(2)).sqrt();
+        let mut metrics = [0.0; RmsMetric::ALL.len()];
+        for (v, m) in metrics.iter_mut().zip(f.rms_metrics()) {
+            *v = by[*m as usize];
+        }
+        Self { family: f, metrics, wheels, seat_deflection_velocity, relative_error, frequencies }
+    }
+
+    /// The family.
+    pub fn family(&self) -> Family {
+        self.family
+    }
+
+    /// The value of a metric, if the family has it.
+    pub fn metric(&self, m: RmsMetric) -> Option<f64> {
+        let k = self.family.rms_metrics().iter().position(|x| *x == m)?;
+        Some(self.metrics[k])
+    }
+
+    /// The family's metrics with their values, in file order.
+    pub fn metrics(&self) -> impl Iterator<Item = (RmsMetric, f64)> + '_ {
+        self.family.rms_metrics().iter().copied().zip(self.metrics)
+    }
+
+    /// SPEC §7's ten metrics and the RMS values of the fifteen ride outputs of
+    /// [`crate::RideOutput::ALL`], for a `full-seat` model.
+    pub fn paper(&self) -> Option<(StochasticMetrics, [f64; RIDE_OUTPUTS])> {
+        if self.family != Family::FullSeat {
+            return None;
+        }
+        let m = |x: RmsMetric| self.metric(x).expect("full-seat has all twelve");
+        let metrics =
+            StochasticMetrics::from_array(StochasticMetric::ALL.map(|s| m(RmsMetric::from(s))));
+        let mut rms = [0.0; RIDE_OUTPUTS];
+        for (r, o) in rms.iter_mut().zip(RideOutput::ALL) {
+            *r = match o {
+                RideOutput::SeatAcc => m(RmsMetric::Seat),
+                RideOutput::PitchAcc => m(RmsMetric::Pitch),
+                RideOutput::RollAcc => m(RmsMetric::Roll),
+                RideOutput::TyreForce(w) => self.wheels[w.index()].tyre_force,
+                RideOutput::WheelVel(w) => self.wheels[w.index()].wheel_velocity,
+                RideOutput::SuspDefl(w) => self.wheels[w.index()].deflection,
+            };
+        }
+        Some((metrics, rms))
+    }
+
+    /// Each wheel's RMS values, in the family's wheel order.
+    pub fn wheels(&self) -> &[WheelRms] {
+        &self.wheels[..self.family.wheels()]
+    }
+}
