@@ -64,3 +64,74 @@ fn the_peak_estimates_lie_within_ten_percent_of_the_undamped_modes() {
         }
     }
 }
+
+#[test]
+fn every_family_and_its_passengers_are_within_1e_4_of_the_converged_reference() {
+    // The issue asks the passengers (the deflection velocities; the paper's car's body
+    // acceleration) within 10⁻⁴ of their RMS values; the driving integrands are held to the
+    // same. 1000 cases of each (the example passenger_accuracy): worst 5.9·10⁻⁵.
+    use crate::model::Family;
+    for family in Family::ALL {
+        for extras in [false, true] {
+            let a = super::family_accuracy(family, 24, 29, extras, |case, rng| {
+                if case % 2 == 0 {
+                    (20.0, 2.0)
+                } else {
+                    (rng.gen_range(5.0..40.0), rng.gen_range(1.5..3.0))
+                }
+            })
+            .unwrap();
+            assert!(a.driving.0 <= 1e-4, "{family}, extras {extras}: {a:?}");
+            for (name, worst, at) in &a.passengers {
+                assert!(*worst <= 1e-4, "{family}, extras {extras}: {name} {worst:e} at {at}");
+            }
+        }
+    }
+}
+
+#[test]
+fn every_familys_vector_build_gives_the_portable_builds_bits() {
+    use crate::model::{DesignVariables, Family, Model};
+    use crate::spectral::layouts::{FullLayout, FullSeatLayout, HalfLayout, Layout, QuarterLayout};
+    use crate::spectral::stochastic::layout_outputs;
+    use crate::spectral::FrequencyResponse;
+    fn check<
+        Lay: Layout<N, O, W, P, K>,
+        const N: usize,
+        const O: usize,
+        const W: usize,
+        const P: usize,
+        const K: usize,
+    >(
+        family: Family,
+    ) {
+        let mut rng = ChaCha8Rng::seed_from_u64(41);
+        let vars = DesignVariables::default_for(family);
+        for case in 0..6 {
+            let mut m = vars.with(&Model::new(family), &vars.sample(&mut rng)).unwrap();
+            if case % 2 == 1 {
+                for (key, v) in
+                    [("b", 60.0), ("b_front", 60.0), ("b_rear", 20.0), ("k_arb_rear", 9e3)]
+                {
+                    let _ = m.set(key, v);
+                }
+            }
+            let road = PreparedRoad::for_model(&m, &RandomRoad::class(RoadClass::C, 13.0)).unwrap();
+            let mech = m.mechanism();
+            let frf =
+                FrequencyResponse::<N, O, W>::new(&mech, &layout_outputs::<Lay, N, O, W, P, K>())
+                    .unwrap();
+            let peaks = frf.peaks().unwrap_or_else(|| resonances::<N>(&mech).unwrap());
+            for policy in [Lay::PLAIN, Lay::EXTENDED] {
+                let a = road.integrate_layout::<Lay, N, O, W, P, K>(&frf, &peaks, policy);
+                let b = road.integrate_portable_layout::<Lay, N, O, W, P, K>(&frf, &peaks, policy);
+                assert_eq!(a.value.map(f64::to_bits), b.value.map(f64::to_bits), "{family}");
+                assert_eq!(a.evaluations, b.evaluations);
+            }
+        }
+    }
+    check::<QuarterLayout, 2, 4, 1, 1, 6>(Family::Quarter);
+    check::<HalfLayout, 4, 8, 2, 1, 12>(Family::Half);
+    check::<FullLayout, 7, 15, 4, 2, 22>(Family::Full);
+    check::<FullSeatLayout, 8, 17, 4, 2, 25>(Family::FullSeat);
+}

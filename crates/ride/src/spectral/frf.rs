@@ -80,8 +80,14 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         // Leaves, fewest couplings first, each coupled to no leaf chosen before it and to
         // the rest by elements of one geometry.
         let degree: [usize; N] = std::array::from_fn(|i| (0..N).filter(|&j| coupled(i, j)).count());
+        // Of two candidates as coupled, the lighter first: a light coordinate (a wheel) on a
+        // heavy one (the body) is the leaf whose own frequency, and the core's with it
+        // condensed, are near the true modes (the quarter car's body as the leaf put both
+        // peak estimates 20 % off).
         let mut by_degree: [usize; N] = std::array::from_fn(|i| i);
-        by_degree.sort_by_key(|&i| (degree[i], i));
+        by_degree.sort_by(|&i, &j| {
+            (degree[i], m0[i][i], i).partial_cmp(&(degree[j], m0[j][j], j)).expect("finite masses")
+        });
         let geometry: [Option<Link<N>>; N] =
             std::array::from_fn(|i| one_geometry(&k0[i], &c0[i], &m0[i], i));
         let mut is_leaf = [false; N];

@@ -9,7 +9,7 @@
 //!
 //! Integrands: an output's PSD, weighted by Wk or We or not, or its *rate*'s (`ω²` times it:
 //! the PSD of its time derivative — a strut's deflection velocity from its deflection).
-//! The first [`Layout::DRIVING`] drive the quadrature's refinement; the rest, *passengers*,
+//! The first [`Policy::driving`] drive the quadrature's refinement; the rest, *passengers*,
 //! are integrated on the same panels (see [`super::quadrature::integrate_driving`]). The
 //! paper's car keeps its eighteen driving integrands of SPEC §7 as they were, so that its ten
 //! metrics are what they were to the bit; its body acceleration and the deflection
@@ -20,6 +20,7 @@ use num_complex::Complex64;
 
 use crate::model::{Family, Signal};
 use crate::spectral::lanes::Lanes;
+use crate::spectral::stochastic::VARIANCE_TOLERANCE;
 
 /// The ISO 2631-1 weighting of an integrand.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -57,8 +58,12 @@ pub(crate) trait Layout<
     const OUTPUTS: [Signal; O];
     /// The integrands, the driving ones first.
     const INTEGRANDS: [Integrand; K];
-    /// How many integrands drive the refinement.
-    const DRIVING: usize;
+    /// How the band integral runs for a model of the family without inerters and anti-roll
+    /// bars.
+    const PLAIN: Policy;
+    /// How it runs for one with inerters or anti-roll bars (none of which existed when the
+    /// paper's car's numbers were fixed: every integrand may drive).
+    const EXTENDED: Policy;
 
     /// The wheels' complex amplitudes under a unit harmonic on each track, `delay` the
     /// phasor `e^{−jωτ}` of the rear wheels, per lane.
@@ -79,6 +84,25 @@ pub(crate) fn scalar_inputs<
     Lay::inputs(Lanes::new([delay.re], [delay.im]))
         .map(|t| t.map(|c| Complex64::new(c.re[0], c.im[0])))
 }
+
+/// How a layout's band integral is run: how many integrands (the first) drive the
+/// quadrature's refinement, to what tolerance (the summed `|K − G|` of every driving
+/// variance at most this fraction of it), and whether its panels and rules go by the exact
+/// undamped modes with their modal damping ([`crate::spectral::stochastic::resonances`])
+/// rather than the frequency response's estimates
+/// ([`crate::spectral::FrequencyResponse::peaks`], which take a core mode's damping with the
+/// leaves held — about twice the quarter car's modal damping of its body mode, which made
+/// the 7-point rule look safe where it was not).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Policy {
+    pub driving: usize,
+    pub tolerance: f64,
+    pub exact_peaks: bool,
+}
+
+/// The stopping rule where the paper's car's does not bind: measured, over random designs
+/// and roads, for the worst RMS value within 10⁻⁴ of the converged reference (docs/MODEL.md).
+const TIGHT: f64 = 2e-3;
 
 const fn same(a: Signal, b: Signal) -> bool {
     use Signal::*;
@@ -184,7 +208,8 @@ impl Layout<2, 4, 1, 1, 6> for QuarterLayout {
             (SuspDefl(0), Plain, true),
         ],
     );
-    const DRIVING: usize = 5;
+    const PLAIN: Policy = Policy { driving: 5, tolerance: TIGHT, exact_peaks: true };
+    const EXTENDED: Policy = Policy { driving: 5, tolerance: TIGHT, exact_peaks: true };
 
     #[inline(always)]
     fn inputs<const L: usize>(_: Lanes<L>) -> [[Lanes<L>; 1]; 1] {
@@ -215,7 +240,8 @@ impl Layout<4, 8, 2, 1, 12> for HalfLayout {
             (SuspDefl(1), Plain, true),
         ],
     );
-    const DRIVING: usize = 10;
+    const PLAIN: Policy = Policy { driving: 10, tolerance: TIGHT, exact_peaks: true };
+    const EXTENDED: Policy = Policy { driving: 10, tolerance: TIGHT, exact_peaks: true };
 
     #[inline(always)]
     fn inputs<const L: usize>(delay: Lanes<L>) -> [[Lanes<L>; 2]; 1] {
@@ -262,7 +288,8 @@ impl Layout<7, 15, 4, 2, 22> for FullLayout {
             ],
         ),
     );
-    const DRIVING: usize = 18;
+    const PLAIN: Policy = Policy { driving: 18, tolerance: TIGHT, exact_peaks: false };
+    const EXTENDED: Policy = Policy { driving: 18, tolerance: TIGHT, exact_peaks: true };
 
     #[inline(always)]
     fn inputs<const L: usize>(delay: Lanes<L>) -> [[Lanes<L>; 4]; 2] {
@@ -306,7 +333,8 @@ impl Layout<8, 17, 4, 2, 25> for FullSeatLayout {
             ],
         ),
     );
-    const DRIVING: usize = 18;
+    const PLAIN: Policy = Policy { driving: 18, tolerance: VARIANCE_TOLERANCE, exact_peaks: false };
+    const EXTENDED: Policy = Policy { driving: 25, tolerance: TIGHT, exact_peaks: true };
 
     #[inline(always)]
     fn inputs<const L: usize>(delay: Lanes<L>) -> [[Lanes<L>; 4]; 2] {
@@ -325,7 +353,9 @@ impl Layout<8, 15, 4, 2, 18> for PaperLayout {
     const FAMILY: Family = Family::FullSeat;
     const OUTPUTS: [Signal; 15] = outputs(Family::FullSeat.outputs().split_at(15).0, None);
     const INTEGRANDS: [Integrand; 18] = table(&Self::OUTPUTS, PAPER_DRIVING);
-    const DRIVING: usize = 18;
+    const PLAIN: Policy = Policy { driving: 18, tolerance: VARIANCE_TOLERANCE, exact_peaks: false };
+    const EXTENDED: Policy =
+        Policy { driving: 18, tolerance: VARIANCE_TOLERANCE, exact_peaks: false };
 
     #[inline(always)]
     fn inputs<const L: usize>(delay: Lanes<L>) -> [[Lanes<L>; 4]; 2] {
@@ -348,7 +378,7 @@ mod tests {
     >() {
         let f = Lay::FAMILY;
         assert_eq!((N, W, P), (f.dof(), f.wheels(), f.tracks()), "{f}");
-        assert!(Lay::DRIVING <= K);
+        assert!(Lay::PLAIN.driving <= K && Lay::EXTENDED.driving <= K);
         // The outputs are the family's, and every one of them is integrated.
         assert_eq!(
             &Lay::OUTPUTS[..f.outputs().len().min(O)],
@@ -359,7 +389,7 @@ mod tests {
         }
         // Passengers are rates (deflection velocities), or the paper's car's body
         // acceleration.
-        for i in &Lay::INTEGRANDS[Lay::DRIVING..] {
+        for i in &Lay::INTEGRANDS[Lay::PLAIN.driving..] {
             let s = Lay::OUTPUTS[i.output];
             assert!(i.rate || (f == Family::FullSeat && s == BodyAcc), "{f} {s:?}");
         }

@@ -58,7 +58,9 @@ impl ModelStochastic {
         // By metric, in RmsMetric::ALL's order; those of no integrand stay 0.
         let mut by = [0.0; RmsMetric::ALL.len()];
         for (&Integrand { output, weight, rate }, &v) in Lay::INTEGRANDS.iter().zip(value) {
-            let rms = v.sqrt();
+            // A variance that cancels (roll on identical tracks under a symmetric car) may
+            // come out a rounding below zero: it is zero.
+            let rms = v.max(0.0).sqrt();
             let set = |by: &mut [f64; 12], m: RmsMetric| by[m as usize] = rms;
             match (Lay::OUTPUTS[output], weight, rate) {
                 (Signal::SeatAcc, Weight::Wk, false) => set(&mut by, RmsMetric::WeightedSeat),

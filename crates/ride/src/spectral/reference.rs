@@ -1,7 +1,8 @@
 //! A converged reference for the stochastic metrics, by a path independent of the fast one:
 //! the scalar complex solve ([`FrequencyResponse::combined`]), the library's sine, cosine and
 //! Bessel function, the weightings' magnitudes, a rate's PSD from `jω·H`, on 600 fixed panels
-//! refined to 10⁻¹¹ of every integrand (passengers included). For tests and accuracy studies
+//! refined to 10⁻¹¹ of every integrand (passengers included; one below 10⁻¹⁰ of the largest
+//! to 10⁻¹¹ of that). For tests and accuracy studies
 //! (`cargo run --release -p ride --example stochastic_accuracy`); about a hundred times the
 //! cost of [`stochastic_on`]. [`accuracy_over`] and [`family_accuracy`] measure the one
 //! against the other over random designs and roads.
@@ -70,7 +71,11 @@ fn reference_integrals<
         },
         &breaks,
         1e-11,
-        1e-12,
+        // Components below 10⁻¹⁰ of the largest (roll on identical tracks under a symmetric
+        // car: rounding noise) are converged to 10⁻¹¹ of that, not of themselves; the
+        // smallest of the others, a deflection's variance in m² beside a tyre force's in N²,
+        // is ~10⁻¹⁰ of the largest.
+        1e-10,
         20 * PANELS,
     ))
 }
@@ -207,13 +212,15 @@ fn integrand_name(outputs: &[crate::model::Signal], i: &Integrand) -> String {
 }
 
 /// The fast path against the reference for `family` over `cases` designs: its default
-/// design variables drawn within their default bounds, and on every other case also its
-/// inerters and anti-roll bars within theirs; on class-C roads (of the three coherences in
-/// turn, for two tracks) at the speed and waviness `road(case, rng)` draws.
+/// design variables drawn within their default bounds, and with `extras` also its inerters
+/// and anti-roll bars within theirs; on class-C roads (of the three coherences in turn, for
+/// two tracks) at the speed and waviness `road(case, rng)` draws. The passengers are those
+/// of the family's policy without inerters and bars.
 pub fn family_accuracy(
     family: Family,
     cases: usize,
     seed: u64,
+    extras: bool,
     mut road: impl FnMut(usize, &mut ChaCha8Rng) -> (f64, f64),
 ) -> Result<FamilyAccuracy, RideError> {
     fn run<
@@ -225,8 +232,7 @@ pub fn family_accuracy(
         const K: usize,
     >(
         family: Family,
-        cases: usize,
-        seed: u64,
+        (cases, seed, with_extras): (usize, u64, bool),
         road: &mut dyn FnMut(usize, &mut ChaCha8Rng) -> (f64, f64),
     ) -> Result<FamilyAccuracy, RideError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -244,7 +250,7 @@ pub fn family_accuracy(
         let mut frequencies = 0.0;
         for case in 0..cases {
             let mut model = vars.with(&Model::new(family), &vars.sample(&mut rng))?;
-            if case % 2 == 1 {
+            if with_extras {
                 extras.apply(&mut model, &extras.sample(&mut rng))?;
             }
             let (speed, waviness) = road(case, &mut rng);
@@ -258,11 +264,18 @@ pub fn family_accuracy(
             let reference = reference_integrals::<Lay, N, O, W, P, K>(&prepared, &mech)?;
             if reference.relative_error > 1e-11 {
                 return Err(RideError::InvalidModel(format!(
-                    "the reference of {family} case {case} did not converge"
+                    "the reference of {family} case {case} did not converge: {:e} after {} evaluations; {:?} vs {:?}",
+                    reference.relative_error, reference.evaluations, reference.value, ours.value
                 )));
             }
             frequencies += ours.evaluations as f64 / cases as f64;
+            let largest = reference.value.iter().fold(0.0f64, |m, v| m.max(*v));
             for (k, w) in worst.iter_mut().enumerate() {
+                // (A variance that vanishes, as roll on identical tracks under a symmetric
+                // car, has no relative error.)
+                if reference.value[k] <= 1e-16 * largest {
+                    continue;
+                }
                 let e = ((ours.value[k] / reference.value[k]).sqrt() - 1.0).abs();
                 if e > w.0 || e.is_nan() {
                     let x = vars
@@ -276,17 +289,17 @@ pub fn family_accuracy(
                 }
             }
         }
-        let (d, at) = worst[..Lay::DRIVING]
+        let (d, at) = worst[..Lay::PLAIN.driving]
             .iter()
             .zip(&names)
             .map(|((e, at), n)| (*e, format!("{n}, {at}")))
             .fold((0.0, String::new()), |m, x| if x.0 > m.0 || x.0.is_nan() { x } else { m });
-        let passengers = names[Lay::DRIVING..]
+        let passengers = names[Lay::PLAIN.driving..]
             .iter()
-            .zip(&worst[Lay::DRIVING..])
+            .zip(&worst[Lay::PLAIN.driving..])
             .map(|(n, (e, at))| (n.clone(), *e, at.clone()))
             .collect();
         Ok(FamilyAccuracy { family, driving: (d, at), passengers, frequencies })
     }
-    by_layout!(family, run(family, cases, seed, &mut road))
+    by_layout!(family, run(family, (cases, seed, extras), &mut road))
 }

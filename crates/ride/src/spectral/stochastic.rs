@@ -37,7 +37,7 @@ use crate::spectral::lanes::Lanes;
 #[cfg(test)]
 use crate::spectral::layouts::PaperLayout;
 use crate::spectral::layouts::{
-    FullLayout, FullSeatLayout, HalfLayout, Layout, QuarterLayout, Weight,
+    FullLayout, FullSeatLayout, HalfLayout, Layout, Policy, QuarterLayout, Weight,
 };
 pub use crate::spectral::metrics::{
     iso_weighting, StochasticMetric, StochasticMetrics, AV_FACTORS, STOCHASTIC_CODES,
@@ -110,13 +110,14 @@ impl PreparedRoad {
         &self,
         frf: &FrequencyResponse<N, O, W>,
         peaks: &[(f64, f64)],
+        policy: Policy,
     ) -> Integral<K> {
         #[cfg(target_arch = "x86_64")]
         if crate::spectral::lanes::has_avx2_fma() {
             // SAFETY: the CPU supports AVX2 and FMA, checked just above.
-            return unsafe { self.integrate_avx2::<Lay, N, O, W, P, K>(frf, peaks) };
+            return unsafe { self.integrate_avx2::<Lay, N, O, W, P, K>(frf, peaks, policy) };
         }
-        self.integrate_portable_layout::<Lay, N, O, W, P, K>(frf, peaks)
+        self.integrate_portable_layout::<Lay, N, O, W, P, K>(frf, peaks, policy)
     }
 
     /// [`PreparedRoad::integrate_layout`] compiled for the baseline instruction set.
@@ -131,8 +132,9 @@ impl PreparedRoad {
         &self,
         frf: &FrequencyResponse<N, O, W>,
         peaks: &[(f64, f64)],
+        policy: Policy,
     ) -> Integral<K> {
-        self.integrate_with(peaks, Lay::DRIVING, |u, out| {
+        self.integrate_with(peaks, policy, |u, out| {
             in_ln_f(u, out, |f, y| self.integrands_lanes_inline::<Lay, N, O, W, P, K, 4>(frf, f, y))
         })
     }
@@ -141,7 +143,7 @@ impl PreparedRoad {
     /// response, as [`PreparedRoad::integrate_layout`].
     #[cfg(test)]
     pub(crate) fn integrate(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<18> {
-        self.integrate_layout::<PaperLayout, 8, 15, 4, 2, 18>(frf, peaks)
+        self.integrate_layout::<PaperLayout, 8, 15, 4, 2, 18>(frf, peaks, PaperLayout::PLAIN)
     }
 
     /// [`PreparedRoad::integrate`] compiled for the baseline instruction set.
@@ -151,7 +153,11 @@ impl PreparedRoad {
         frf: &FullCarResponse,
         peaks: &[(f64, f64)],
     ) -> Integral<18> {
-        self.integrate_portable_layout::<PaperLayout, 8, 15, 4, 2, 18>(frf, peaks)
+        self.integrate_portable_layout::<PaperLayout, 8, 15, 4, 2, 18>(
+            frf,
+            peaks,
+            PaperLayout::PLAIN,
+        )
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -167,25 +173,25 @@ impl PreparedRoad {
         &self,
         frf: &FrequencyResponse<N, O, W>,
         peaks: &[(f64, f64)],
+        policy: Policy,
     ) -> Integral<K> {
         // SAFETY (of the call): this function runs only where AVX2 and FMA are.
-        self.integrate_with(peaks, Lay::DRIVING, |u, out| unsafe {
+        self.integrate_with(peaks, policy, |u, out| unsafe {
             self.integrands_ln_avx2::<Lay, N, O, W, P, K>(frf, u, out)
         })
     }
 
     /// The quadrature over the band in `ln f` with `integrand` for `f·G(f)` at `f = e^u`,
-    /// its first `driving` components driving the refinement.
+    /// its first `policy.driving` components driving the refinement to its tolerance.
     #[inline(always)]
     fn integrate_with<const K: usize>(
         &self,
         peaks: &[(f64, f64)],
-        driving: usize,
+        Policy { driving, tolerance: tol, .. }: Policy,
         integrand: impl FnMut(&[f64], &mut [[f64; K]]),
     ) -> Integral<K> {
         let (poles, count) = &self.weighting_poles;
         let (band, period) = (self.band_hz, 1.0 / self.delay);
-        let tol = VARIANCE_TOLERANCE;
         band_integral_ln_driving(band, peaks, &poles[..*count], period, tol, driving, integrand)
     }
 
@@ -332,17 +338,39 @@ pub(crate) fn integrals_of<
     mech: &Mechanism,
 ) -> Result<Integral<K>, RideError> {
     let frf = FrequencyResponse::<N, O, W>::new(mech, &layout_outputs::<Lay, N, O, W, P, K>())?;
-    let peaks = match frf.peaks() {
+    let policy = policy_of::<Lay, N, O, W, P, K>(mech);
+    let peaks = match frf.peaks().filter(|_| !policy.exact_peaks) {
         Some(peaks) => peaks,
         None => resonances::<N>(mech)?,
     };
-    let r = road.integrate_layout::<Lay, N, O, W, P, K>(&frf, &peaks);
-    if !r.value.iter().all(|v| v.is_finite() && *v >= 0.0) {
+    let r = road.integrate_layout::<Lay, N, O, W, P, K>(&frf, &peaks, policy);
+    // (A variance may be a rounding below zero where it cancels; see `ModelStochastic`.)
+    let largest = r.value.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if !r.value.iter().all(|v| v.is_finite() && *v >= -1e-12 * largest) {
         return Err(RideError::InvalidModel(
             "the response spectrum is not finite on the road's band".into(),
         ));
     }
     Ok(r)
+}
+
+/// The layout's policy for a mechanism: [`Layout::EXTENDED`] where it has inerters or
+/// anti-roll bars, [`Layout::PLAIN`] elsewhere.
+pub(crate) fn policy_of<
+    Lay: Layout<N, O, W, P, K>,
+    const N: usize,
+    const O: usize,
+    const W: usize,
+    const P: usize,
+    const K: usize,
+>(
+    mech: &Mechanism,
+) -> Policy {
+    if mech.has_diagonal_mass() && mech.bars.iter().all(|b| b.roll_stiffness == 0.0) {
+        Lay::PLAIN
+    } else {
+        Lay::EXTENDED
+    }
 }
 
 /// A layout's outputs as the frequency response's.
