@@ -140,6 +140,20 @@ fn is_state_form<const S: usize>(a: &Mat<S, S>) -> bool {
 /// `e^A` of a square matrix.
 #[inline(always)]
 pub fn expm<const S: usize>(a: &Mat<S, S>) -> Mat<S, S> {
+    expm_with(a, is_state_form(a))
+}
+
+/// `e^A` of a matrix of the block form `[[0, σI], [·, ·]]` (a state matrix, balanced or
+/// not): [`expm`] without testing the form, the same bits.
+#[inline(always)]
+pub fn expm_state_form<const S: usize>(a: &Mat<S, S>) -> Mat<S, S> {
+    debug_assert!(is_state_form(a));
+    expm_with(a, true)
+}
+
+/// [`expm`], the products of the state form's powers by its structure if `state_form`.
+#[inline(always)]
+fn expm_with<const S: usize>(a: &Mat<S, S>, state_form: bool) -> Mat<S, S> {
     let norm1 = a.iter().map(|col| col.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
     let s = if norm1 > 1.0 { norm1.log2().ceil() as i32 } else { 0 };
     let scale = 0.5f64.powi(s);
@@ -155,7 +169,8 @@ pub fn expm<const S: usize>(a: &Mat<S, S>) -> Mat<S, S> {
         coef[k] = coef[k - 1] / k as f64;
     }
     // X² = X·X and X³ = X·X², cheaper for a state matrix (the same values).
-    let (x2, x3) = if is_state_form(&x) {
+    // (Scaling by a power of two keeps the form.)
+    let (x2, x3) = if state_form {
         let x2 = mul_structured(&x, &x);
         (x2, mul_structured(&x, &x2))
     } else {

@@ -82,11 +82,63 @@ impl<const O: usize> DecayBound<O> {
         outputs: &[LinearOutput<S, W>; O],
     ) -> Self {
         let mut norms = [[0.0; ORDERS]; O];
-        for (n, o) in norms.iter_mut().zip(outputs) {
-            let mut row = o.c;
-            for nk in n.iter_mut() {
-                *nk = energy_norm(sys, &row);
-                row = sys.solve_transposed(&row);
+        if !sys.mass.is_diagonal() {
+            for (n, o) in norms.iter_mut().zip(outputs) {
+                let mut row = o.c;
+                for nk in n.iter_mut() {
+                    *nk = energy_norm(sys, &row);
+                    row = sys.solve_transposed(&row);
+                }
+            }
+            return Self { norms };
+        }
+        // With M diagonal, all outputs at once: the rows side by side, `rows[i][o]` entry i of
+        // output o's row (each output's sums the same, in the same order, as
+        // `energy_norm` and `System::solve_transposed` of its row alone, and the solve with
+        // K of the one shared by the other).
+        let mut rows = [[0.0; O]; S];
+        for (o, out) in outputs.iter().enumerate() {
+            for (i, r) in rows.iter_mut().enumerate() {
+                r[o] = out.c[i];
+            }
+        }
+        for k in 0..ORDERS {
+            // w = K⁻¹ q of every row's position part q.
+            let mut w = [[0.0; O]; N];
+            for j in 0..N {
+                for i in 0..N {
+                    let kij = sys.k_inv[j][i];
+                    for o in 0..O {
+                        w[i][o] += kij * rows[j][o];
+                    }
+                }
+            }
+            let mut s = [0.0; O];
+            for i in 0..N {
+                for o in 0..O {
+                    s[o] += rows[i][o] * w[i][o] + rows[N + i][o] * rows[N + i][o] / sys.m[i];
+                }
+            }
+            for o in 0..O {
+                norms[o][k] = s[o].max(0.0).sqrt();
+            }
+            if k + 1 < ORDERS {
+                // The row times A⁻¹: u_q = c_v − C w, u_v = −M w.
+                let mut cw = [[0.0; O]; N];
+                for j in 0..N {
+                    for i in 0..N {
+                        let cij = sys.c[j][i];
+                        for o in 0..O {
+                            cw[i][o] += cij * w[j][o];
+                        }
+                    }
+                }
+                for i in 0..N {
+                    for o in 0..O {
+                        rows[i][o] = rows[N + i][o] - cw[i][o];
+                        rows[N + i][o] = -(sys.m[i] * w[i][o]);
+                    }
+                }
             }
         }
         Self { norms }

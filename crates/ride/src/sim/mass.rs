@@ -8,20 +8,14 @@
 use crate::linear::Mat;
 
 /// The mass matrix M of `N` coordinates: its diagonal, and where it is not diagonal M
-/// itself and its Cholesky factor, on the heap (a diagonal M, the paper's car's, costs its
-/// simulator nothing more than its masses).
+/// itself (its Cholesky factor formed where a solve needs it: in the set-up only). Plain
+/// data, no heap: a simulator holding it is moved as cheaply as before.
 #[derive(Debug, Clone)]
 pub struct MassMatrix<const N: usize> {
     /// The diagonal of M (the masses and inertias themselves when M is diagonal).
     pub diagonal: [f64; N],
-    dense: Option<Box<Dense<N>>>,
-}
-
-/// A dense M (column-major) and its Cholesky factor L (lower, column-major).
-#[derive(Debug, Clone)]
-struct Dense<const N: usize> {
-    full: Mat<N, N>,
-    chol: Mat<N, N>,
+    /// M (column-major) where it is not diagonal.
+    dense: Option<Mat<N, N>>,
 }
 
 /// The Cholesky factor of a symmetric matrix, or `None` if it is not positive definite.
@@ -81,12 +75,11 @@ impl<const N: usize> MassMatrix<N> {
     pub fn new(full: &Mat<N, N>) -> Option<Self> {
         let diagonal: [f64; N] = std::array::from_fn(|i| full[i][i]);
         let is_diagonal = (0..N).all(|j| (0..N).all(|i| i == j || full[j][i] == 0.0));
-        let dense = if is_diagonal {
-            None
-        } else {
-            Some(Box::new(Dense { full: *full, chol: cholesky(full)? }))
-        };
-        Some(Self { diagonal, dense })
+        if is_diagonal {
+            return Some(Self { diagonal, dense: None });
+        }
+        cholesky(full)?;
+        Some(Self { diagonal, dense: Some(*full) })
     }
 
     /// Whether every off-diagonal entry is zero.
@@ -101,7 +94,7 @@ impl<const N: usize> MassMatrix<N> {
         match &self.dense {
             None if i == j => self.diagonal[i],
             None => 0.0,
-            Some(d) => d.full[j][i],
+            Some(m) => m[j][i],
         }
     }
 
@@ -110,34 +103,35 @@ impl<const N: usize> MassMatrix<N> {
     pub fn mul(&self, v: &[f64; N]) -> [f64; N] {
         match &self.dense {
             None => std::array::from_fn(|i| self.diagonal[i] * v[i]),
-            Some(d) => crate::linear::mul(&d.full, v),
+            Some(m) => crate::linear::mul(m, v),
         }
     }
 
-    /// `M⁻¹ v` for a dense M (the diagonal case is written where it is used, as the
-    /// product with the reciprocal of each mass).
-    #[inline(always)]
-    pub fn solve_dense(&self, v: &[f64; N]) -> [f64; N] {
-        let d = self.dense.as_ref().expect("a dense mass matrix");
-        cholesky_solve(&d.chol, v)
+    /// The Cholesky factor L of a dense M (checked positive definite when made).
+    fn factor(&self) -> Mat<N, N> {
+        let m = self.dense.as_ref().expect("a dense mass matrix");
+        cholesky(m).expect("checked when made")
+    }
+
+    /// `M⁻¹ v` for each column of `v`, for a dense M (the diagonal case is written where it
+    /// is used, as the product with the reciprocal of each mass).
+    pub fn solve_dense<const C: usize>(&self, v: &Mat<N, C>) -> Mat<N, C> {
+        let l = self.factor();
+        v.map(|col| cholesky_solve(&l, &col))
     }
 
     /// `vᵀ M⁻¹ v`.
     #[inline(always)]
     pub fn inverse_quadratic(&self, v: &[f64; N]) -> f64 {
-        match &self.dense {
-            None => {
-                let mut s = 0.0;
-                for i in 0..N {
-                    s += v[i] * v[i] / self.diagonal[i];
-                }
-                s
+        if self.dense.is_none() {
+            let mut s = 0.0;
+            for i in 0..N {
+                s += v[i] * v[i] / self.diagonal[i];
             }
-            Some(d) => {
-                let y = forward(&d.chol, v);
-                crate::linear::dot(&y, &y)
-            }
+            return s;
         }
+        let y = forward(&self.factor(), v);
+        crate::linear::dot(&y, &y)
     }
 
     /// `M^{-½} X M^{-½}` of a symmetric X: `X_ij/√(m_i m_j)` for a diagonal M, the
@@ -145,17 +139,16 @@ impl<const N: usize> MassMatrix<N> {
     #[inline(always)]
     pub fn normalised(&self, x: &Mat<N, N>) -> Mat<N, N> {
         let m = &self.diagonal;
-        match &self.dense {
-            None => {
-                std::array::from_fn(|j| std::array::from_fn(|i| x[j][i] / (m[i] * m[j]).sqrt()))
-            }
-            Some(d) => {
-                // Y = L⁻¹ X column by column; then L⁻¹ Yᵀ = L⁻¹ X L⁻ᵀ (X symmetric).
-                let y: Mat<N, N> = std::array::from_fn(|j| forward(&d.chol, &x[j]));
-                let yt = crate::linear::transpose(&y);
-                std::array::from_fn(|j| forward(&d.chol, &yt[j]))
-            }
+        if self.dense.is_none() {
+            return std::array::from_fn(|j| {
+                std::array::from_fn(|i| x[j][i] / (m[i] * m[j]).sqrt())
+            });
         }
+        // Y = L⁻¹ X column by column; then L⁻¹ Yᵀ = L⁻¹ X L⁻ᵀ (X symmetric).
+        let l = self.factor();
+        let y: Mat<N, N> = std::array::from_fn(|j| forward(&l, &x[j]));
+        let yt = crate::linear::transpose(&y);
+        std::array::from_fn(|j| forward(&l, &yt[j]))
     }
 }
 
@@ -172,7 +165,7 @@ mod tests {
         let v = [0.3, -1.1, 2.0];
         let nv = nalgebra::Vector3::from_column_slice(&v);
         let solved = dense.try_inverse().unwrap() * nv;
-        let ours = m.solve_dense(&v);
+        let ours = m.solve_dense(&[v])[0];
         for i in 0..3 {
             assert!((ours[i] - solved[i]).abs() < 1e-14);
         }

@@ -50,7 +50,7 @@ pub use crate::linear;
 use crate::outputs::{LinearOutput, Output};
 use crate::road::RoadInput;
 use decay::DecayBound;
-use linear::{dot, expm, mul, Mat};
+use linear::{dot, expm_state_form, mul, Mat};
 use particular::{Gains, Harmonic};
 use segments::segments;
 use system::System;
@@ -221,7 +221,7 @@ impl<const N: usize, const S: usize, const O: usize, const W: usize> Simulator<N
                 *v = self.sys.a[j][i] * scale(i) / scale(j) * dt;
             }
         }
-        let e = expm(&balanced);
+        let e = expm_state_form(&balanced);
         let mut phi = e;
         for (j, col) in phi.iter_mut().enumerate() {
             for (i, v) in col.iter_mut().enumerate() {

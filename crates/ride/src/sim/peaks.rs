@@ -119,11 +119,11 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
             pk.update(y, seg.start);
         }
         let mut window = Window::new(first);
-        let (dt, phi) = (self.dt, self.phi);
+        let dt = self.dt;
         loop {
             let (from, to) = window.next_slot();
             let h = (length - from.tau).min(dt);
-            to.e = self.advance(&from.e, h, dt, &phi);
+            to.e = self.advance(&from.e, h, dt, &self.phi);
             to.tau = from.tau + h;
             scan.fill(to);
             window.commit();
@@ -152,13 +152,16 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
         debug_assert!(p.constant, "the last piece of every road is constant");
         let e0 = sub(&x, &p.p0);
         let scan = Scan { deriv: &sim.deriv, c: &sim.c, p: &p, omega: 0.0, t0: seg.start };
-        // The road no longer varies: the step follows the fastest mode alone.
+        // The road no longer varies: the step follows the fastest mode alone. (The grid's Φ
+        // by reference: a copy of its 2 kB cost a call to memcpy per segment.)
+        let own;
         let (dt, phi) = match sim.opts.step {
             None if self.input.omega > 0.0 => {
                 let dt = sim.step_for(0.0);
-                (dt, sim.transition(dt))
+                own = sim.transition(dt);
+                (dt, &own)
             }
-            _ => (self.dt, self.phi),
+            _ => (self.dt, &self.phi),
         };
         let first = scan.sample(&e0, 0.0);
         for (pk, &y) in self.peaks.iter_mut().zip(&first.y) {
@@ -170,7 +173,7 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
         let mut m = 0usize;
         loop {
             let (from, to) = window.next_slot();
-            to.e = mul(&phi, &from.e);
+            to.e = mul(phi, &from.e);
             to.tau = from.tau + dt;
             if open > FEW {
                 scan.fill(to);
@@ -178,7 +181,11 @@ impl<'a, const N: usize, const S: usize, const O: usize, const W: usize>
                 scan.outputs_of(&to.e, &settled, &mut to.y);
             }
             window.commit();
-            self.count_step()?;
+            // (`count_step` by its fields: `phi` may borrow the grid's.)
+            self.steps += 1;
+            if self.steps > sim.opts.max_steps {
+                return Err(self.budget("grid steps"));
+            }
             m += 1;
             let newest = window.newest();
             for j in (0..O).filter(|&j| !settled[j]) {

@@ -89,12 +89,12 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
                 b_v[t.road][N + t.wheel] += minv[t.wheel] * t.damping;
             }
         } else {
+            let (mk, mc) = (mass.solve_dense(&k), mass.solve_dense(&c));
             for j in 0..N {
                 a[N + j][j] = 1.0;
-                let (mk, mc) = (mass.solve_dense(&k[j]), mass.solve_dense(&c[j]));
                 for i in 0..N {
-                    a[j][N + i] = -mk[i];
-                    a[N + j][N + i] = -mc[i];
+                    a[j][N + i] = -mk[j][i];
+                    a[N + j][N + i] = -mc[j][i];
                 }
             }
             let (mut fr, mut fv) = ([[0.0; N]; W], [[0.0; N]; W]);
@@ -102,9 +102,10 @@ impl<const N: usize, const S: usize, const W: usize> System<N, S, W> {
                 fr[t.road][t.wheel] += t.stiffness;
                 fv[t.road][t.wheel] += t.damping;
             }
+            let (mr, mv) = (mass.solve_dense(&fr), mass.solve_dense(&fv));
             for w in 0..W {
-                b_r[w][N..].copy_from_slice(&mass.solve_dense(&fr[w]));
-                b_v[w][N..].copy_from_slice(&mass.solve_dense(&fv[w]));
+                b_r[w][N..].copy_from_slice(&mr[w]);
+                b_v[w][N..].copy_from_slice(&mv[w]);
             }
         }
         let mut k_inv = [[0.0; N]; N];

@@ -110,6 +110,27 @@ pub fn in_ln_f<const K: usize>(
     }
 }
 
+/// [`in_ln_f`] for a `kernel` that writes `f·G(f)` itself (the product the same as
+/// [`in_ln_f`]'s, formed where the value is: one pass over the values fewer).
+#[inline(always)]
+pub fn in_ln_f_scaled<const K: usize>(
+    u: &[f64],
+    out: &mut [[f64; K]],
+    mut kernel: impl FnMut(&[f64; 4], &mut [[f64; K]; 4]),
+) {
+    for (u, out) in u.chunks(4).zip(out.chunks_mut(4)) {
+        let f = exp_lanes::<4>(&padded(u));
+        match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
+            Ok(full) => kernel(&f, full),
+            Err(_) => {
+                let mut y = [[0.0; K]; 4];
+                kernel(&f, &mut y);
+                out.copy_from_slice(&y[..out.len()]);
+            }
+        }
+    }
+}
+
 /// [`band_integral`] with the integrand in `ln f`: given abscissae `u`, `integrand` writes
 /// `f·G(f)` at `f = e^u` (`d f = f d(ln f)`; [`in_ln_f`] is the form [`band_integral`]
 /// uses). For a caller that runs that loop itself, e.g. compiled for a vector unit.

@@ -48,6 +48,8 @@ pub struct FrequencyResponse<const N: usize, const O: usize, const W: usize> {
     /// Per leaf, `−g gᵀ` (its condensation's pattern, formed once).
     pub(super) link_gg: [[[f64; MAX_CORE]; MAX_CORE]; N],
     pub(super) link_scale: [(f64, f64, f64); N],
+    /// Whether M is diagonal and no leaf's coupling has an inertance (μ = 0).
+    pub(super) plain: bool,
     /// Per road input, its tyre's coordinate (position), stiffness and damping: the road
     /// force `(k_t + jω c_t) r`.
     pub(super) road: [(usize, f64, f64); W],
@@ -153,7 +155,10 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
                 }
             };
         }
+        let plain = (0..N).all(|j| (0..N).all(|i| i == j || mm[j][i] == 0.0))
+            && link_scale.iter().all(|s| s.2 == 0.0);
         Ok(Self {
+            plain,
             m,
             mm,
             k,
@@ -251,7 +256,9 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     ) -> [[f64; L]; O] {
         let mut q = [[Lanes::ZERO; N]; 2];
         self.coordinates_at(omega, inputs, &mut q);
-        let mut out = [[0.0; L]; O];
+        // (Every entry is written below. Filled with NaN, not zero: a zero fill of this size
+        // is a call to memset per four frequencies, a NaN fill a few vector stores.)
+        let mut out = [[f64::NAN; L]; O];
         // |P|² once per run of outputs of one kind (outputs of one kind share their
         // polynomial).
         let (mut kind, mut pw) = (usize::MAX, [0.0; L]);
@@ -287,7 +294,7 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         let one = <&[[Lanes<L>; W]; 1]>::try_from(&inputs[..]).expect("one track");
         let mut q = [[Lanes::ZERO; N]; 1];
         self.coordinates_at(omega, one, &mut q);
-        let mut out = [[0.0; L]; O];
+        let mut out = [[f64::NAN; L]; O];
         let (mut kind, mut pw) = (usize::MAX, [0.0; L]);
         for ((o, t), &k) in out.iter_mut().zip(&self.outputs).zip(&self.kind) {
             if k != kind {

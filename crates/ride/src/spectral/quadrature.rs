@@ -186,7 +186,7 @@ fn push_panels<const K: usize>(
     intervals: &[(f64, f64)],
     f: &mut impl FnMut(&[f64], &mut [[f64; K]]),
     points: &impl Fn(f64, f64) -> Points,
-    (x, y): (&mut Vec<f64>, &mut Vec<[f64; K]>),
+    (x, y): (&mut Vec<f64>, &mut [[f64; K]]),
     out: &mut Vec<Panel<K>>,
     driving: usize,
 ) -> usize {
@@ -198,8 +198,7 @@ fn push_panels<const K: usize>(
             *rule = points(a, b);
             abscissae(a, b, rule.rule(), x);
         }
-        // (Every entry is written by `f`: only new ones are zeroed.)
-        y.resize(x.len(), [0.0; K]);
+        // (Every entry is written by `f`.)
         f(x, &mut y[..x.len()]);
         let mut at = 0;
         for (&(a, b), rule) in group.iter().zip(rules) {
@@ -266,16 +265,27 @@ pub fn integrate_driving<const K: usize>(
     let start: Vec<(f64, f64)> =
         breaks.windows(2).filter(|w| w[1] > w[0]).map(|w| (w[0], w[1])).collect();
     let nodes = NODES * PANELS_AT_ONCE;
-    let (mut x, mut y) = (Vec::with_capacity(nodes), Vec::with_capacity(nodes));
+    // The scratch of the abscissae and the integrand values, kept on the thread from one
+    // integral to the next: neither allocated nor zeroed per design. (Taken out and put
+    // back, so that a nested integral would only find it empty.)
+    let (mut x, mut y) = SCRATCH.take();
+    x.reserve(nodes);
+    if y.len() < nodes * K {
+        y.resize(nodes * K, 0.0);
+    }
+    let ys = y.as_chunks_mut::<K>().0;
     let mut panels: Vec<Panel<K>> = Vec::with_capacity(start.len() + 8);
     let mut evaluations =
-        push_panels(&start, &mut f, &points, (&mut x, &mut y), &mut panels, driving);
-    loop {
+        push_panels(&start, &mut f, &points, (&mut x, &mut *ys), &mut panels, driving);
+    let result = loop {
         let mut total = [0.0; K];
         let mut error = [0.0; K];
         for p in &panels {
             for k in 0..K {
                 total[k] += p.value[k];
+            }
+            // (A passenger's error is not estimated: it stays zero.)
+            for k in 0..driving {
                 error[k] += p.error[k];
             }
         }
@@ -284,7 +294,7 @@ pub fn integrate_driving<const K: usize>(
             std::array::from_fn(|k| total[k].abs().max(floor * largest).max(f64::MIN_POSITIVE));
         let relative = (0..driving).map(|k| error[k] / scale[k]).fold(0.0, f64::max);
         if relative <= tol || panels.len() >= max_panels {
-            return Integral { value: total, relative_error: relative, evaluations };
+            break Integral { value: total, relative_error: relative, evaluations };
         }
         // Halve the panel that contributes most to the worst relative error.
         let worst = (0..panels.len())
@@ -298,8 +308,16 @@ pub fn integrate_driving<const K: usize>(
         let mid = 0.5 * (p.a + p.b);
         let halves = [(p.a, mid), (mid, p.b)];
         evaluations +=
-            push_panels(&halves, &mut f, &points, (&mut x, &mut y), &mut panels, driving);
-    }
+            push_panels(&halves, &mut f, &points, (&mut x, &mut *ys), &mut panels, driving);
+    };
+    SCRATCH.set((x, y));
+    result
+}
+
+thread_local! {
+    /// [`integrate_driving`]'s scratch: abscissae, and integrand values `K` to a node.
+    static SCRATCH: std::cell::Cell<(Vec<f64>, Vec<f64>)> =
+        const { std::cell::Cell::new((Vec::new(), Vec::new())) };
 }
 
 /// [`integrate`] for an integrand of one abscissa at a time.

@@ -18,17 +18,23 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         out: &mut [[Lanes<L>; N]; P],
     ) {
         // The vehicle's case, a core of three under the rest, with the leaf count a
-        // constant: its loops unrolled, no branch on the core's size (the same arithmetic).
-        if N >= MAX_CORE && self.leaves == N - MAX_CORE {
-            self.coordinates_with(omega, inputs, out, N - MAX_CORE)
+        // constant: its loops unrolled, no branch on the core's size (the same arithmetic);
+        // and without inerters M's off-diagonal zeros and the leaves' couplings β + jωγ
+        // constants (the same bits as the general form with them zero, less work).
+        let vehicle = N >= MAX_CORE && self.leaves == N - MAX_CORE;
+        if vehicle && self.plain {
+            self.coordinates_with::<P, L, true>(omega, inputs, out, N - MAX_CORE)
+        } else if vehicle {
+            self.coordinates_with::<P, L, false>(omega, inputs, out, N - MAX_CORE)
         } else {
-            self.coordinates_with(omega, inputs, out, self.leaves)
+            self.coordinates_with::<P, L, false>(omega, inputs, out, self.leaves)
         }
     }
 
-    /// [`FrequencyResponse::coordinates_at`] with `nl` leaves (`self.leaves`).
+    /// [`FrequencyResponse::coordinates_at`] with `nl` leaves (`self.leaves`); `PLAIN` if M
+    /// is diagonal and no leaf's coupling has an inertance.
     #[inline(always)]
-    fn coordinates_with<const P: usize, const L: usize>(
+    fn coordinates_with<const P: usize, const L: usize, const PLAIN: bool>(
         &self,
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],
@@ -37,7 +43,11 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     ) {
         let w2: [f64; L] = omega.map(|w| w * w);
         let entry = |p: usize, q: usize| {
-            let m = self.mm[q][p];
+            let m = match PLAIN {
+                true if p == q => self.m[p],
+                true => 0.0,
+                false => self.mm[q][p],
+            };
             let mut z = Lanes::ZERO;
             for l in 0..L {
                 z.re[l] = (-w2[l]).mul_add(m, self.k[q][p]);
@@ -62,7 +72,8 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         // inerter: then `β − ω²·0` is β to the bit).
         let lambda = |l: usize| {
             let (beta, gamma, mu) = self.link_scale[l];
-            Lanes::new(w2.map(|w2| (-w2).mul_add(mu, beta)), omega.map(|w| w * gamma))
+            let re = if PLAIN { [beta; L] } else { w2.map(|w2| (-w2).mul_add(mu, beta)) };
+            Lanes::new(re, omega.map(|w| w * gamma))
         };
         // The core block (upper triangle over core coordinates), padded to MAX_CORE with
         // an identity: fixed in size, so the loops below are unrolled and nothing N × N is
@@ -84,7 +95,9 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             }
         }
         // Leaves: their pivots, condensed onto the core by a rank-one update each.
-        let mut inv = [Lanes::ZERO; N];
+        // (The first `nl` are written below; NaN, not zero, for the same reason as the
+        // outputs' PSDs in `coherent_psd_lanes_inline`.)
+        let mut inv = [Lanes { re: [f64::NAN; L], im: [f64::NAN; L] }; N];
         for l in 0..nl {
             let d = entry(l, l);
             let n = d.norm_sqr();

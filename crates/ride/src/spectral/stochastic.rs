@@ -31,7 +31,7 @@ use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
 use crate::road::spectrum::RandomRoad;
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
-use crate::spectral::band::{band_integral_ln_driving, in_ln_f};
+use crate::spectral::band::{band_integral_ln_driving, in_ln_f_scaled};
 use crate::spectral::frf::FrequencyResponse;
 use crate::spectral::lanes::Lanes;
 #[cfg(test)]
@@ -134,9 +134,17 @@ impl PreparedRoad {
         peaks: &[(f64, f64)],
         policy: Policy,
     ) -> Integral<K> {
-        self.integrate_with(peaks, policy, |u, out| {
-            in_ln_f(u, out, |f, y| self.integrands_lanes_inline::<Lay, N, O, W, P, K, 4>(frf, f, y))
-        })
+        let kernel = |u: &[f64], out: &mut [[f64; K]]| {
+            in_ln_f_scaled(u, out, |f, y| {
+                self.integrands_lanes_inline::<Lay, N, O, W, P, K, 4>(frf, f, y)
+            })
+        };
+        // (The plain policy a constant where it is the one: its loops unroll.)
+        if policy == Lay::PLAIN {
+            self.integrate_with(peaks, Lay::PLAIN, kernel)
+        } else {
+            self.integrate_with(peaks, policy, kernel)
+        }
     }
 
     /// The paper's car's eighteen integrands ([`PaperLayout`]) for its fifteen-output
@@ -176,9 +184,15 @@ impl PreparedRoad {
         policy: Policy,
     ) -> Integral<K> {
         // SAFETY (of the call): this function runs only where AVX2 and FMA are.
-        self.integrate_with(peaks, policy, |u, out| unsafe {
+        let kernel = |u: &[f64], out: &mut [[f64; K]]| unsafe {
             self.integrands_ln_avx2::<Lay, N, O, W, P, K>(frf, u, out)
-        })
+        };
+        // (The plain policy a constant where it is the one: its loops unroll.)
+        if policy == Lay::PLAIN {
+            self.integrate_with(peaks, Lay::PLAIN, kernel)
+        } else {
+            self.integrate_with(peaks, policy, kernel)
+        }
     }
 
     /// The quadrature over the band in `ln f` with `integrand` for `f·G(f)` at `f = e^u`,
@@ -215,7 +229,7 @@ impl PreparedRoad {
         out: &mut [[f64; K]],
     ) {
         // SAFETY (of the kernel's call): this function runs only where AVX2 and FMA are.
-        in_ln_f(u, out, |f, y| unsafe {
+        in_ln_f_scaled(u, out, |f, y| unsafe {
             self.integrands_lanes_avx2::<Lay, N, O, W, P, K>(frf, f, y)
         })
     }
@@ -276,7 +290,8 @@ impl PreparedRoad {
                     Weight::Wk => g[l] * wk[l],
                     Weight::We => g[l] * we[l],
                 };
-                out[l][k] = if it.rate { weighted * w2[l] } else { weighted };
+                // Times f, of `df = f d(ln f)`.
+                out[l][k] = if it.rate { weighted * w2[l] } else { weighted } * f[l];
             }
         });
     }
