@@ -278,7 +278,28 @@ impl RmsMetric {
 }
 
 impl From<StochasticMetric> for RmsMetric {
+    /// (SPEC §7's ten are the first ten, in their order.)
     fn from(m: StochasticMetric) -> Self {
-        Self::from_code(m.code()).expect("the ten codes are among the twelve")
+        Self::ALL[StochasticMetric::ALL.iter().position(|x| *x == m).expect("one of the ten")]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_papers_codes_are_the_first_of_each_list_in_their_order() {
+        for (k, m) in Metric::ALL.into_iter().enumerate() {
+            assert_eq!(PeakMetric::from(m).code(), m.code());
+            assert_eq!(PeakMetric::ALL[k].paper(), Some(m));
+        }
+        for (k, m) in StochasticMetric::ALL.into_iter().enumerate() {
+            assert_eq!(RmsMetric::from(m).code(), m.code());
+            assert_eq!(RmsMetric::ALL[k].paper(), Some(m));
+        }
+        assert_eq!(PeakMetric::BodyAcceleration.paper(), None);
+        assert_eq!(RmsMetric::from_code("aw_BA"), Some(RmsMetric::WeightedBody));
+        assert_eq!(PeakMetric::from_code("ba"), Some(PeakMetric::BodyAcceleration));
     }
 }

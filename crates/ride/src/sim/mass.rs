@@ -73,7 +73,12 @@ impl<const N: usize> MassMatrix<N> {
     /// From M (column-major); `None` if a dense M is not positive definite.
     #[inline(always)]
     pub fn new(full: &Mat<N, N>) -> Option<Self> {
-        let diagonal: [f64; N] = std::array::from_fn(|i| full[i][i]);
+        // (Loops here and below, not `array::from_fn`: its closure is a call per entry where
+        // it is not inlined, as in the vector code that calls these.)
+        let mut diagonal = [0.0; N];
+        for (i, d) in diagonal.iter_mut().enumerate() {
+            *d = full[i][i];
+        }
         let is_diagonal = (0..N).all(|j| (0..N).all(|i| i == j || full[j][i] == 0.0));
         if is_diagonal {
             return Some(Self { diagonal, dense: None });
@@ -102,7 +107,13 @@ impl<const N: usize> MassMatrix<N> {
     #[inline(always)]
     pub fn mul(&self, v: &[f64; N]) -> [f64; N] {
         match &self.dense {
-            None => std::array::from_fn(|i| self.diagonal[i] * v[i]),
+            None => {
+                let mut y = *v;
+                for (y, m) in y.iter_mut().zip(&self.diagonal) {
+                    *y *= m;
+                }
+                y
+            }
             Some(m) => crate::linear::mul(m, v),
         }
     }
@@ -140,9 +151,13 @@ impl<const N: usize> MassMatrix<N> {
     pub fn normalised(&self, x: &Mat<N, N>) -> Mat<N, N> {
         let m = &self.diagonal;
         if self.dense.is_none() {
-            return std::array::from_fn(|j| {
-                std::array::from_fn(|i| x[j][i] / (m[i] * m[j]).sqrt())
-            });
+            let mut out = *x;
+            for (j, col) in out.iter_mut().enumerate() {
+                for (i, v) in col.iter_mut().enumerate() {
+                    *v /= (m[i] * m[j]).sqrt();
+                }
+            }
+            return out;
         }
         // Y = L⁻¹ X column by column; then L⁻¹ Yᵀ = L⁻¹ X L⁻ᵀ (X symmetric).
         let l = self.factor();

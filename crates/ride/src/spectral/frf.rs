@@ -351,6 +351,11 @@ fn one_geometry<const N: usize>(
         let mu = if gc[r] == 0.0 { 0.0 } else { gm[r] / gc[r] };
         return proportional(&gm, mu, &gc).then_some(((0.0, 1.0, mu), gc));
     }
-    let (gamma, mu) = (gc[r] / gk[r], gm[r] / gk[r]);
+    let gamma = gc[r] / gk[r];
+    if gm.iter().all(|v| *v == 0.0) {
+        // (No inertance: μ = 0, its test trivial.)
+        return proportional(&gc, gamma, &gk).then_some(((1.0, gamma, 0.0), gk));
+    }
+    let mu = gm[r] / gk[r];
     (proportional(&gc, gamma, &gk) && proportional(&gm, mu, &gk)).then_some(((1.0, gamma, mu), gk))
 }

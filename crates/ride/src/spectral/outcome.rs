@@ -7,7 +7,7 @@
 use crate::model::{Family, RmsMetric, Signal, MAX_WHEELS};
 use crate::outputs::{RideOutput, RIDE_OUTPUTS};
 use crate::spectral::layouts::{Integrand, Layout, Weight};
-use crate::spectral::metrics::{StochasticMetric, StochasticMetrics, AV_FACTORS};
+use crate::spectral::metrics::{StochasticMetrics, AV_FACTORS};
 
 /// One wheel's RMS values on a random road.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -26,6 +26,7 @@ pub struct WheelRms {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelStochastic {
     family: Family,
+    /// By [`RmsMetric`] (those the family lacks are never read).
     metrics: [f64; RmsMetric::ALL.len()],
     wheels: [WheelRms; MAX_WHEELS],
     /// σ' of the seat strut's deflection (the RMS of its velocity), m/s, where the model has
@@ -98,11 +99,14 @@ impl ModelStochastic {
         let (fp, fr) = AV_FACTORS;
         by[RmsMetric::ComfortTotal as usize] =
             (aw * aw + (fp * aw_pa).powi(2) + (fr * aw_ra).powi(2)).sqrt();
-        let mut metrics = [0.0; RmsMetric::ALL.len()];
-        for (v, m) in metrics.iter_mut().zip(f.rms_metrics()) {
-            *v = by[*m as usize];
+        Self {
+            family: f,
+            metrics: by,
+            wheels,
+            seat_deflection_velocity,
+            relative_error,
+            frequencies,
         }
-        Self { family: f, metrics, wheels, seat_deflection_velocity, relative_error, frequencies }
     }
 
     /// The family.
@@ -112,13 +116,12 @@ impl ModelStochastic {
 
     /// The value of a metric, if the family has it.
     pub fn metric(&self, m: RmsMetric) -> Option<f64> {
-        let k = self.family.rms_metrics().iter().position(|x| *x == m)?;
-        Some(self.metrics[k])
+        self.family.rms_metrics().contains(&m).then(|| self.metrics[m as usize])
     }
 
     /// The family's metrics with their values, in file order.
     pub fn metrics(&self) -> impl Iterator<Item = (RmsMetric, f64)> + '_ {
-        self.family.rms_metrics().iter().copied().zip(self.metrics)
+        self.family.rms_metrics().iter().map(|&m| (m, self.metrics[m as usize]))
     }
 
     /// SPEC §7's ten metrics and the RMS values of the fifteen ride outputs of
@@ -127,9 +130,11 @@ impl ModelStochastic {
         if self.family != Family::FullSeat {
             return None;
         }
-        let m = |x: RmsMetric| self.metric(x).expect("full-seat has all twelve");
-        let metrics =
-            StochasticMetrics::from_array(StochasticMetric::ALL.map(|s| m(RmsMetric::from(s))));
+        // (SPEC §7's ten are the first ten of RmsMetric's, in order.)
+        let m = |x: RmsMetric| self.metrics[x as usize];
+        let mut ten = [0.0; 10];
+        ten.copy_from_slice(&self.metrics[..10]);
+        let metrics = StochasticMetrics::from_array(ten);
         let mut rms = [0.0; RIDE_OUTPUTS];
         for (r, o) in rms.iter_mut().zip(RideOutput::ALL) {
             *r = match o {

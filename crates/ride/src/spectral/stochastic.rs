@@ -280,20 +280,24 @@ impl PreparedRoad {
         let g = frf.track_psd_lanes_inline(&omega, &inputs, &gamma, &gt);
         let (wk, we) = (self.wk.lanes(f), self.we.lanes(f));
         let w2 = omega.map(|w| w * w);
-        // Integrand by integrand, unrolled (each one's table entry a constant).
-        unrolled!(K, |k| {
-            let it = Lay::INTEGRANDS[k];
-            let g = &g[it.output];
-            for l in 0..L {
+        // Lane by lane, integrand by integrand (unrolled: each one's table entry a constant),
+        // then each lane's row times f, of `df = f d(ln f)` (contiguous: vector code).
+        for (l, out) in out.iter_mut().enumerate() {
+            let mut y = [0.0; K];
+            unrolled!(K, |k| {
+                let it = Lay::INTEGRANDS[k];
+                let g = g[it.output][l];
                 let weighted = match it.weight {
-                    Weight::Plain => g[l],
-                    Weight::Wk => g[l] * wk[l],
-                    Weight::We => g[l] * we[l],
+                    Weight::Plain => g,
+                    Weight::Wk => g * wk[l],
+                    Weight::We => g * we[l],
                 };
-                // Times f, of `df = f d(ln f)`.
-                out[l][k] = if it.rate { weighted * w2[l] } else { weighted } * f[l];
+                y[k] = if it.rate { weighted * w2[l] } else { weighted };
+            });
+            for (o, y) in out.iter_mut().zip(y) {
+                *o = y * f[l];
             }
-        });
+        }
     }
 }
 
