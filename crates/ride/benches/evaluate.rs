@@ -1,11 +1,14 @@
 //! Benchmarks of one design's full evaluation (all six metrics) on the paper's roads, the
 //! average over 400 random designs, batch throughput on one and two threads, and the ten
-//! stochastic metrics of SPEC §7 on a class C road.
+//! stochastic metrics of SPEC §7 on a class C road; the quarter and half car's design W
+//! (their models' peaks on the step, their stochastic metrics on class C), and the paper's
+//! car through the model layer.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
+use ride::model::{Family, Model};
 use ride::{evaluate, Design, DesignBounds, Road, SimOptions, Vehicle};
 
 fn designs(n: usize) -> Vec<Design> {
@@ -23,6 +26,17 @@ fn single(c: &mut Criterion) {
     ] {
         g.bench_function(BenchmarkId::new("design_w", name), |b| {
             b.iter(|| evaluate(&v, &Design::W, &road, SimOptions::default()).unwrap())
+        });
+    }
+    let step = Road::paper_step();
+    for (name, family) in [
+        ("quarter_w", Family::Quarter),
+        ("half_w", Family::Half),
+        ("full_seat_w", Family::FullSeat),
+    ] {
+        let w = Model::new(family);
+        g.bench_function(BenchmarkId::new(name, "step"), |b| {
+            b.iter(|| w.peaks(&step, SimOptions::default()).unwrap())
         });
     }
     g.finish();
@@ -57,6 +71,16 @@ fn stochastic(c: &mut Criterion) {
     g.bench_function("design_w/class_c", |b| {
         b.iter(|| stochastic(&v, &Design::W, &road).unwrap().metrics)
     });
+    for (name, family) in [
+        ("quarter_w", Family::Quarter),
+        ("half_w", Family::Half),
+        ("full_seat_w", Family::FullSeat),
+    ] {
+        let w = Model::new(family);
+        g.bench_function(BenchmarkId::new(name, "class_c"), |b| {
+            b.iter(|| w.stochastic(&road).unwrap().frequencies)
+        });
+    }
     let ds = designs(100);
     g.throughput(Throughput::Elements(ds.len() as u64));
     g.bench_function("random_100/class_c", |b| {

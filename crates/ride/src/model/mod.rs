@@ -35,6 +35,7 @@ mod params;
 mod response;
 mod signals;
 mod statics;
+mod tables;
 
 pub use design::DesignVariables;
 pub use evaluate::{ModelComfort, ModelPeaks};

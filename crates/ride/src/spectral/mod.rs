@@ -8,6 +8,7 @@ pub mod band;
 mod coherence;
 mod dense;
 pub mod frf;
+mod kernel;
 pub mod lanes;
 mod layouts;
 mod metrics;
@@ -17,6 +18,7 @@ mod peaks;
 mod prepared;
 pub mod quadrature;
 mod reference;
+mod rules;
 mod solve;
 pub mod stochastic;
 pub mod synthesis;
@@ -40,5 +42,7 @@ pub use weighting::Weighting;
 
 #[cfg(test)]
 mod accuracy_tests;
+#[cfg(test)]
+mod layout_tests;
 #[cfg(test)]
 mod tests;
