@@ -67,9 +67,11 @@ fn the_peak_estimates_lie_within_ten_percent_of_the_undamped_modes() {
 
 #[test]
 fn every_family_and_its_passengers_are_within_1e_4_of_the_converged_reference() {
-    // The issue asks the passengers (the deflection velocities; the paper's car's body
-    // acceleration) within 10⁻⁴ of their RMS values; the driving integrands are held to the
-    // same. 1000 cases of each (the example passenger_accuracy): worst 5.9·10⁻⁵.
+    // The passengers (the deflection velocities; the paper's car's body acceleration)
+    // within 10⁻⁴ of their RMS values, the driving integrands here too. Over 1000 cases of
+    // each (the example passenger_accuracy): passengers worst 7.0·10⁻⁵ (the paper's car's
+    // rms_BA), driving 9.3·10⁻⁵ but for the paper's car's 1.1·10⁻⁴ (its rms_RA at 5.8 m/s,
+    // as it has always been; the other test above holds it to 3·10⁻⁴).
     use crate::model::Family;
     for family in Family::ALL {
         for extras in [false, true] {
