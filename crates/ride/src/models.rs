@@ -76,10 +76,15 @@ impl FullCar {
     pub fn new(vehicle: &Vehicle, design: &Design) -> Result<Self, RideError> {
         vehicle.validate()?;
         design.validate()?;
+        Ok(Self::checked(vehicle, design))
+    }
+
+    /// [`FullCar::new`] of a vehicle and a design already validated.
+    pub(crate) fn checked(vehicle: &Vehicle, design: &Design) -> Self {
         // Valid by construction from a valid vehicle and design; the simulator and the modal
         // analysis validate every mechanism they are given.
         let mechanism = Model::paper(vehicle, design).mechanism();
-        Ok(Self { vehicle: *vehicle, design: *design, mechanism })
+        Self { vehicle: *vehicle, design: *design, mechanism }
     }
 
     /// The `full-seat` model of this car.

@@ -30,29 +30,55 @@ use crate::error::{non_negative, positive, RideError};
 
 pub use assembly::StateSpace;
 
-/// A point of the mechanism: its vertical displacement is `Σ coef · q[index]`.
-#[derive(Debug, Clone, PartialEq)]
+/// The most coordinates one point moves with: a rigid body's heave, pitch and roll, and one
+/// more.
+pub const MAX_POINT_TERMS: usize = 4;
+
+/// A point of the mechanism: its vertical displacement is `Σ coef · q[index]`. (Its terms
+/// inline, not on the heap: a design's mechanism is built per evaluation.)
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Point {
-    /// `(coordinate index, coefficient)` pairs; the coefficient is a lever arm in m for a
-    /// rotation coordinate and 1 for a translation.
-    pub terms: Vec<(usize, f64)>,
+    /// `(coordinate index, coefficient)` pairs, the first `len` used; the coefficient is a
+    /// lever arm in m for a rotation coordinate and 1 for a translation.
+    terms: [(usize, f64); MAX_POINT_TERMS],
+    len: usize,
 }
 
 impl Point {
+    /// The point of the given terms (at most [`MAX_POINT_TERMS`]).
+    pub fn new(terms: &[(usize, f64)]) -> Result<Self, RideError> {
+        if terms.len() > MAX_POINT_TERMS {
+            return Err(RideError::InvalidModel(format!(
+                "a point of {} terms: at most {MAX_POINT_TERMS}",
+                terms.len()
+            )));
+        }
+        let mut p = Self { terms: [(0, 0.0); MAX_POINT_TERMS], len: terms.len() };
+        p.terms[..terms.len()].copy_from_slice(terms);
+        Ok(p)
+    }
+
+    /// `(coordinate index, coefficient)` of each term.
+    pub fn terms(&self) -> &[(usize, f64)] {
+        &self.terms[..self.len]
+    }
+
     /// The point that moves with coordinate `index` alone.
     pub fn coordinate(index: usize) -> Self {
-        Self { terms: vec![(index, 1.0)] }
+        let mut terms = [(0, 0.0); MAX_POINT_TERMS];
+        terms[0] = (index, 1.0);
+        Self { terms, len: 1 }
     }
 
     /// A point of a rigid body with heave `z`, pitch `θ` and roll `φ` coordinates at
     /// longitudinal offset `l` and lateral offset `s` (m): `u = z + l·θ + s·φ`.
     pub fn on_body(heave: usize, pitch: usize, roll: usize, l: f64, s: f64) -> Self {
-        Self { terms: vec![(heave, 1.0), (pitch, l), (roll, s)] }
+        Self { terms: [(heave, 1.0), (pitch, l), (roll, s), (0, 0.0)], len: 3 }
     }
 
     /// A point of a rigid body in the pitch plane: `u = z + l·θ`.
     pub fn on_beam(heave: usize, pitch: usize, l: f64) -> Self {
-        Self { terms: vec![(heave, 1.0), (pitch, l)] }
+        Self { terms: [(heave, 1.0), (pitch, l), (0, 0.0), (0, 0.0)], len: 2 }
     }
 
     /// The point's displacement as a row vector over `n` coordinates.
@@ -64,7 +90,7 @@ impl Point {
 
     /// Adds `sign ×` the point's row to `g`.
     fn add_into(&self, g: &mut [f64], sign: f64) {
-        for &(i, c) in &self.terms {
+        for &(i, c) in self.terms() {
             g[i] += sign * c;
         }
     }
@@ -177,7 +203,7 @@ impl Mechanism {
         }
         let bad = |v: f64| !(v.is_finite() && v >= 0.0);
         let points = |name: &str, points: [&Point; 2]| {
-            for &(i, c) in points.into_iter().flat_map(|p| &p.terms) {
+            for &(i, c) in points.into_iter().flat_map(|p| p.terms()) {
                 if i >= n || !c.is_finite() {
                     return Err(RideError::InvalidModel(format!(
                         "{name} refers to coordinate {i} with coefficient {c}"

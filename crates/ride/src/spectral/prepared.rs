@@ -3,6 +3,8 @@
 //! delay `τ = (a+b)/v`, the coherence's argument `x = 2π n d = f·(2π d/v)` and its table, and
 //! the ISO 2631 weightings' powers and poles.
 
+use std::sync::OnceLock;
+
 use num_complex::Complex64;
 
 use crate::error::RideError;
@@ -14,6 +16,21 @@ use crate::spectral::coherence::{isotropic_table, IsotropicTable};
 use crate::spectral::stochastic::FullCarResponse;
 use crate::vehicle::Vehicle;
 use crate::weighting::{PowerForm, Weighting};
+
+/// The ISO 2631 weightings' powers (Wk, We) and their poles in `ln f`, formed once per
+/// process (they depend on nothing).
+fn weightings() -> &'static (PowerForm, PowerForm, ([(f64, f64); 8], usize)) {
+    static WEIGHTINGS: OnceLock<(PowerForm, PowerForm, ([(f64, f64); 8], usize))> = OnceLock::new();
+    WEIGHTINGS.get_or_init(|| {
+        let (wk, we) = (Weighting::Wk.power_form(), Weighting::We.power_form());
+        let mut poles = ([(0.0, 0.0); 8], 0);
+        for (slot, pole) in poles.0.iter_mut().zip(wk.poles().chain(we.poles())) {
+            *slot = pole_in_ln_f(pole);
+            poles.1 += 1;
+        }
+        (wk, we, poles)
+    })
+}
 
 /// A random road prepared for one vehicle: the band, the delay, the track width.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,12 +72,7 @@ impl PreparedRoad {
     /// The road prepared for a wheelbase and a track width (m), the road already checked.
     fn with_geometry(road: &RandomRoad, wheelbase: f64, track: f64) -> Self {
         let (v, w) = (road.speed, road.spectrum.waviness);
-        let (wk, we) = (Weighting::Wk.power_form(), Weighting::We.power_form());
-        let mut weighting_poles = ([(0.0, 0.0); 8], 0);
-        for (slot, pole) in weighting_poles.0.iter_mut().zip(wk.poles().chain(we.poles())) {
-            *slot = pole_in_ln_f(pole);
-            weighting_poles.1 += 1;
-        }
+        let &(wk, we, weighting_poles) = weightings();
         Self {
             road: *road,
             delay: wheelbase / v,

@@ -95,7 +95,9 @@ pub fn stochastic(
     road: &RandomRoad,
 ) -> Result<StochasticEvaluation, RideError> {
     let prepared = PreparedRoad::new(vehicle, road)?;
-    stochastic_on(&prepared, &FullCar::new(vehicle, design)?)
+    // (The vehicle checked once: the road's preparation checked it.)
+    design.validate()?;
+    stochastic_on(&prepared, &FullCar::checked(vehicle, design))
 }
 
 /// [`stochastic`] on a prepared road (the vehicle it was prepared for): the `full-seat`
