@@ -27,6 +27,15 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
     result.map_err(|e| Error::io("write", path, e))
 }
 
+/// Writes one line to stderr (progress, what was written): a stderr that cannot be written
+/// (`2>/dev/full`) is an error, never a panic.
+pub fn note(line: &str) -> Result<()> {
+    let mut err = std::io::stderr().lock();
+    writeln!(err, "{line}")
+        .and_then(|()| err.flush())
+        .map_err(|e| Error::io("write", Path::new("stderr"), e))
+}
+
 /// Reads a whole regular file of at most `max` bytes. A missing file, a directory or device
 /// (`/dev/zero`), or a file over the limit is bad input naming the path and the limit.
 pub fn read_limited(path: &Path, max: u64) -> Result<Vec<u8>> {
@@ -67,38 +76,43 @@ pub fn is_temporary(name: &str) -> bool {
 
 /// A plain-text table: the first column left-aligned, the others right-aligned.
 pub fn text_table(header: &[String], rows: &[Vec<String>]) -> String {
-    let cols = header.len();
-    let width: Vec<usize> = (0..cols)
-        .map(|c| {
-            rows.iter()
-                .map(|r| r[c].chars().count())
-                .chain([header[c].chars().count()])
-                .max()
-                .unwrap_or(0)
-        })
-        .collect();
-    let line = |cells: &[String]| {
-        let mut s = String::new();
-        for (c, cell) in cells.iter().enumerate() {
-            let pad = " ".repeat(width[c] - cell.chars().count());
-            if c == 0 {
-                s.push_str(cell);
-                s.push_str(&pad);
-            } else {
-                s.push_str("  ");
-                s.push_str(&pad);
-                s.push_str(cell);
-            }
-        }
-        s.trim_end().to_string()
-    };
-    let mut out = line(header);
-    out.push('\n');
+    let widths = text_table_widths(header, rows.iter().cloned());
+    let mut out = text_table_line(header, &widths);
     for r in rows {
-        out.push_str(&line(r));
-        out.push('\n');
+        out.push_str(&text_table_line(r, &widths));
     }
     out
+}
+
+/// The width of each column of a [`text_table`]: its widest cell, the header's included
+/// (the rows are looked at one by one, so a table of a million rows need not be held).
+pub fn text_table_widths(header: &[String], rows: impl Iterator<Item = Vec<String>>) -> Vec<usize> {
+    let mut width: Vec<usize> = header.iter().map(|h| h.chars().count()).collect();
+    for r in rows {
+        for (w, cell) in width.iter_mut().zip(&r) {
+            *w = (*w).max(cell.chars().count());
+        }
+    }
+    width
+}
+
+/// One line of a [`text_table`] with the given column widths, ending in a newline.
+pub fn text_table_line(cells: &[String], width: &[usize]) -> String {
+    let mut s = String::new();
+    for (c, cell) in cells.iter().enumerate() {
+        let pad = " ".repeat(width[c].saturating_sub(cell.chars().count()));
+        if c == 0 {
+            s.push_str(cell);
+            s.push_str(&pad);
+        } else {
+            s.push_str("  ");
+            s.push_str(&pad);
+            s.push_str(cell);
+        }
+    }
+    let mut line = s.trim_end().to_string();
+    line.push('\n');
+    line
 }
 
 /// A number with `sig` significant digits, without exponent for the ranges we print.
@@ -121,6 +135,19 @@ pub fn exact(v: f64) -> String {
 
 /// A number for a message: plain where it reads well, `1e300`-style where it is extreme.
 pub use ride::error::shown;
+
+/// Input shown in a message: at most 60 characters of it (and a count of the rest), control
+/// characters escaped, so a message never echoes a file or a key whole.
+pub fn excerpt(text: &str) -> String {
+    const MAX: usize = 60;
+    let shown: String = text.chars().take(MAX).flat_map(char::escape_debug).collect();
+    let total = text.chars().count();
+    if total > MAX {
+        format!("{shown}… ({} more characters)", total - MAX)
+    } else {
+        shown
+    }
+}
 
 /// Escapes text for HTML element content and attribute values.
 pub fn html_escape(s: &str) -> String {

@@ -182,14 +182,14 @@ fn bad_input_is_one_clear_error_with_exit_code_2_and_no_output() {
     ];
     let mut neg = w.to_vec();
     neg.extend(["--c-seat", "-615"]);
-    check(sim(&neg), "c_seat = -615");
+    check(sim(&neg), "'-615' for '--c-seat");
     let mut nan = w.to_vec();
     nan.extend(["--c-seat", "NaN"]);
-    check(sim(&nan), "c_seat = NaN");
+    check(sim(&nan), "'NaN' for '--c-seat");
     let mut neg_k = w.to_vec();
     neg_k[1] = "-1";
     neg_k.extend(["--c-seat", "615"]);
-    check(sim(&neg_k), "k_front = -1");
+    check(sim(&neg_k), "'-1' for '--k-front");
     check(sim(&w), "--c-seat is missing");
     // CSV designs: a missing field and a non-numeric one, named with their line.
     write(d, "missing.csv", "k_front,k_rear,c_front,c_rear,k_seat,c_seat\n96861,52310,2460,2281,98935,615\n96861,52310,,2281,98935,615\n");
@@ -216,6 +216,49 @@ fn bad_input_is_one_clear_error_with_exit_code_2_and_no_output() {
     write(d, "back.csv", "distance,height\n0,0\n2,0.01\n1,0.0\n");
     check(sim(&["--design", "w", "--road", "back.csv"]), "increase strictly");
     check(sim(&["--design", "w", "--road", "nowhere"]), "expected step, bumps-low, bumps-high");
-    check(sim(&["--design", "w", "--speed", "0"]), "road.speed = 0");
+    check(sim(&["--design", "w", "--speed", "0"]), "'0' for '--speed");
     check(sim(&["--design", "q"]), "unknown design \"q\"");
+}
+
+/// Every subcommand's `--help` ends with example command lines, and `report` says what it
+/// wrote (it used to print nothing when it succeeded).
+#[test]
+fn help_pages_end_with_examples_and_report_says_what_it_wrote() {
+    for cmd in [
+        "evaluate",
+        "simulate",
+        "modes",
+        "road",
+        "frf",
+        "reproduce",
+        "optimize",
+        "report",
+        "config",
+    ] {
+        let o = common::run_ok(&[cmd, "--help"]);
+        let text = String::from_utf8_lossy(&o.stdout);
+        let tail = text.trim_end().rsplit_once("Examples:").map(|(_, t)| t).unwrap_or("");
+        assert!(
+            tail.lines().any(|l| l.trim_start().starts_with(&format!("suspopt {cmd}"))),
+            "{cmd} --help has no example at its end:\n{text}"
+        );
+    }
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("o");
+    let o = out.to_str().unwrap();
+    common::run_ok(&[
+        "optimize",
+        "--objectives",
+        "SA,TF",
+        "--pop",
+        "8",
+        "--generations",
+        "2",
+        "--quiet",
+        "--out",
+        o,
+    ]);
+    let r = common::run_ok(&["report", o]);
+    let said = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(said.trim(), format!("wrote {}", out.join("report.html").display()));
 }

@@ -7,6 +7,8 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 
 mod common;
+#[path = "hostile/findings.rs"]
+mod findings;
 #[path = "hostile/random.rs"]
 mod random;
 use common::{bin, run_ok, snapshot};
@@ -257,8 +259,8 @@ fn flag_cases() -> Vec<Case> {
                 args.push(f);
                 args.push(if f == flag { v } else { "90000" });
             }
-            let name = flag.trim_start_matches("--").replace('-', "_");
-            let expect = if v == "abc" || v.is_empty() { flag.to_string() } else { name };
+            // Every value is checked as it is parsed, by the flag's name.
+            let expect = flag.to_string();
             out.push(Case {
                 name: format!("{flag} {v:?}"),
                 args: args.iter().map(|s| s.to_string()).collect(),
@@ -279,7 +281,7 @@ fn flag_cases() -> Vec<Case> {
         ("unknown command", vec!["frobnicate".to_string()], "frobnicate"),
         ("unknown flag", with_w("evaluate", &["--bogus"]), "--bogus"),
         ("unknown design", vec!["evaluate".into(), "--design".into(), "q".into()], "\"q\""),
-        ("design and flags", with_w("evaluate", &["--k-front", "1"]), "--design"),
+        ("design and flags", with_w("evaluate", &["--k-front", "1000"]), "--design"),
         (
             "five of six flags",
             [
@@ -359,12 +361,12 @@ fn flag_cases() -> Vec<Case> {
                 "--pop".into(),
                 "2147483648".into(),
             ],
-            "population",
+            "--pop",
         ),
         (
             "optimize pop 3",
             vec!["optimize".into(), "--out".into(), "o".into(), "--pop".into(), "3".into()],
-            "population",
+            "--pop",
         ),
         (
             "optimize generations 1e11",
@@ -599,6 +601,7 @@ fn every_bad_flag_value_and_file_is_refused_in_one_line_with_nothing_written() {
         file_cases(),
         random::random_cases(),
         random::scenario_cases(),
+        findings::finding_cases(),
     ]
     .into_iter()
     .flatten()

@@ -16,8 +16,9 @@ use serde::{Deserialize, Deserializer, Serialize};
 
 pub use defaults::{DEFAULT_CONFIG, DEFAULT_STUDY};
 pub use settings::{
-    AlgorithmChoice, Knee, OptimizeSettings, Scheme, StudySettings, DEFAULT_GENERATIONS,
-    MAX_GENERATIONS, MAX_POPULATION, MAX_SEED, PAPER_PAIRS,
+    check_generations, check_partitions, check_population, check_seed, AlgorithmChoice, Knee,
+    Named, OptimizeSettings, Scheme, StudySettings, DEFAULT_GENERATIONS, MAX_GENERATIONS,
+    MAX_PARTITIONS, MAX_POPULATION, MAX_SEED, PAPER_PAIRS,
 };
 
 use crate::error::{Error, Result};
@@ -161,23 +162,34 @@ fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].matches('\n').count() + 1
 }
 
-/// Prefixes a `road.KEY: …` message with the line where KEY is set in the `[road]` (or
-/// `[road.profile]`) section of `text`, when it is there: the road's table is read as a
-/// value, which keeps no positions.
-fn with_line_of_road_key(text: &str, message: String) -> String {
-    let Some(rest) = message.strip_prefix("road.") else { return message };
-    let key = rest.split([':', ' ', '.', '[']).find(|k| !k.is_empty() && *k != "profile");
-    let Some(key) = key else { return message };
-    let mut in_road = false;
-    for (k, line) in text.lines().enumerate() {
-        let t = line.trim();
-        if t.starts_with('[') {
-            in_road = t == "[road]" || t == "[road.profile]";
-        } else if in_road && t.split('=').next().map(str::trim) == Some(key) {
-            return format!("line {}: {message}", k + 1);
-        }
+/// The line (1-based) of configuration key `key` (dotted, `road.count` or
+/// `road.profile.count`) in `text`, from the parser's spans: the road's table is read as a
+/// value, which keeps none, so its keys are looked up here when one is at fault.
+fn line_of_key(text: &str, key: &str) -> Option<usize> {
+    use std::collections::BTreeMap;
+    use toml::Spanned;
+    #[derive(Deserialize, Default)]
+    struct Profile {
+        #[serde(default)]
+        profile: BTreeMap<String, Spanned<toml::Value>>,
     }
-    message
+    #[derive(Deserialize)]
+    struct Top<T> {
+        road: T,
+    }
+    let parts: Vec<&str> = key.split('.').collect();
+    let span = match parts[..] {
+        ["road", "profile", k, ..] => {
+            let t: Top<Profile> = toml::from_str(text).ok()?;
+            t.road.profile.get(k.split('[').next()?)?.span()
+        }
+        ["road", k, ..] => {
+            let t: Top<BTreeMap<String, Spanned<toml::Value>>> = toml::from_str(text).ok()?;
+            t.road.get(k.split('[').next()?)?.span()
+        }
+        _ => return None,
+    };
+    Some(line_of(text, span.start))
 }
 
 impl Config {
@@ -224,7 +236,10 @@ impl Config {
             Error::input(format!("{}{key}{msg}", at.unwrap_or_default()))
         })?;
         let road = RoadConfig::from_table(s.road, base, "road").map_err(|e| match e {
-            Error::Input(m) => Error::input(with_line_of_road_key(text, m)),
+            Error::Key { key, message } => match line_of_key(text, &key) {
+                Some(line) => Error::input(format!("line {line}: {message}")),
+                None => Error::input(message),
+            },
             e => e,
         })?;
         let c = Config {
@@ -246,29 +261,25 @@ impl Config {
         &self.road.road
     }
 
-    /// Checks the vehicle, the bounds, the road and the study settings.
+    /// Checks the vehicle, the bounds, the road, the scenarios' declarations and the study
+    /// settings.
     pub fn validate(&self) -> Result<()> {
         self.vehicle.validate()?;
+        crate::scenarios::check_seat(&self.vehicle, "vehicle")?;
+        crate::scenarios::check_declarations(&self.scenarios)?;
         self.bounds.validate()?;
         self.road().validate(self.vehicle.tyre_damping)?;
         let s = &self.study;
-        if !(4..=MAX_POPULATION).contains(&s.population) {
-            return Err(Error::input(format!(
-                "population = {} (--pop, [study] population): expected 4 to {MAX_POPULATION}",
-                s.population
-            )));
-        }
-        if !(1..=MAX_GENERATIONS).contains(&s.generations) {
-            return Err(Error::input(format!(
-                "generations = {} (--generations, [study] generations): expected 1 to {MAX_GENERATIONS}",
-                s.generations
-            )));
-        }
-        if s.seed > MAX_SEED {
-            return Err(Error::input(format!(
-                "seed = {} (--seed, [study] seed): expected 0 to {MAX_SEED} = 2^53 - 1 (study k uses seed + k; every JSON reader keeps such seeds exact)",
-                s.seed
-            )));
+        let study = |key: &str, v: u64, check: fn(u64) -> std::result::Result<u64, String>| {
+            check(v)
+                .map(|_| ())
+                .map_err(|e| Error::input(format!("study.{key} = {v}: expected {e}")))
+        };
+        study("population", s.population as u64, |n| check_population(n).map(|n| n as u64))?;
+        study("generations", s.generations as u64, |n| check_generations(n).map(|n| n as u64))?;
+        study("seed", s.seed, check_seed)?;
+        if let Some(p) = s.partitions {
+            study("partitions", p as u64, |n| check_partitions(n).map(|n| n as u64))?;
         }
         for m in Metric::ALL {
             let w = s.weights.get(m);
@@ -307,6 +318,13 @@ impl Config {
                 return Err(Error::input(format!(
                     "study.pairs[{k}] = [{0:?}, {0:?}]: expected two different metrics",
                     a.code()
+                )));
+            }
+            if let Some(j) = s.pairs[..k].iter().position(|p| p == &[*a, *b]) {
+                return Err(Error::input(format!(
+                    "study.pairs[{k}] = [{:?}, {:?}] repeats study.pairs[{j}]: each pair is one study with its own files; list it once",
+                    a.code(),
+                    b.code()
                 )));
             }
         }

@@ -32,6 +32,19 @@ impl CsvFile {
     /// row with another number of fields than the header is an error naming the file (and
     /// line).
     pub fn read(path: &Path) -> Result<Self> {
+        let mut rows = Vec::new();
+        let mut file = Self::stream(path, |row| {
+            rows.push((row.line, row.cells.to_vec()));
+            Ok(())
+        })?;
+        file.rows = rows;
+        Ok(file)
+    }
+
+    /// Reads `path` row by row without keeping the rows: `each` sees every row in file
+    /// order (for files of a million designs). Checks and errors as [`CsvFile::read`]; the
+    /// file returned holds the header alone.
+    pub fn stream(path: &Path, mut each: impl FnMut(&Row<'_>) -> Result<()>) -> Result<Self> {
         let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
             std::io::ErrorKind::NotFound => Error::damaged(path, "the file is missing"),
             _ => Error::io("read", path, e),
@@ -61,13 +74,37 @@ impl CsvFile {
         if header.iter().all(|h| h.is_empty()) {
             return Err(damaged("no header line".into()));
         }
-        let mut rows = Vec::new();
-        for rec in reader.records() {
-            let rec = rec.map_err(|e| damaged(csv_message(&e)))?;
-            let line = rec.position().map_or(0, |p| p.line() as usize);
-            rows.push((line, rec.iter().map(|c| c.trim().to_string()).collect()));
+        for (k, h) in header.iter().enumerate() {
+            if let Some(j) = header[..k].iter().position(|o| o == h) {
+                return Err(damaged(format!(
+                    "the column {} appears twice in the header (columns {} and {}); each column once",
+                    crate::output::excerpt(h),
+                    j + 1,
+                    k + 1
+                )));
+            }
         }
-        Ok(Self { path: path.to_path_buf(), header, rows })
+        if header.len() == 1 && header[0].contains(';') {
+            return Err(damaged(format!(
+                "the header {} has one column: the fields must be separated by commas, not semicolons",
+                crate::output::excerpt(&header[0])
+            )));
+        }
+        let file = Self { path: path.to_path_buf(), header, rows: Vec::new() };
+        let mut record = csv::StringRecord::new();
+        let mut cells: Vec<String> = Vec::new();
+        loop {
+            match reader.read_record(&mut record) {
+                Ok(false) => break,
+                Ok(true) => {}
+                Err(e) => return Err(damaged(csv_message(&e))),
+            }
+            let line = record.position().map_or(0, |p| p.line() as usize);
+            cells.clear();
+            cells.extend(record.iter().map(|c| c.trim().to_string()));
+            each(&Row { file: &file, line, cells: &cells })?;
+        }
+        Ok(file)
     }
 
     /// The file's path.
@@ -122,6 +159,11 @@ impl CsvFile {
 }
 
 impl Row<'_> {
+    /// The file's column names.
+    pub fn header(&self) -> &[String] {
+        &self.file.header
+    }
+
     /// The line of the file this row is on.
     pub fn line(&self) -> usize {
         self.line
@@ -150,7 +192,10 @@ impl Row<'_> {
             Ok(v) if v.is_finite() => Ok(v),
             Ok(v) => Err(self.damaged(format!("field {name} = {v} is not finite"))),
             Err(_) if cell.is_empty() => Err(self.damaged(format!("field {name} is missing"))),
-            Err(_) => Err(self.damaged(format!("field {name} = {cell:?} is not a number"))),
+            Err(_) => Err(self.damaged(format!(
+                "field {name} = \"{}\" is not a number",
+                crate::output::excerpt(cell)
+            ))),
         }
     }
 
@@ -163,7 +208,10 @@ impl Row<'_> {
     pub fn count_of(&self, name: &str) -> Result<usize> {
         let cell = self.text_of(name)?;
         cell.parse().map_err(|_| {
-            self.damaged(format!("field {name} = {cell:?} is not a whole number >= 0"))
+            self.damaged(format!(
+                "field {name} = \"{}\" is not a whole number >= 0",
+                crate::output::excerpt(cell)
+            ))
         })
     }
 
@@ -185,6 +233,6 @@ fn csv_message(e: &csv::Error) -> String {
             format!("{line}{len} fields where the header has {expected_len}")
         }
         csv::ErrorKind::Utf8 { .. } => format!("{line}not UTF-8 text"),
-        _ => format!("{line}{}", e.to_string().replace('\n', " ")),
+        _ => format!("{line}{}", crate::output::excerpt(&e.to_string().replace('\n', " "))),
     }
 }

@@ -1,28 +1,37 @@
 //! The study directory as typed files: one model used by the runs that write it and by the
-//! report that reads it. Every reader checks what it reads, and a damaged or hand-edited
+//! report that reads it. A study's files are named by the stem of its name
+//! ([`names::file_stem`]: `A–Z a–z 0–9 _ . -` only), so they never leave the directory. Every reader checks what it reads, and a damaged or hand-edited
 //! file gives one line naming the file, the row and the field (exit code 2).
 //!
 //! | file | type |
 //! |---|---|
 //! | `summary.json` | [`Summary`] |
-//! | `fronts/<study>.csv` | [`Front`] |
+//! | `fronts/<stem>.csv` | [`Front`] |
 //! | `points.csv` | [`Point`] with its [`PointLabel`] |
-//! | `history/<study>.csv` | [`HistoryRow`] |
-//! | `responses/*.csv` | [`Series`] |
+//! | `history/<stem>.csv` | [`HistoryRow`] |
+//! | `responses/*.csv` | [`Series`]; their names and columns in [`responses`] (time) and [`spectra`] (frequency) |
 //! | `modes.csv` | [`DesignModes`] |
 //! | `table3.md` … `table6.md`, `report.html`, `figures/*.svg` | written by the report |
-//! | `checkpoints/<study>.json` | [`checkpoint::Checkpoint`], for `--resume` |
+//! | `checkpoints/<stem>.json` | [`checkpoint::Checkpoint`], for `--resume` |
 //! | `.suspopt-study`, `.suspopt-lock` | [`Marker`] (command and state), [`DirLock`] |
+//!
+//! Besides the files: [`values`] reads a value off a row by its column, [`comfort`] the
+//! ISO 2631-1 reaction bands of the random-road studies' comfort values.
 
 pub mod checkpoint;
+pub mod comfort;
 pub mod csvfile;
 pub mod fronts;
 pub mod history;
 pub mod modes;
+pub mod names;
 pub mod points;
+pub mod responses;
 pub mod series;
+pub mod spectra;
 pub mod state;
 pub mod summary;
+pub mod values;
 
 use std::path::{Path, PathBuf};
 
@@ -31,7 +40,7 @@ pub use history::HistoryRow;
 pub use modes::DesignModes;
 pub use points::{Point, PointLabel};
 pub use series::Series;
-pub use state::{DirLock, Marker, RunState};
+pub use state::{DirLock, Marker, RunState, Workspace};
 pub use summary::{Summary, SUMMARY_FORMAT};
 
 /// A study directory: where each of its files is.
@@ -56,14 +65,14 @@ impl StudyDir {
         self.root.join("summary.json")
     }
 
-    /// `fronts/<study>.csv`.
+    /// `fronts/<stem>.csv`, the stem of the study's name ([`names::file_stem`]).
     pub fn front(&self, study: &str) -> PathBuf {
-        self.root.join("fronts").join(format!("{study}.csv"))
+        self.root.join("fronts").join(format!("{}.csv", names::file_stem(study)))
     }
 
-    /// `history/<study>.csv`.
+    /// `history/<stem>.csv`.
     pub fn history(&self, study: &str) -> PathBuf {
-        self.root.join("history").join(format!("{study}.csv"))
+        self.root.join("history").join(format!("{}.csv", names::file_stem(study)))
     }
 
     /// `points.csv`.
@@ -96,9 +105,9 @@ impl StudyDir {
         self.root.join("figures").join(file)
     }
 
-    /// `checkpoints/<study>.json`.
+    /// `checkpoints/<stem>.json`.
     pub fn checkpoint(&self, study: &str) -> PathBuf {
-        self.root.join("checkpoints").join(format!("{study}.json"))
+        self.root.join("checkpoints").join(format!("{}.json", names::file_stem(study)))
     }
 
     /// Whether suspopt wrote this directory.
