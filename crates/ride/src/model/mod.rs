@@ -43,7 +43,7 @@ pub use family::{Axle, Family, MAX_WHEELS};
 pub use history::ModelHistory;
 pub use params::{
     ParamKind, ParamSpec, Parameter, ANTI_ROLL_BOUNDS, ANTI_ROLL_RANGE, INERTANCE_BOUNDS,
-    INERTANCE_RANGE, QUARTER_SPRUNG_MASS,
+    INERTANCE_RANGE, QUARTER_SPRUNG_MASS, RATTLE_SPACE, RATTLE_SPACE_RANGE,
 };
 pub use response::ResponseTable;
 pub use signals::{PeakMetric, RmsMetric, Signal};

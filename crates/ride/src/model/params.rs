@@ -12,7 +12,7 @@
 use crate::model::tables::{FULL, FULL_SEAT, HALF, QUARTER};
 use crate::model::Family;
 
-pub use crate::model::tables::QUARTER_SPRUNG_MASS;
+pub use crate::model::tables::{QUARTER_SPRUNG_MASS, RATTLE_SPACE, RATTLE_SPACE_RANGE};
 
 /// A model parameter by what it is, whatever the family calls it (the quarter car's `k` is
 /// [`Parameter::FrontStiffness`], its `wheel_mass` [`Parameter::FrontWheelMass`]).
@@ -32,6 +32,7 @@ pub enum Parameter {
     TyreDamping,
     SeatLateralOffset,
     SeatLongitudinalOffset,
+    RattleSpace,
     FrontStiffness,
     RearStiffness,
     FrontDamping,
@@ -46,7 +47,7 @@ pub enum Parameter {
 
 impl Parameter {
     /// How many there are.
-    pub const COUNT: usize = 23;
+    pub const COUNT: usize = 24;
 }
 
 /// Whether a parameter describes the vehicle (`[vehicle]`) or a suspension element

@@ -134,6 +134,19 @@ const SEAT_F: ParamSpec = vehicle(
     "seat longitudinal offset f (positive forward)",
 );
 
+/// The strut travel either side of static equilibrium, m: plausible range 0.1 mm to 10 m
+/// (it enters no element: only the stochastic metric `N_SD` reads it).
+pub const RATTLE_SPACE_RANGE: (f64, f64) = (1e-4, 10.0);
+/// The default rattle space, m.
+pub const RATTLE_SPACE: f64 = 0.08;
+const RATTLE: ParamSpec = vehicle(
+    Q::RattleSpace,
+    "rattle_space",
+    (RATTLE_SPACE_RANGE.0, RATTLE_SPACE_RANGE.1, "m"),
+    RATTLE_SPACE,
+    "rattle space s: the strut travel either side of static equilibrium",
+);
+
 const STIFF: (f64, f64) = range(LIMITS.stiffness);
 const DAMP: (f64, f64) = range(LIMITS.damping);
 const K_FRONT_BOUNDS: (f64, f64) = (75_000.0, 100_000.0);
@@ -231,7 +244,7 @@ const C_SEAT: ParamSpec =
     element(Q::SeatDamping, "c_seat", "N·s/m", DAMP, W.c_seat, (400.0, 900.0), "seat damping c_p");
 
 /// The quarter car's parameters.
-pub(crate) const QUARTER: [ParamSpec; 7] = [
+pub(crate) const QUARTER: [ParamSpec; 8] = [
     sprung(QUARTER_SPRUNG_MASS),
     vehicle(
         Q::FrontWheelMass,
@@ -242,6 +255,7 @@ pub(crate) const QUARTER: [ParamSpec; 7] = [
     ),
     TYRE_K,
     TYRE_C,
+    RATTLE,
     element(Q::FrontStiffness, "k", "N/m", STIFF, W.k_front, K_FRONT_BOUNDS, "strut stiffness k"),
     element(Q::FrontDamping, "c", "N·s/m", DAMP, W.c_front, C_BOUNDS, "strut damping c"),
     element(
@@ -256,7 +270,7 @@ pub(crate) const QUARTER: [ParamSpec; 7] = [
 ];
 
 /// The half car's parameters.
-pub(crate) const HALF: [ParamSpec; 14] = [
+pub(crate) const HALF: [ParamSpec; 15] = [
     FRONT_AXLE,
     REAR_AXLE,
     sprung(P.sprung_mass / 2.0),
@@ -265,6 +279,7 @@ pub(crate) const HALF: [ParamSpec; 14] = [
     REAR_WHEEL,
     TYRE_K,
     TYRE_C,
+    RATTLE,
     k_front("k_front"),
     K_REAR,
     c_front("c_front"),
@@ -274,7 +289,7 @@ pub(crate) const HALF: [ParamSpec; 14] = [
 ];
 
 /// The full car's parameters (SPEC §1 without the seat).
-pub(crate) const FULL: [ParamSpec; 18] = [
+pub(crate) const FULL: [ParamSpec; 19] = [
     TRACK,
     FRONT_AXLE,
     REAR_AXLE,
@@ -285,6 +300,7 @@ pub(crate) const FULL: [ParamSpec; 18] = [
     REAR_WHEEL,
     TYRE_K,
     TYRE_C,
+    RATTLE,
     k_front("k_front"),
     K_REAR,
     c_front("c_front"),
@@ -296,8 +312,8 @@ pub(crate) const FULL: [ParamSpec; 18] = [
 ];
 
 /// The paper's car's parameters (SPEC §1), the `[vehicle]` keys in the order of
-/// [`Vehicle`]'s fields.
-pub(crate) const FULL_SEAT: [ParamSpec; 23] = [
+/// [`Vehicle`]'s fields, then `rattle_space`.
+pub(crate) const FULL_SEAT: [ParamSpec; 24] = [
     TRACK,
     FRONT_AXLE,
     REAR_AXLE,
@@ -311,6 +327,7 @@ pub(crate) const FULL_SEAT: [ParamSpec; 23] = [
     TYRE_C,
     SEAT_E,
     SEAT_F,
+    RATTLE,
     k_front("k_front"),
     K_REAR,
     c_front("c_front"),
