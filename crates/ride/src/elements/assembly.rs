@@ -65,6 +65,11 @@ impl Mechanism {
         );
     }
 
+    /// The stiffness matrix K into the column-major n × n `k` (added to what is there).
+    pub(crate) fn stiffness_into(&self, k: &mut [f64]) {
+        self.assemble_many_into([k], |s| [s.stiffness], |t| [t.stiffness], [true]);
+    }
+
     /// Every element's `V` values into `V` matrices at once (column-major n × n, added to
     /// what is there): `value · g gᵀ` for each spring–damper, `value` on the wheel's diagonal
     /// for each tyre; the anti-roll bars' rates `h hᵀ` into the matrices marked in `bars`.

@@ -5,11 +5,15 @@
 //! from this equilibrium. It gives each wheel's static tyre load `F_s,i = −k_t z_{s,i}`
 //! (N, the tyre's compression force, > 0 for a car standing on its wheels) and static strut
 //! deflection `δ_s,i = u_{s,i} − z_{s,i}` (m, negative: compressed).
+//!
+//! K is assembled and factored on the stack at the family's size (at most 8 × 8).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
 
+use crate::elements::Mechanism;
 use crate::error::RideError;
-use crate::model::{Family, Model, Parameter, MAX_WHEELS};
+use crate::model::evaluate::by_family;
+use crate::model::{Family, Model};
 
 /// Gravity, m/s².
 pub const GRAVITY: f64 = 9.81;
@@ -27,40 +31,55 @@ pub struct Statics {
     pub strut_deflections: Vec<f64>,
 }
 
+/// The equilibrium coordinates `q_s` of a mechanism of `N` coordinates of family `f`.
+pub(crate) fn static_coordinates<const N: usize>(
+    mech: &Mechanism,
+    f: Family,
+) -> Result<SVector<f64, N>, RideError> {
+    debug_assert_eq!(mech.dof(), N);
+    let mut k = SMatrix::<f64, N, N>::zeros();
+    mech.stiffness_into(k.as_mut_slice());
+    // Gravity on the masses of the translational coordinates only.
+    let rotations = f.has_pitch() as usize + f.has_roll() as usize;
+    let load = SVector::<f64, N>::from_fn(|i, _| {
+        if i == 0 || i > rotations {
+            -GRAVITY * mech.coordinates[i].inertia
+        } else {
+            0.0
+        }
+    });
+    let chol = k.cholesky().ok_or_else(|| {
+        RideError::InvalidModel("the stiffness matrix is not positive definite".into())
+    })?;
+    Ok(chol.solve(&load))
+}
+
 impl Model {
     /// The static equilibrium under gravity [`GRAVITY`].
     pub fn statics(&self) -> Result<Statics, RideError> {
         self.validate()?;
         let mech = self.mechanism();
         mech.validate()?;
-        let f = self.family;
-        let n = f.dof();
-        let k = mech.stiffness_matrix();
-        let mut load = DVector::zeros(n);
-        // Gravity on the masses of the translational coordinates only.
-        let rotations = f.has_pitch() as usize + f.has_roll() as usize;
-        for (i, c) in mech.coordinates.iter().enumerate() {
-            if i == 0 || i > rotations {
-                load[i] = -GRAVITY * c.inertia;
-            }
+        fn run<const N: usize, const S: usize, const O: usize, const W: usize>(
+            f: Family,
+            mech: &Mechanism,
+        ) -> Result<Statics, RideError> {
+            let q = static_coordinates::<N>(mech, f)?;
+            let wheels = f.wheels();
+            let tyre_loads =
+                mech.tyres[..wheels].iter().map(|t| -t.stiffness * q[t.wheel]).collect();
+            let strut_deflections = mech.springs[..wheels]
+                .iter()
+                .map(|s| s.with_deflection(N, |g| g.iter().zip(q.iter()).map(|(g, q)| g * q).sum()))
+                .collect();
+            Ok(Statics {
+                family: f,
+                coordinates: q.iter().copied().collect(),
+                tyre_loads,
+                strut_deflections,
+            })
         }
-        let q = DMatrix::cholesky(k)
-            .ok_or_else(|| {
-                RideError::InvalidModel("the stiffness matrix is not positive definite".into())
-            })?
-            .solve(&load);
-        let wheels = f.wheels();
-        let kt = self.v(Parameter::TyreStiffness);
-        let first = f.first_wheel();
-        let tyre_loads = (0..wheels).map(|i| -kt * q[first + i]).collect();
-        let strut_deflections =
-            mech.springs[..wheels].iter().map(|s| s.deflection_row(n).dot(&q)).collect();
-        debug_assert!(wheels <= MAX_WHEELS);
-        Ok(Statics {
-            family: f,
-            coordinates: q.iter().copied().collect(),
-            tyre_loads,
-            strut_deflections,
-        })
+        let f = self.family;
+        by_family!(f, run(f, &mech))
     }
 }
