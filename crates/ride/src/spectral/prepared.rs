@@ -17,10 +17,14 @@ use crate::spectral::stochastic::FullCarResponse;
 use crate::vehicle::Vehicle;
 use crate::weighting::{PowerForm, Weighting};
 
+/// The ISO 2631 weightings' powers (Wk, We) and their poles in `ln f` (at most eight, and
+/// how many).
+type Weightings = (PowerForm, PowerForm, ([(f64, f64); 8], usize));
+
 /// The ISO 2631 weightings' powers (Wk, We) and their poles in `ln f`, formed once per
 /// process (they depend on nothing).
-fn weightings() -> &'static (PowerForm, PowerForm, ([(f64, f64); 8], usize)) {
-    static WEIGHTINGS: OnceLock<(PowerForm, PowerForm, ([(f64, f64); 8], usize))> = OnceLock::new();
+fn weightings() -> &'static Weightings {
+    static WEIGHTINGS: OnceLock<Weightings> = OnceLock::new();
     WEIGHTINGS.get_or_init(|| {
         let (wk, we) = (Weighting::Wk.power_form(), Weighting::We.power_form());
         let mut poles = ([(0.0, 0.0); 8], 0);
