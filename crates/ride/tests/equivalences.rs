@@ -79,9 +79,11 @@ fn the_half_car_is_half_of_the_full_car_on_identical_tracks() {
     let (hr, fr) = (reference(&half), reference(&full));
     let (hf, ff) = (half.stochastic(&road).unwrap(), full.stochastic(&road).unwrap());
     for &m in Family::Half.rms_metrics() {
-        let (a, b) = (fr.metric(m).unwrap(), hr.metric(m).unwrap());
+        // Two half cars' dampers dissipate twice one's power; the rest is per wheel or body.
+        let twice = if m == RmsMetric::DamperPower { 2.0 } else { 1.0 };
+        let (a, b) = (fr.metric(m).unwrap(), twice * hr.metric(m).unwrap());
         close(a, b, 1e-9, m.code());
-        close(ff.metric(m).unwrap(), hf.metric(m).unwrap(), 2e-4, m.code());
+        close(ff.metric(m).unwrap(), twice * hf.metric(m).unwrap(), 2e-4, m.code());
     }
     for (fw, hw) in [(0, 0), (1, 0), (2, 1), (3, 1)] {
         let (a, b) = (fr.wheels()[fw], hr.wheels()[hw]);

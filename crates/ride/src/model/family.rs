@@ -12,7 +12,8 @@
 //! Peak metrics, in file order (SPEC §6's order, `BA` after `SD`): `full-seat` SA PA RA TF
 //! TV SD BA; `full` PA RA TF TV SD BA; `half` PA TF TV SD BA; `quarter` TF TV SD BA.
 //! Stochastic metrics: SPEC §7's ten, then `aw_BA`, `rms_BA`, less those of the
-//! accelerations a family lacks (`av` is in every family).
+//! accelerations a family lacks (`av` is in every family), then `P_LO`, `N_SD`, `P_D` in
+//! every family (appended: the columns before them keep their order).
 
 use std::fmt;
 use std::str::FromStr;
@@ -233,9 +234,17 @@ impl Family {
     pub fn rms_metrics(self) -> &'static [RmsMetric] {
         use RmsMetric::*;
         match self {
-            Family::Quarter => {
-                &[ComfortTotal, TyreForce, WheelVelocity, SuspensionDeflection, WeightedBody, Body]
-            }
+            Family::Quarter => &[
+                ComfortTotal,
+                TyreForce,
+                WheelVelocity,
+                SuspensionDeflection,
+                WeightedBody,
+                Body,
+                LiftOffProbability,
+                RattleExceedanceRate,
+                DamperPower,
+            ],
             Family::Half => &[
                 WeightedPitch,
                 ComfortTotal,
@@ -245,6 +254,9 @@ impl Family {
                 SuspensionDeflection,
                 WeightedBody,
                 Body,
+                LiftOffProbability,
+                RattleExceedanceRate,
+                DamperPower,
             ],
             Family::Full => &[
                 WeightedPitch,
@@ -257,6 +269,9 @@ impl Family {
                 SuspensionDeflection,
                 WeightedBody,
                 Body,
+                LiftOffProbability,
+                RattleExceedanceRate,
+                DamperPower,
             ],
             Family::FullSeat => &RM::ALL,
         }

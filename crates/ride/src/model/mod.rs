@@ -34,7 +34,7 @@ mod history;
 mod params;
 mod response;
 mod signals;
-mod statics;
+pub(crate) mod statics;
 mod tables;
 
 pub use design::DesignVariables;

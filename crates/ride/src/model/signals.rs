@@ -1,7 +1,8 @@
 //! What a family's model reports, by type: its outputs ([`Signal`]: an acceleration, a
 //! wheel's tyre force, velocity or strut deflection), its peak metrics ([`PeakMetric`],
 //! SPEC §3 and the body acceleration `BA`) and its stochastic metrics ([`RmsMetric`],
-//! SPEC §7 with `rms_BA` and `aw_BA`). Codes are for files and flags only.
+//! SPEC §7 with `rms_BA` and `aw_BA`, then the road-holding, rattle-space and energy
+//! metrics `P_LO`, `N_SD`, `P_D`). Codes are for files and flags only.
 
 use serde::{Deserialize, Serialize};
 
@@ -210,11 +211,26 @@ pub enum RmsMetric {
     /// `rms_BA`: RMS body heave acceleration, m/s².
     #[serde(rename = "rms_BA")]
     Body,
+    /// `P_LO`: the probability that the worst wheel's tyre has lifted off, the largest over
+    /// the wheels of `Φ(−F_s,i/σ_TF,i)` (F_s,i its static load, σ_TF,i the RMS of its
+    /// dynamic tyre force, Φ the standard normal CDF), 1.
+    #[serde(rename = "P_LO")]
+    LiftOffProbability,
+    /// `N_SD`: the expected rate at which the worst wheel's strut leaves `±s`, the largest
+    /// over the wheels of `(1/π)·(σ'_SD,i/σ_SD,i)·exp(−s²/(2σ²_SD,i))` (Rice's formula; s
+    /// the model's `rattle_space`), 1/s.
+    #[serde(rename = "N_SD")]
+    RattleExceedanceRate,
+    /// `P_D`: the mean power dissipated by the suspension and seat dampers,
+    /// `Σ c_i·σ'²_δ,i` (tyre damping not included), W.
+    #[serde(rename = "P_D")]
+    DamperPower,
 }
 
 impl RmsMetric {
-    /// Every stochastic metric, in file order: SPEC §7's ten, then `aw_BA`, `rms_BA`.
-    pub const ALL: [RmsMetric; 12] = {
+    /// Every stochastic metric, in file order: SPEC §7's ten, then `aw_BA`, `rms_BA`, then
+    /// [`RmsMetric::HOLDING`].
+    pub const ALL: [RmsMetric; 15] = {
         use RmsMetric::*;
         [
             WeightedSeat,
@@ -229,14 +245,25 @@ impl RmsMetric {
             SuspensionDeflection,
             WeightedBody,
             Body,
+            LiftOffProbability,
+            RattleExceedanceRate,
+            DamperPower,
         ]
     };
+
+    /// The road-holding, rattle-space and energy metrics, last in every family's list:
+    /// `P_LO`, `N_SD`, `P_D`.
+    pub const HOLDING: [RmsMetric; 3] =
+        [RmsMetric::LiftOffProbability, RmsMetric::RattleExceedanceRate, RmsMetric::DamperPower];
 
     /// The code used in files and flags, e.g. `aw_SA`.
     pub fn code(self) -> &'static str {
         match self {
             RmsMetric::WeightedBody => "aw_BA",
             RmsMetric::Body => "rms_BA",
+            RmsMetric::LiftOffProbability => "P_LO",
+            RmsMetric::RattleExceedanceRate => "N_SD",
+            RmsMetric::DamperPower => "P_D",
             m => m.paper().expect("one of SPEC §7's ten").code(),
         }
     }
@@ -250,6 +277,9 @@ impl RmsMetric {
     pub fn unit(self) -> &'static str {
         match self {
             RmsMetric::WeightedBody | RmsMetric::Body => "m/s²",
+            RmsMetric::LiftOffProbability => "1",
+            RmsMetric::RattleExceedanceRate => "1/s",
+            RmsMetric::DamperPower => "W",
             m => m.paper().expect("one of SPEC §7's ten").unit(),
         }
     }
@@ -259,6 +289,9 @@ impl RmsMetric {
         match self {
             RmsMetric::WeightedBody => "Wk-weighted RMS body acceleration",
             RmsMetric::Body => "RMS body acceleration",
+            RmsMetric::LiftOffProbability => "probability of lift-off (worst wheel)",
+            RmsMetric::RattleExceedanceRate => "rattle-space exceedance rate (worst wheel)",
+            RmsMetric::DamperPower => "mean damper power",
             m => m.paper().expect("one of SPEC §7's ten").name(),
         }
     }
@@ -267,7 +300,12 @@ impl RmsMetric {
     pub fn is_comfort(self) -> bool {
         !matches!(
             self,
-            RmsMetric::TyreForce | RmsMetric::WheelVelocity | RmsMetric::SuspensionDeflection
+            RmsMetric::TyreForce
+                | RmsMetric::WheelVelocity
+                | RmsMetric::SuspensionDeflection
+                | RmsMetric::LiftOffProbability
+                | RmsMetric::RattleExceedanceRate
+                | RmsMetric::DamperPower
         )
     }
 
@@ -300,6 +338,12 @@ mod tests {
         }
         assert_eq!(PeakMetric::BodyAcceleration.paper(), None);
         assert_eq!(RmsMetric::from_code("aw_BA"), Some(RmsMetric::WeightedBody));
+        for m in RmsMetric::HOLDING {
+            assert_eq!(RmsMetric::from_code(m.code()), Some(m));
+            assert_eq!(m.paper(), None);
+            assert!(!m.is_comfort());
+        }
+        assert_eq!(RmsMetric::ALL[12..], RmsMetric::HOLDING);
         assert_eq!(PeakMetric::from_code("ba"), Some(PeakMetric::BodyAcceleration));
     }
 }

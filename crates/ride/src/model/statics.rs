@@ -6,14 +6,15 @@
 //! (N, the tyre's compression force, > 0 for a car standing on its wheels) and static strut
 //! deflection `δ_s,i = u_{s,i} − z_{s,i}` (m, negative: compressed).
 //!
-//! K is assembled and factored on the stack at the family's size (at most 8 × 8).
+//! K is assembled and factored on the stack at the family's size (at most 8 × 8): the
+//! stochastic evaluation solves it once per design for the lift-off probability.
 
 use nalgebra::{SMatrix, SVector};
 
 use crate::elements::Mechanism;
 use crate::error::RideError;
 use crate::model::evaluate::by_family;
-use crate::model::{Family, Model};
+use crate::model::{Family, Model, MAX_WHEELS};
 
 /// Gravity, m/s².
 pub const GRAVITY: f64 = 9.81;
@@ -52,6 +53,20 @@ pub(crate) fn static_coordinates<const N: usize>(
         RideError::InvalidModel("the stiffness matrix is not positive definite".into())
     })?;
     Ok(chol.solve(&load))
+}
+
+/// Each wheel's static tyre load `F_s,i = −k_t,i z_{s,i}` (N; wheels beyond the family's
+/// are 0).
+pub(crate) fn static_tyre_loads<const N: usize>(
+    mech: &Mechanism,
+    f: Family,
+) -> Result<[f64; MAX_WHEELS], RideError> {
+    let q = static_coordinates::<N>(mech, f)?;
+    let mut loads = [0.0; MAX_WHEELS];
+    for (load, t) in loads.iter_mut().zip(&mech.tyres) {
+        *load = -t.stiffness * q[t.wheel];
+    }
+    Ok(loads)
 }
 
 impl Model {

@@ -8,6 +8,7 @@ pub mod band;
 mod coherence;
 mod dense;
 pub mod frf;
+pub mod holding;
 mod kernel;
 pub mod lanes;
 mod layouts;

@@ -2,7 +2,8 @@
 //! outputs, from the variances of its layout's integrands: `rms = √σ²`; `aw_*` of the
 //! weighted ones; the safety metrics the worst wheel's; `av` the comfort total of the seat's
 //! (else the body's) weighted acceleration with the pitch and roll terms where the model has
-//! them, `√(aw² + (0.40·aw_PA)² + (0.63·aw_RA)²)`.
+//! them, `√(aw² + (0.40·aw_PA)² + (0.63·aw_RA)²)`; `P_LO`, `N_SD`, `P_D` from these and the
+//! static tyre loads ([`super::holding`]).
 
 use crate::model::{Family, RmsMetric, Signal, MAX_WHEELS};
 use crate::outputs::{RideOutput, RIDE_OUTPUTS};
@@ -56,13 +57,14 @@ impl ModelStochastic {
         let f = Lay::FAMILY;
         let mut wheels = [WheelRms::default(); MAX_WHEELS];
         let mut seat_deflection_velocity = None;
-        // By metric, in RmsMetric::ALL's order; those of no integrand stay 0.
+        // By metric, in RmsMetric::ALL's order; those of no integrand stay 0 (the holding
+        // metrics are set by `with_holding`, from the static loads).
         let mut by = [0.0; RmsMetric::ALL.len()];
         for (&Integrand { output, weight, rate }, &v) in Lay::INTEGRANDS.iter().zip(value) {
             // A variance that cancels (roll on identical tracks under a symmetric car) may
             // come out a rounding below zero: it is zero.
             let rms = v.max(0.0).sqrt();
-            let set = |by: &mut [f64; 12], m: RmsMetric| by[m as usize] = rms;
+            let set = |by: &mut [f64; RmsMetric::ALL.len()], m: RmsMetric| by[m as usize] = rms;
             match (Lay::OUTPUTS[output], weight, rate) {
                 (Signal::SeatAcc, Weight::Wk, false) => set(&mut by, RmsMetric::WeightedSeat),
                 (Signal::SeatAcc, Weight::Plain, false) => set(&mut by, RmsMetric::Seat),
@@ -112,6 +114,11 @@ impl ModelStochastic {
     /// The family.
     pub fn family(&self) -> Family {
         self.family
+    }
+
+    /// Sets the value of a metric computed beside the variances.
+    pub(crate) fn set(&mut self, m: RmsMetric, value: f64) {
+        self.metrics[m as usize] = value;
     }
 
     /// The value of a metric, if the family has it.

@@ -13,7 +13,8 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::elements::Mechanism;
 use crate::error::RideError;
-use crate::model::{DesignVariables, Family, Model, ParamKind};
+use crate::model::statics::static_tyre_loads;
+use crate::model::{DesignVariables, Family, Model, ParamKind, Parameter};
 use crate::models::FullCar;
 use crate::outputs::RideOutput;
 use crate::road::spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
@@ -115,15 +116,19 @@ impl Model {
         >(
             road: &PreparedRoad,
             mech: &Mechanism,
+            rattle: f64,
         ) -> Result<ModelStochastic, RideError> {
             let r = reference_integrals::<Lay, N, O, W, P, K>(road, mech)?;
+            let loads = static_tyre_loads::<N>(mech, Lay::FAMILY)?;
             Ok(ModelStochastic::from_variances::<Lay, N, O, W, P, K>(
                 &r.value,
                 r.relative_error,
                 r.evaluations,
-            ))
+            )
+            .with_holding(&loads, rattle, mech))
         }
-        by_layout!(self.family(), run(&road, &self.mechanism()))
+        let rattle = self.value(Parameter::RattleSpace).expect("every family has it");
+        by_layout!(self.family(), run(&road, &self.mechanism(), rattle))
     }
 }
 

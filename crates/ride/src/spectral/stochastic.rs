@@ -26,7 +26,8 @@
 
 use crate::elements::Mechanism;
 use crate::error::RideError;
-use crate::model::{Family, Model};
+use crate::model::statics::static_tyre_loads;
+use crate::model::{Family, Model, Parameter};
 use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
 use crate::road::spectrum::RandomRoad;
@@ -201,7 +202,8 @@ pub(crate) use by_layout;
 
 impl Model {
     /// The stochastic metrics of the model's family on a random road (SPEC §7, §8) and its
-    /// outputs' RMS values.
+    /// outputs' RMS values, with the road-holding, rattle-space and energy metrics `P_LO`,
+    /// `N_SD`, `P_D` ([`crate::spectral::holding`]; the static tyre loads solved once).
     ///
     /// ```
     /// use ride::model::{Family, Model, RmsMetric};
@@ -229,14 +231,18 @@ impl Model {
         >(
             road: &PreparedRoad,
             mech: &Mechanism,
+            rattle: f64,
         ) -> Result<ModelStochastic, RideError> {
             let r = integrals_of::<Lay, N, O, W, P, K>(road, mech)?;
+            let loads = static_tyre_loads::<N>(mech, Lay::FAMILY)?;
             Ok(ModelStochastic::from_variances::<Lay, N, O, W, P, K>(
                 &r.value,
                 r.relative_error,
                 r.evaluations,
-            ))
+            )
+            .with_holding(&loads, rattle, mech))
         }
-        by_layout!(self.family(), run(&road, &self.mechanism()))
+        let rattle = self.value(Parameter::RattleSpace).expect("every family has it");
+        by_layout!(self.family(), run(&road, &self.mechanism(), rattle))
     }
 }
