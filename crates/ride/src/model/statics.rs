@@ -6,10 +6,9 @@
 //! (N, the tyre's compression force, > 0 for a car standing on its wheels) and static strut
 //! deflection `δ_s,i = u_{s,i} − z_{s,i}` (m, negative: compressed).
 //!
-//! K is assembled and factored on the stack at the family's size (at most 8 × 8): the
-//! stochastic evaluation solves it once per design for the lift-off probability.
-
-use nalgebra::{SMatrix, SVector};
+//! K is factored (Cholesky) on the stack at the family's size (at most 8 × 8): the
+//! stochastic evaluation solves it once per design for the lift-off probability, with the K
+//! its frequency response has assembled.
 
 use crate::elements::Mechanism;
 use crate::error::RideError;
@@ -36,32 +35,86 @@ pub struct Statics {
 pub(crate) fn static_coordinates<const N: usize>(
     mech: &Mechanism,
     f: Family,
-) -> Result<SVector<f64, N>, RideError> {
+) -> Result<[f64; N], RideError> {
     debug_assert_eq!(mech.dof(), N);
-    let mut k = SMatrix::<f64, N, N>::zeros();
-    mech.stiffness_into(k.as_mut_slice());
+    let mut k = [[0.0; N]; N];
+    mech.stiffness_into(k.as_flattened_mut());
+    solve(&k, mech, f)
+}
+
+/// `K q_s = −g·w` for the stiffness matrix `k` (by columns) of a mechanism of family `f`.
+fn solve<const N: usize>(
+    k: &[[f64; N]; N],
+    mech: &Mechanism,
+    f: Family,
+) -> Result<[f64; N], RideError> {
     // Gravity on the masses of the translational coordinates only.
     let rotations = f.has_pitch() as usize + f.has_roll() as usize;
-    let load = SVector::<f64, N>::from_fn(|i, _| {
+    let load = std::array::from_fn(|i| {
         if i == 0 || i > rotations {
             -GRAVITY * mech.coordinates[i].inertia
         } else {
             0.0
         }
     });
-    let chol = k.cholesky().ok_or_else(|| {
+    cholesky_solve(k, load).ok_or_else(|| {
         RideError::InvalidModel("the stiffness matrix is not positive definite".into())
-    })?;
-    Ok(chol.solve(&load))
+    })
+}
+
+/// The solution x of `K x = b` for a symmetric `K` (by columns; its lower triangle is read)
+/// by its Cholesky factor `K = L Lᵀ`; `None` if K is not positive definite.
+fn cholesky_solve<const N: usize>(k: &[[f64; N]; N], b: [f64; N]) -> Option<[f64; N]> {
+    // l[i][j], j ≤ i, the factor's entries by rows.
+    let mut l = [[0.0; N]; N];
+    for j in 0..N {
+        let mut d = k[j][j];
+        for p in 0..j {
+            d -= l[j][p] * l[j][p];
+        }
+        // (A NaN is not positive either.)
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        let d = d.sqrt();
+        l[j][j] = d;
+        for i in j + 1..N {
+            let mut s = k[j][i];
+            for p in 0..j {
+                s -= l[i][p] * l[j][p];
+            }
+            l[i][j] = s / d;
+        }
+    }
+    // L y = b, then Lᵀ x = y.
+    let mut x = b;
+    for i in 0..N {
+        for p in 0..i {
+            x[i] -= l[i][p] * x[p];
+        }
+        x[i] /= l[i][i];
+    }
+    for i in (0..N).rev() {
+        for p in i + 1..N {
+            x[i] -= l[p][i] * x[p];
+        }
+        x[i] /= l[i][i];
+    }
+    Some(x)
 }
 
 /// Each wheel's static tyre load `F_s,i = −k_t,i z_{s,i}` (N; wheels beyond the family's
-/// are 0).
+/// are 0), from the mechanism's stiffness matrix `k` (by columns) when it is at hand
+/// already (the frequency response's), else assembled.
 pub(crate) fn static_tyre_loads<const N: usize>(
     mech: &Mechanism,
     f: Family,
+    k: Option<&[[f64; N]; N]>,
 ) -> Result<[f64; MAX_WHEELS], RideError> {
-    let q = static_coordinates::<N>(mech, f)?;
+    let q = match k {
+        Some(k) => solve(k, mech, f)?,
+        None => static_coordinates::<N>(mech, f)?,
+    };
     let mut loads = [0.0; MAX_WHEELS];
     for (load, t) in loads.iter_mut().zip(&mech.tyres) {
         *load = -t.stiffness * q[t.wheel];
@@ -85,7 +138,7 @@ impl Model {
                 mech.tyres[..wheels].iter().map(|t| -t.stiffness * q[t.wheel]).collect();
             let strut_deflections = mech.springs[..wheels]
                 .iter()
-                .map(|s| s.with_deflection(N, |g| g.iter().zip(q.iter()).map(|(g, q)| g * q).sum()))
+                .map(|s| s.with_deflection(N, |g| g.iter().zip(&q).map(|(g, q)| g * q).sum()))
                 .collect();
             Ok(Statics {
                 family: f,

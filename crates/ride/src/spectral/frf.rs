@@ -312,6 +312,17 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     pub fn solve_order(&self) -> ([usize; N], usize) {
         (self.perm, self.leaves)
     }
+
+    /// The stiffness matrix K in coordinate order (as assembled, not solve order), by
+    /// columns.
+    pub(crate) fn stiffness(&self) -> [[f64; N]; N] {
+        let mut pos = [0usize; N];
+        for (p, &i) in self.perm.iter().enumerate() {
+            pos[i] = p;
+        }
+        // `k[q][p]` is K's entry of the coordinates at positions p and q.
+        std::array::from_fn(|j| std::array::from_fn(|i| self.k[pos[j]][pos[i]]))
+    }
 }
 
 /// A coordinate's coupling to the others, `(β + jωγ − ω²μ)·g`: `((β, γ, μ), g)`.

@@ -103,12 +103,20 @@ impl ModelStochastic {
     ) -> Self {
         let f: Family = self.family();
         let wheels = &self.wheels()[..f.wheels()];
-        let (mut p_lo, mut n_sd, mut p_d) = (0.0f64, 0.0f64, 0.0);
-        for ((w, load), strut) in wheels.iter().zip(loads).zip(&mech.springs) {
-            p_lo = p_lo.max(lift_off_probability(*load, w.tyre_force));
+        // Φ rises with its argument: the worst wheel is that of the largest −F_s/σ_TF,
+        // found before one Φ (a wheel with σ_TF = 0 has −∞, or +∞ if it carries no load).
+        let (mut worst, mut n_sd, mut p_d) = (f64::NEG_INFINITY, 0.0f64, 0.0);
+        for ((w, &load), strut) in wheels.iter().zip(loads).zip(&mech.springs) {
+            let x = match (w.tyre_force == 0.0, load > 0.0) {
+                (false, _) => -load / w.tyre_force,
+                (true, true) => f64::NEG_INFINITY,
+                (true, false) => f64::INFINITY,
+            };
+            worst = worst.max(x);
             n_sd = n_sd.max(exceedance_rate(w.deflection, w.deflection_velocity, rattle));
             p_d += strut.damping * w.deflection_velocity * w.deflection_velocity;
         }
+        let p_lo = normal_cdf(worst);
         if let (Some(v), Some(seat)) = (self.seat_deflection_velocity, mech.springs.get(f.wheels()))
         {
             p_d += seat.damping * v * v;

@@ -119,7 +119,7 @@ impl Model {
             rattle: f64,
         ) -> Result<ModelStochastic, RideError> {
             let r = reference_integrals::<Lay, N, O, W, P, K>(road, mech)?;
-            let loads = static_tyre_loads::<N>(mech, Lay::FAMILY)?;
+            let loads = static_tyre_loads::<N>(mech, Lay::FAMILY, None)?;
             Ok(ModelStochastic::from_variances::<Lay, N, O, W, P, K>(
                 &r.value,
                 r.relative_error,

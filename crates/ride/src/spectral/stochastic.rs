@@ -137,6 +137,24 @@ pub(crate) fn integrals_of<
     road: &PreparedRoad,
     mech: &Mechanism,
 ) -> Result<Integral<K>, RideError> {
+    integrals_with::<Lay, N, O, W, P, K, ()>(road, mech, |_| ()).map(|(r, ())| r)
+}
+
+/// [`integrals_of`], and `also` of its frequency response (what else needs its matrices).
+#[inline(always)]
+pub(crate) fn integrals_with<
+    Lay: Layout<N, O, W, P, K>,
+    const N: usize,
+    const O: usize,
+    const W: usize,
+    const P: usize,
+    const K: usize,
+    R,
+>(
+    road: &PreparedRoad,
+    mech: &Mechanism,
+    also: impl FnOnce(&FrequencyResponse<N, O, W>) -> R,
+) -> Result<(Integral<K>, R), RideError> {
     let frf = FrequencyResponse::<N, O, W>::new(mech, &layout_outputs::<Lay, N, O, W, P, K>())?;
     let policy = policy_of::<Lay, N, O, W, P, K>(mech);
     let peaks = match frf.peaks().filter(|_| !policy.exact_peaks) {
@@ -151,7 +169,7 @@ pub(crate) fn integrals_of<
             "the response spectrum is not finite on the road's band".into(),
         ));
     }
-    Ok(r)
+    Ok((r, also(&frf)))
 }
 
 /// The layout's policy for a mechanism: [`Layout::EXTENDED`] where it has inerters or
@@ -233,8 +251,9 @@ impl Model {
             mech: &Mechanism,
             rattle: f64,
         ) -> Result<ModelStochastic, RideError> {
-            let r = integrals_of::<Lay, N, O, W, P, K>(road, mech)?;
-            let loads = static_tyre_loads::<N>(mech, Lay::FAMILY)?;
+            let (r, k) =
+                integrals_with::<Lay, N, O, W, P, K, _>(road, mech, |frf| frf.stiffness())?;
+            let loads = static_tyre_loads::<N>(mech, Lay::FAMILY, Some(&k))?;
             Ok(ModelStochastic::from_variances::<Lay, N, O, W, P, K>(
                 &r.value,
                 r.relative_error,
