@@ -6,9 +6,16 @@ use std::io::Write;
 use std::process::ExitCode;
 
 use clap::Parser;
-use suspopt::cli::{one_line, run, Cli};
+use suspopt::cli::{one_line, printable, run, Cli};
 
 fn main() -> ExitCode {
+    // Under a file-size limit (`ulimit -f`) the kernel kills a process that writes past it
+    // by SIGXFSZ, midway through a write and with its temporary file left behind; ignored,
+    // the write fails with EFBIG and the error path removes the temporary and exits 1.
+    // SAFETY: setting a signal's disposition to SIG_IGN before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+    }
     suspopt::cli::check_stdout();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -36,5 +43,5 @@ fn main() -> ExitCode {
 /// The error line on stderr; a stderr that cannot be written (`2>/dev/full`) leaves the
 /// exit code to say it.
 fn say(line: &str) {
-    let _ = writeln!(std::io::stderr().lock(), "{line}");
+    let _ = writeln!(std::io::stderr().lock(), "{}", printable(line));
 }

@@ -100,7 +100,13 @@ pub struct StudyRun {
     pub resume: bool,
     /// Progress reporting.
     pub progress: Progress,
+    /// Asked after every generation whether to stop (Python's Ctrl-C): `true` ends the run
+    /// with [`Error::Interrupted`]. `None`: the run goes to its budget.
+    pub interrupt: Option<Interrupt>,
 }
+
+/// Whether a run should stop now; called on the thread that runs the study.
+pub type Interrupt = Box<dyn Fn() -> bool + Send + Sync>;
 
 impl StudyRun {
     /// Keeps its checkpoint in `dir` (the directory the run writes: see
@@ -188,6 +194,9 @@ impl StudyRun {
         let resumed_at = history.last().map(|h| h.generation);
         let stop = [moea::Termination::Generations(self.generations)];
         moea::run_with(&mut alg, &stop, |a: &Optimizer<'_>| {
+            if self.interrupt.as_ref().is_some_and(|stop| stop()) {
+                return Err(StudyStop::Other(Error::Interrupted(self.context())));
+            }
             let s = a.state();
             if resumed_at == Some(s.generation()) {
                 // The resumed state: recorded and saved before.
@@ -196,7 +205,7 @@ impl StudyRun {
             history.push(record(s, &reference));
             let hv = history.last().map_or(0.0, |h| h.hypervolume);
             if s.generation() > 0 {
-                bar.update(s.generation(), s.evaluations(), hv)?;
+                bar.update(s.generation(), s.evaluations(), hv);
             }
             let due = s.generation().is_multiple_of(10) || s.generation() == self.generations;
             if s.generation() > 0 && due {
@@ -209,7 +218,7 @@ impl StudyRun {
             StudyStop::Other(e) => e,
         })?;
         let s = alg.state();
-        bar.finish(s.generation(), s.evaluations(), history.last().map_or(0.0, |h| h.hypervolume))?;
+        bar.finish(s.generation(), s.evaluations(), history.last().map_or(0.0, |h| h.hypervolume));
         let front = self.final_front(s)?;
         let objs: Vec<Vec<f64>> = front.iter().map(|p| p.f.clone()).collect();
         let Some(z) = knee(&objs, self.knee.method()) else {

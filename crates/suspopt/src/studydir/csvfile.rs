@@ -63,8 +63,7 @@ impl CsvFile {
             .has_headers(true)
             .comment(Some(b'#'))
             .flexible(false)
-            .from_path(path)
-            .map_err(|e| Error::io("read", path, e.into()))?;
+            .from_reader(crate::output::open_regular(path)?);
         let header: Vec<String> = reader
             .headers()
             .map_err(|e| damaged(csv_message(&e)))?
@@ -233,6 +232,6 @@ fn csv_message(e: &csv::Error) -> String {
             format!("{line}{len} fields where the header has {expected_len}")
         }
         csv::ErrorKind::Utf8 { .. } => format!("{line}not UTF-8 text"),
-        _ => format!("{line}{}", crate::output::excerpt(&e.to_string().replace('\n', " "))),
+        _ => format!("{line}{}", e.to_string().replace('\n', " ")),
     }
 }
