@@ -8,12 +8,18 @@ pub mod band;
 mod coherence;
 mod dense;
 pub mod frf;
+pub mod holding;
+mod kernel;
 pub mod lanes;
+mod layouts;
 mod metrics;
+mod outcome;
 mod output_form;
 mod peaks;
+mod prepared;
 pub mod quadrature;
 mod reference;
+mod rules;
 mod solve;
 pub mod stochastic;
 pub mod synthesis;
@@ -24,15 +30,20 @@ pub mod synthesis;
 pub use crate::{road::spectrum, weighting};
 
 pub use frf::FrequencyResponse;
-pub use reference::{accuracy_over, stochastic_reference, Accuracy};
+pub use reference::{
+    accuracy_over, family_accuracy, stochastic_reference, Accuracy, FamilyAccuracy,
+};
 pub use spectrum::{Coherence, RandomRoad, RoadClass, RoadSpectrum};
 pub use stochastic::{
-    iso_weighting, stochastic, stochastic_on, FullCarResponse, PreparedRoad, StochasticEvaluation,
-    StochasticMetric, StochasticMetrics, STOCHASTIC_CODES, STOCHASTIC_UNITS,
+    iso_weighting, stochastic, stochastic_on, FullCarResponse, ModelStochastic, PreparedRoad,
+    StochasticEvaluation, StochasticMetric, StochasticMetrics, WheelRms, STOCHASTIC_CODES,
+    STOCHASTIC_UNITS,
 };
 pub use weighting::Weighting;
 
 #[cfg(test)]
 mod accuracy_tests;
+#[cfg(test)]
+mod layout_tests;
 #[cfg(test)]
 mod tests;

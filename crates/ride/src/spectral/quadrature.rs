@@ -11,106 +11,8 @@
 //! Kronrod extensions of the 3- and 5-point Gauss rules were solved here from their moment
 //! conditions (exact to degrees 10 and 16) to 50 digits.
 
-/// A Kronrod rule with its embedded Gauss rule: the positive half of the nodes on
-/// [−1, 1] (x = 0 last), the Kronrod weights, and the Gauss weights at the nodes of odd
-/// index (1, 3, …, the centre last).
-#[derive(Debug)]
-pub(crate) struct Rule {
-    x: &'static [f64],
-    wk: &'static [f64],
-    wg: &'static [f64],
-}
-
-impl Rule {
-    /// Nodes per panel.
-    pub(crate) const fn nodes(&self) -> usize {
-        2 * self.x.len() - 1
-    }
-}
-
-/// Gauss–Kronrod (7, 15).
-pub(crate) const K15: Rule = Rule {
-    x: &[
-        0.991_455_371_120_812_6,
-        0.949_107_912_342_758_5,
-        0.864_864_423_359_769_1,
-        0.741_531_185_599_394_4,
-        0.586_087_235_467_691_1,
-        0.405_845_151_377_397_2,
-        0.207_784_955_007_898_5,
-        0.0,
-    ],
-    wk: &[
-        0.022_935_322_010_529_22,
-        0.063_092_092_629_978_55,
-        0.104_790_010_322_250_2,
-        0.140_653_259_715_525_9,
-        0.169_004_726_639_267_9,
-        0.190_350_578_064_785_4,
-        0.204_432_940_075_298_9,
-        0.209_482_141_084_727_8,
-    ],
-    wg: &[
-        0.129_484_966_168_869_7,
-        0.279_705_391_489_276_7,
-        0.381_830_050_505_118_9,
-        0.417_959_183_673_469_4,
-    ],
-};
-
-/// Gauss–Kronrod (3, 7).
-pub(crate) const K7: Rule = Rule {
-    x: &[0.960_491_268_708_020_3, 0.774_596_669_241_483_4, 0.434_243_749_346_802_54, 0.0],
-    wk: &[
-        0.104_656_226_026_467_26,
-        0.268_488_089_868_333_45,
-        0.401_397_414_775_962_25,
-        0.450_916_538_658_474_14,
-    ],
-    wg: &[5.0 / 9.0, 8.0 / 9.0],
-};
-
-/// Gauss–Kronrod (5, 11).
-pub(crate) const K11: Rule = Rule {
-    x: &[
-        0.984_085_360_094_842_5,
-        0.906_179_845_938_664,
-        0.754_166_726_570_849_3,
-        0.538_469_310_105_683_1,
-        0.279_630_413_161_783_2,
-        0.0,
-    ],
-    wk: &[
-        0.042_582_036_751_081_83,
-        0.115_233_316_622_473_4,
-        0.186_800_796_556_492_65,
-        0.241_040_339_228_647_6,
-        0.272_849_801_912_558_9,
-        0.282_987_417_857_491_2,
-    ],
-    wg: &[0.236_926_885_056_189_08, 0.478_628_670_499_366_47, 0.568_888_888_888_888_9],
-};
-
-/// Which rule a panel takes: the caller's judgement of how smooth the integrand is on it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Points {
-    /// The 15-point Kronrod rule (7-point Gauss embedded): exact to degree 22.
-    Fifteen,
-    /// The 11-point Kronrod rule (5-point Gauss embedded): exact to degree 16.
-    Eleven,
-    /// The 7-point Kronrod rule (3-point Gauss embedded): exact to degree 10.
-    Seven,
-}
-
-impl Points {
-    fn rule(self) -> &'static Rule {
-        match self {
-            Points::Fifteen => &K15,
-            Points::Eleven => &K11,
-            Points::Seven => &K7,
-        }
-    }
-}
+pub use crate::spectral::rules::Points;
+use crate::spectral::rules::{Rule, K11, K15, K7};
 
 /// One integrated panel: its interval, the Kronrod estimate and the error bound per
 /// component.
@@ -141,9 +43,16 @@ fn abscissae(a: f64, b: f64, rule: &Rule, x: &mut Vec<f64>) {
     x.extend_from_slice(&out[..rule.nodes()]);
 }
 
-/// The Kronrod and Gauss estimates of a panel from its integrand values.
+/// The Kronrod and Gauss estimates of a panel from its integrand values; the Gauss rule
+/// (and so an error estimate) only for the first `driving` components.
 #[inline(always)]
-fn combine<const K: usize>(a: f64, b: f64, rule: &Rule, y: &[[f64; K]]) -> Panel<K> {
+fn combine<const K: usize>(
+    a: f64,
+    b: f64,
+    rule: &Rule,
+    y: &[[f64; K]],
+    driving: usize,
+) -> Panel<K> {
     let h = 0.5 * (b - a);
     let centre = rule.x.len() - 1;
     let mut kron = [0.0; K];
@@ -152,7 +61,9 @@ fn combine<const K: usize>(a: f64, b: f64, rule: &Rule, y: &[[f64; K]]) -> Panel
         let j = if i == 2 * centre { centre } else { i / 2 };
         for k in 0..K {
             kron[k] = rule.wk[j].mul_add(yi[k], kron[k]);
-            if j % 2 == 1 {
+        }
+        if j % 2 == 1 {
+            for k in 0..driving {
                 gauss[k] = rule.wg[j / 2].mul_add(yi[k], gauss[k]);
             }
         }
@@ -160,6 +71,8 @@ fn combine<const K: usize>(a: f64, b: f64, rule: &Rule, y: &[[f64; K]]) -> Panel
     let mut error = [0.0; K];
     for k in 0..K {
         kron[k] *= h;
+    }
+    for k in 0..driving {
         gauss[k] *= h;
         error[k] = (kron[k] - gauss[k]).abs();
     }
@@ -175,9 +88,9 @@ fn push_panels<const K: usize>(
     intervals: &[(f64, f64)],
     f: &mut impl FnMut(&[f64], &mut [[f64; K]]),
     points: &impl Fn(f64, f64) -> Points,
-    x: &mut Vec<f64>,
-    y: &mut Vec<[f64; K]>,
+    (x, y): (&mut Vec<f64>, &mut [[f64; K]]),
     out: &mut Vec<Panel<K>>,
+    driving: usize,
 ) -> usize {
     let mut evaluations = 0;
     for group in intervals.chunks(PANELS_AT_ONCE) {
@@ -187,17 +100,16 @@ fn push_panels<const K: usize>(
             *rule = points(a, b);
             abscissae(a, b, rule.rule(), x);
         }
-        // (Every entry is written by `f`: only new ones are zeroed.)
-        y.resize(x.len(), [0.0; K]);
+        // (Every entry is written by `f`.)
         f(x, &mut y[..x.len()]);
         let mut at = 0;
         for (&(a, b), rule) in group.iter().zip(rules) {
             let y = &y[at..at + rule.rule().nodes()];
             // (Each rule a constant at its call, so that the loops unroll with its weights.)
             out.push(match rule {
-                Points::Fifteen => combine(a, b, &K15, y),
-                Points::Eleven => combine(a, b, &K11, y),
-                Points::Seven => combine(a, b, &K7, y),
+                Points::Fifteen => combine(a, b, &K15, y, driving),
+                Points::Eleven => combine(a, b, &K11, y, driving),
+                Points::Seven => combine(a, b, &K7, y, driving),
             });
             at += rule.rule().nodes();
         }
@@ -227,47 +139,87 @@ pub struct Integral<const K: usize> {
 /// (Always inlined, so that a caller compiled for a vector unit has its loop compiled so.)
 #[inline(always)]
 pub fn integrate<const K: usize>(
-    mut f: impl FnMut(&[f64], &mut [[f64; K]]),
+    f: impl FnMut(&[f64], &mut [[f64; K]]),
     breaks: &[f64],
     tol: f64,
     floor: f64,
     max_panels: usize,
     points: impl Fn(f64, f64) -> Points,
 ) -> Integral<K> {
+    integrate_driving(f, breaks, tol, floor, max_panels, points, K)
+}
+
+/// [`integrate`] in which only the first `driving` components drive the refinement: the
+/// others (*passengers*) are integrated on the same panels, by the same rules, with no error
+/// estimate of their own — and the driving components' values are those [`integrate`] would
+/// give them alone, to the bit. `relative_error` is the driving components'.
+#[inline(always)]
+pub fn integrate_driving<const K: usize>(
+    mut f: impl FnMut(&[f64], &mut [[f64; K]]),
+    breaks: &[f64],
+    tol: f64,
+    floor: f64,
+    max_panels: usize,
+    points: impl Fn(f64, f64) -> Points,
+    driving: usize,
+) -> Integral<K> {
+    let driving = driving.min(K);
     let start: Vec<(f64, f64)> =
         breaks.windows(2).filter(|w| w[1] > w[0]).map(|w| (w[0], w[1])).collect();
     let nodes = NODES * PANELS_AT_ONCE;
-    let (mut x, mut y) = (Vec::with_capacity(nodes), Vec::with_capacity(nodes));
+    // The scratch of the abscissae and the integrand values, kept on the thread from one
+    // integral to the next: neither allocated nor zeroed per design. (Taken out and put
+    // back, so that a nested integral would only find it empty.)
+    let (mut x, mut y) = SCRATCH.take();
+    x.reserve(nodes);
+    if y.len() < nodes * K {
+        y.resize(nodes * K, 0.0);
+    }
+    let ys = y.as_chunks_mut::<K>().0;
     let mut panels: Vec<Panel<K>> = Vec::with_capacity(start.len() + 8);
-    let mut evaluations = push_panels(&start, &mut f, &points, &mut x, &mut y, &mut panels);
-    loop {
+    let mut evaluations =
+        push_panels(&start, &mut f, &points, (&mut x, &mut *ys), &mut panels, driving);
+    let result = loop {
         let mut total = [0.0; K];
         let mut error = [0.0; K];
         for p in &panels {
             for k in 0..K {
                 total[k] += p.value[k];
+            }
+            // (A passenger's error is not estimated: it stays zero.)
+            for k in 0..driving {
                 error[k] += p.error[k];
             }
         }
-        let largest = total.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let largest = total[..driving].iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let scale: [f64; K] =
             std::array::from_fn(|k| total[k].abs().max(floor * largest).max(f64::MIN_POSITIVE));
-        let relative = (0..K).map(|k| error[k] / scale[k]).fold(0.0, f64::max);
+        let relative = (0..driving).map(|k| error[k] / scale[k]).fold(0.0, f64::max);
         if relative <= tol || panels.len() >= max_panels {
-            return Integral { value: total, relative_error: relative, evaluations };
+            break Integral { value: total, relative_error: relative, evaluations };
         }
         // Halve the panel that contributes most to the worst relative error.
         let worst = (0..panels.len())
             .max_by(|&i, &j| {
-                let r = |p: &Panel<K>| (0..K).map(|k| p.error[k] / scale[k]).fold(0.0, f64::max);
+                let r =
+                    |p: &Panel<K>| (0..driving).map(|k| p.error[k] / scale[k]).fold(0.0, f64::max);
                 r(&panels[i]).total_cmp(&r(&panels[j]))
             })
             .expect("at least one panel");
         let p = panels.swap_remove(worst);
         let mid = 0.5 * (p.a + p.b);
+        let halves = [(p.a, mid), (mid, p.b)];
         evaluations +=
-            push_panels(&[(p.a, mid), (mid, p.b)], &mut f, &points, &mut x, &mut y, &mut panels);
-    }
+            push_panels(&halves, &mut f, &points, (&mut x, &mut *ys), &mut panels, driving);
+    };
+    SCRATCH.set((x, y));
+    result
+}
+
+thread_local! {
+    /// [`integrate_driving`]'s scratch: abscissae, and integrand values `K` to a node.
+    static SCRATCH: std::cell::Cell<(Vec<f64>, Vec<f64>)> =
+        const { std::cell::Cell::new((Vec::new(), Vec::new())) };
 }
 
 /// [`integrate`] for an integrand of one abscissa at a time.
@@ -351,6 +303,28 @@ mod tests {
         let r = integrate_mixed(&[0.0, 0.1, 1.0]);
         assert_eq!(r.evaluations, 7 + 15);
         assert!((r.value[0] - (1.0f64.exp() - 1.0)).abs() < 1e-14, "{r:?}");
+    }
+
+    #[test]
+    fn passengers_leave_the_driving_components_as_they_are_alone() {
+        // A narrow peak drives; a passenger peaking elsewhere is carried on the same panels.
+        let eps: f64 = 2e-3;
+        let peak = |x: f64, at: f64| eps / ((x - at).powi(2) + eps * eps);
+        let breaks = [0.0, 0.3, 1.0];
+        let rule = |a: f64, b: f64| if b - a < 0.5 { Points::Eleven } else { Points::Fifteen };
+        let alone = integrate(pointwise(|x| [peak(x, 0.4)]), &breaks, 1e-6, 0.0, 300, rule);
+        let both = pointwise(|x| [peak(x, 0.4), peak(x, 0.8), x.exp()]);
+        let with = integrate_driving(both, &breaks, 1e-6, 0.0, 300, rule, 1);
+        assert_eq!(with.value[0].to_bits(), alone.value[0].to_bits());
+        assert_eq!(
+            (with.evaluations, with.relative_error),
+            (alone.evaluations, alone.relative_error)
+        );
+        // A smooth passenger comes out as exactly as the panels allow; a sharp one elsewhere
+        // is not resolved (nothing refines for it).
+        assert!((with.value[2] - (1.0f64.exp() - 1.0)).abs() < 1e-14, "{}", with.value[2]);
+        let exact = (0.2 / eps).atan() + (0.8 / eps).atan();
+        assert!((with.value[1] / exact - 1.0).abs() > 0.1, "{} vs {exact}", with.value[1]);
     }
 
     fn integrate_mixed(breaks: &[f64]) -> Integral<1> {

@@ -1,5 +1,5 @@
-//! The frequency response's solve at each frequency: the leaves condensed onto the core by
-//! a rank-one update each, a dense LDLᵀ of the core, the leaves back from it (the dense LU
+//! The frequency response's solve at each frequency, `Z(jω) = K − ω²M + jωC`: the leaves
+//! condensed onto the core by a rank-one update each, a dense LDLᵀ of the core, the leaves back from it (the dense LU
 //! of [`super::dense`] where a pivot is tiny for its size).
 
 use crate::spectral::frf::{FrequencyResponse, MAX_CORE};
@@ -18,17 +18,23 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
         out: &mut [[Lanes<L>; N]; P],
     ) {
         // The vehicle's case, a core of three under the rest, with the leaf count a
-        // constant: its loops unrolled, no branch on the core's size (the same arithmetic).
-        if N >= MAX_CORE && self.leaves == N - MAX_CORE {
-            self.coordinates_with(omega, inputs, out, N - MAX_CORE)
+        // constant: its loops unrolled, no branch on the core's size (the same arithmetic);
+        // and without inerters M's off-diagonal zeros and the leaves' couplings β + jωγ
+        // constants (the same bits as the general form with them zero, less work).
+        let vehicle = N >= MAX_CORE && self.leaves == N - MAX_CORE;
+        if vehicle && self.plain {
+            self.coordinates_with::<P, L, true>(omega, inputs, out, N - MAX_CORE)
+        } else if vehicle {
+            self.coordinates_with::<P, L, false>(omega, inputs, out, N - MAX_CORE)
         } else {
-            self.coordinates_with(omega, inputs, out, self.leaves)
+            self.coordinates_with::<P, L, false>(omega, inputs, out, self.leaves)
         }
     }
 
-    /// [`FrequencyResponse::coordinates_at`] with `nl` leaves (`self.leaves`).
+    /// [`FrequencyResponse::coordinates_at`] with `nl` leaves (`self.leaves`); `PLAIN` if M
+    /// is diagonal and no leaf's coupling has an inertance.
     #[inline(always)]
-    fn coordinates_with<const P: usize, const L: usize>(
+    fn coordinates_with<const P: usize, const L: usize, const PLAIN: bool>(
         &self,
         omega: &[f64; L],
         inputs: &[[Lanes<L>; W]; P],
@@ -37,7 +43,11 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
     ) {
         let w2: [f64; L] = omega.map(|w| w * w);
         let entry = |p: usize, q: usize| {
-            let m = if p == q { self.m[p] } else { 0.0 };
+            let m = match PLAIN {
+                true if p == q => self.m[p],
+                true => 0.0,
+                false => self.mm[q][p],
+            };
             let mut z = Lanes::ZERO;
             for l in 0..L {
                 z.re[l] = (-w2[l]).mul_add(m, self.k[q][p]);
@@ -58,10 +68,12 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             *out = self.dense_fallback(omega, inputs);
             return;
         }
-        // A leaf's coupling to the core is `λ·g`, `λ = β + jωγ`.
+        // A leaf's coupling to the core is `λ·g`, `λ = β − ω²μ + jωγ` (μ = 0 without an
+        // inerter: then `β − ω²·0` is β to the bit).
         let lambda = |l: usize| {
-            let (beta, gamma) = self.link_scale[l];
-            Lanes::new([beta; L], omega.map(|w| w * gamma))
+            let (beta, gamma, mu) = self.link_scale[l];
+            let re = if PLAIN { [beta; L] } else { w2.map(|w2| (-w2).mul_add(mu, beta)) };
+            Lanes::new(re, omega.map(|w| w * gamma))
         };
         // The core block (upper triangle over core coordinates), padded to MAX_CORE with
         // an identity: fixed in size, so the loops below are unrolled and nothing N × N is
@@ -83,7 +95,9 @@ impl<const N: usize, const O: usize, const W: usize> FrequencyResponse<N, O, W> 
             }
         }
         // Leaves: their pivots, condensed onto the core by a rank-one update each.
-        let mut inv = [Lanes::ZERO; N];
+        // (The first `nl` are written below; NaN, not zero, for the same reason as the
+        // outputs' PSDs in `coherent_psd_lanes_inline`.)
+        let mut inv = [Lanes { re: [f64::NAN; L], im: [f64::NAN; L] }; N];
         for l in 0..nl {
             let d = entry(l, l);
             let n = d.norm_sqr();

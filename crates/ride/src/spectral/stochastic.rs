@@ -1,45 +1,49 @@
-//! The stochastic ride metrics of SPEC §7: stationary RMS values of the full car's outputs
-//! on a random road, the integrals of their response spectra over the road's band.
+//! The stochastic ride metrics of SPEC §7 and §8: stationary RMS values of a model's
+//! outputs on a random road, the integrals of their response spectra over the road's band.
 //!
-//! For output y with frequency response `H_w(jω)` to wheel input w (FR, FL, RR, RL), the
-//! right track feeds wheels FR and RR, the left FL and RL, and a rear wheel sees its front
-//! wheel's track `τ = (a+b)/v` later. With each track's one-sided PSD `G_t(f)` and their
-//! coherence γ, the output's one-sided PSD is
+//! For output y with frequency response `H_w(jω)` to wheel input w, the full cars' right
+//! track feeds wheels FR and RR, the left FL and RL, and a rear wheel sees its front wheel's
+//! track `τ = (a+b)/v` later. With each track's one-sided PSD `G_t(f)` and their coherence γ,
+//! the output's one-sided PSD is
 //!
 //! `G_y(f) = G_t(f) · (|h_R|² + |h_L|² + 2γ Re(h_R h̄_L))`,
-//! `h_R = H_FR + e^{−jωτ} H_RR`, `h_L = H_FL + e^{−jωτ} H_RL`,
+//! `h_R = H_FR + e^{−jωτ} H_RR`, `h_L = H_FL + e^{−jωτ} H_RL`;
 //!
-//! exact for the linear model: the delay and the coherence enter as they are, with no
-//! rational approximation. Weighted metrics multiply `G_y` by `|W(f)|²` (ISO 2631-1). The
-//! variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in `ln f` by adaptive
-//! Gauss–Kronrod ([`super::quadrature`]), from panels with an edge near every peak of the
-//! response ([`FrequencyResponse::peaks`]) and none spanning more than eight periods `1/τ`
-//! of the delay's cross term — a 7- or 11-point rule where every pole is far from a panel,
-//! the 15-point one elsewhere — until the difference of each panel's Kronrod and Gauss rules
-//! is 1.5 % of every variance ([`VARIANCE_TOLERANCE`]). The Kronrod estimate returned is far
-//! better: within 1.1·10⁻⁴ of a converged integral for every RMS value over 1000 random
-//! designs and roads, within 10⁻⁴ of a brute-force integral of the definition (tests). The
-//! response is evaluated at four frequencies at once, in the lanes of a vector register.
+//! on one track (the quarter and half car) `G_y = G_t |h|²`, `h = H_front + e^{−jωτ} H_rear`
+//! (the quarter car's `h = H`). Exact for the linear model: the delay and the coherence enter
+//! as they are, with no rational approximation. Weighted metrics multiply `G_y` by `|W(f)|²`
+//! (ISO 2631-1), a rate's PSD is `ω² G_y`. Each family's integrands are one table
+//! ([`super::layouts`]). The variance `∫ G_y df` over `[v n_min, v n_max]` is integrated in
+//! `ln f` by adaptive Gauss–Kronrod ([`super::quadrature`]), from panels with an edge near
+//! every peak of the response ([`FrequencyResponse::peaks`]) and none spanning more than
+//! eight periods `1/τ` of the delay's cross term — a 7- or 11-point rule where every pole is
+//! far from a panel, the 15-point one elsewhere — until the difference of each panel's
+//! Kronrod and Gauss rules is 1.5 % of every driving variance ([`VARIANCE_TOLERANCE`]). The
+//! Kronrod estimate returned is far better: within 1.1·10⁻⁴ of a converged integral for every
+//! RMS value of the paper's car over 1000 random designs and roads, within 10⁻⁴ of a
+//! brute-force integral of the definition (tests). The response is evaluated at four
+//! frequencies at once, in the lanes of a vector register.
 
-use num_complex::Complex64;
-
+use crate::elements::Mechanism;
 use crate::error::RideError;
+use crate::model::statics::static_tyre_loads;
+use crate::model::{Family, Model, Parameter};
 use crate::models::FullCar;
 use crate::outputs::{Output, RideOutput, RIDE_OUTPUTS};
-use crate::road::spectrum::{Coherence, RandomRoad, N0};
+use crate::road::spectrum::RandomRoad;
 pub use crate::spectral::band::{band_integral, resonances, MAX_PERIODS_PER_PANEL};
-use crate::spectral::band::{band_integral_ln, in_ln_f, pole_in_ln_f};
-use crate::spectral::coherence::{isotropic_table, IsotropicTable};
 use crate::spectral::frf::FrequencyResponse;
-use crate::spectral::lanes::Lanes;
-use crate::spectral::metrics::{integrands, K};
+use crate::spectral::layouts::{
+    FullLayout, FullSeatLayout, HalfLayout, Layout, Policy, QuarterLayout,
+};
 pub use crate::spectral::metrics::{
     iso_weighting, StochasticMetric, StochasticMetrics, AV_FACTORS, STOCHASTIC_CODES,
     STOCHASTIC_UNITS,
 };
+pub use crate::spectral::outcome::{ModelStochastic, WheelRms};
+pub use crate::spectral::prepared::PreparedRoad;
 use crate::spectral::quadrature::Integral;
 use crate::vehicle::{Design, Vehicle};
-use crate::weighting::{PowerForm, Weighting};
 
 /// The frequency response of the full car's fifteen ride outputs to its four wheels.
 pub type FullCarResponse = FrequencyResponse<8, RIDE_OUTPUTS, 4>;
@@ -76,215 +80,6 @@ pub struct StochasticEvaluation {
 /// acceleration's 1.1–1.4 %: 177 instead of 165 frequencies per design).
 pub const VARIANCE_TOLERANCE: f64 = 1.5e-2;
 
-/// A random road prepared for one vehicle: the band, the delay, the track width.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PreparedRoad {
-    road: RandomRoad,
-    delay: f64,
-    track: f64,
-    /// The band in Hz, and `G_t(f) = scale·f^(−w)` inside it: `scale = G_d(n0)·(v·n0)^w / v`.
-    band_hz: (f64, f64),
-    psd_scale: f64,
-    /// `x = 2π·n·d = f·(2π·d/v)` of the coherence.
-    coherence_x: f64,
-    /// The isotropic coherence's table, for a road of that coherence.
-    isotropic: Option<&'static IsotropicTable>,
-    /// The ISO 2631 weightings' powers: Wk (seat), We (pitch, roll).
-    wk: PowerForm,
-    we: PowerForm,
-    /// The weightings' poles in `ln f` ([`pole_in_ln_f`]), for the quadrature's choice of rule:
-    /// at most four sections each, so eight at most.
-    weighting_poles: ([(f64, f64); 8], usize),
-}
-
-impl PreparedRoad {
-    /// Checks the road and takes the vehicle's wheelbase and track width.
-    pub fn new(vehicle: &Vehicle, road: &RandomRoad) -> Result<Self, RideError> {
-        road.validate()?;
-        vehicle.validate()?;
-        let (v, w) = (road.speed, road.spectrum.waviness);
-        let (wk, we) = (Weighting::Wk.power_form(), Weighting::We.power_form());
-        let mut weighting_poles = ([(0.0, 0.0); 8], 0);
-        for (slot, pole) in weighting_poles.0.iter_mut().zip(wk.poles().chain(we.poles())) {
-            *slot = pole_in_ln_f(pole);
-            weighting_poles.1 += 1;
-        }
-        Ok(Self {
-            road: *road,
-            delay: vehicle.wheelbase() / v,
-            track: vehicle.track_width,
-            band_hz: road.frequency_band(),
-            psd_scale: road.spectrum.gd0 * (v * N0).powf(w) / v,
-            coherence_x: 2.0 * std::f64::consts::PI * vehicle.track_width / v,
-            isotropic: (road.spectrum.coherence == Coherence::Isotropic).then(isotropic_table),
-            wk,
-            we,
-            weighting_poles,
-        })
-    }
-
-    /// The band in Hz, `[v·n_min, v·n_max]`.
-    pub fn band(&self) -> (f64, f64) {
-        self.band_hz
-    }
-
-    /// [`RandomRoad::temporal_psd`] with no division but one (test: the same to rounding).
-    #[inline(always)]
-    pub fn temporal_psd(&self, f: f64) -> f64 {
-        self.temporal_psd_lanes(&[f])[0]
-    }
-
-    /// The tracks' coherence at `f` (Hz): [`Coherence::at`] of `n = f/v` (the isotropic
-    /// one from its table, test: the same within 4·10⁻¹⁵).
-    #[inline(always)]
-    pub fn coherence(&self, f: f64) -> f64 {
-        self.coherence_lanes(&[f])[0]
-    }
-
-    /// [`PreparedRoad::coherence`] at `L` frequencies at once (the same bits).
-    #[inline(always)]
-    fn coherence_lanes<const L: usize>(&self, f: &[f64; L]) -> [f64; L] {
-        let x = f.map(|f| f * self.coherence_x);
-        match self.isotropic {
-            Some(table) => table.at_lanes(&x),
-            None => x.map(|x| self.road.spectrum.coherence.at_argument(x)),
-        }
-    }
-
-    /// [`PreparedRoad::temporal_psd`] at `L` frequencies at once (the same bits).
-    #[inline(always)]
-    fn temporal_psd_lanes<const L: usize>(&self, f: &[f64; L]) -> [f64; L] {
-        let (w, (lo, hi)) = (self.road.spectrum.waviness, self.band_hz);
-        let mut g = if w == 2.0 {
-            f.map(|f| self.psd_scale / (f * f))
-        } else {
-            f.map(|f| self.psd_scale * f.powf(-w))
-        };
-        for (g, f) in g.iter_mut().zip(f) {
-            if *f < lo || *f > hi {
-                *g = 0.0;
-            }
-        }
-        g
-    }
-
-    /// The complex amplitudes at the four wheels of a unit harmonic on the right track
-    /// (FR now, RR τ later) and on the left track (FL, RL), at angular frequency ω.
-    pub fn track_inputs(&self, omega: f64) -> [[Complex64; 4]; 2] {
-        let (zero, one) = (Complex64::new(0.0, 0.0), Complex64::new(1.0, 0.0));
-        let delay = Complex64::from_polar(1.0, -omega * self.delay);
-        [[one, zero, delay, zero], [zero, one, zero, delay]]
-    }
-
-    /// The output PSDs at frequency `f` (Hz), unweighted, from the responses to the two
-    /// tracks ([`PreparedRoad::track_inputs`]).
-    pub fn output_psd(&self, h: &[[Complex64; 2]; RIDE_OUTPUTS], f: f64) -> [f64; RIDE_OUTPUTS] {
-        let gt = self.road.temporal_psd(f);
-        let gamma = self.road.spectrum.coherence.at(f / self.road.speed, self.track);
-        let mut out = [0.0; RIDE_OUTPUTS];
-        for (o, [hr, hl]) in out.iter_mut().zip(h) {
-            *o = gt * (hr.norm_sqr() + hl.norm_sqr() + 2.0 * gamma * (hr * hl.conj()).re);
-        }
-        out
-    }
-
-    /// The output PSDs of a car's response at frequency `f` (Hz).
-    #[inline(always)]
-    pub fn response_psd(&self, frf: &FullCarResponse, f: f64) -> [f64; RIDE_OUTPUTS] {
-        let omega = 2.0 * std::f64::consts::PI * f;
-        self.output_psd(&frf.combined(omega, &self.track_inputs(omega)), f)
-    }
-
-    /// The band integral of the [`K`] integrands for a car's response with panels on its
-    /// `peaks`, the quadrature's own arithmetic compiled for AVX2 and FMA too where the CPU
-    /// has them (dispatched once per design; the same bits either way).
-    pub(crate) fn integrate(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
-        #[cfg(target_arch = "x86_64")]
-        if crate::spectral::lanes::has_avx2_fma() {
-            // SAFETY: the CPU supports AVX2 and FMA, checked just above.
-            return unsafe { self.integrate_avx2(frf, peaks) };
-        }
-        self.integrate_portable(frf, peaks)
-    }
-
-    /// [`PreparedRoad::integrate`] compiled for the baseline instruction set.
-    pub(crate) fn integrate_portable(
-        &self,
-        frf: &FullCarResponse,
-        peaks: &[(f64, f64)],
-    ) -> Integral<K> {
-        self.integrate_with(peaks, |u, out| {
-            in_ln_f(u, out, |f, y| self.integrands_lanes_inline(frf, f, y))
-        })
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    unsafe fn integrate_avx2(&self, frf: &FullCarResponse, peaks: &[(f64, f64)]) -> Integral<K> {
-        // SAFETY (of the call): this function runs only where AVX2 and FMA are.
-        self.integrate_with(peaks, |u, out| unsafe { self.integrands_ln_avx2(frf, u, out) })
-    }
-
-    /// The quadrature over the band in `ln f` with `integrand` for `f·G(f)` at `f = e^u`.
-    #[inline(always)]
-    fn integrate_with(
-        &self,
-        peaks: &[(f64, f64)],
-        integrand: impl FnMut(&[f64], &mut [[f64; K]]),
-    ) -> Integral<K> {
-        let (poles, count) = &self.weighting_poles;
-        let (band, period) = (self.band_hz, 1.0 / self.delay);
-        band_integral_ln(band, peaks, &poles[..*count], period, VARIANCE_TOLERANCE, integrand)
-    }
-
-    /// The integrands in `ln f` at the abscissae `u`, into `out`, compiled for AVX2 and FMA:
-    /// the frequencies `e^u`, the kernel four at a time, the factor `f` of `d f = f d(ln f)`.
-    /// (Its own function so that this loop, too, is vector code: as a closure of the
-    /// quadrature it was compiled for the baseline.)
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    unsafe fn integrands_ln_avx2(&self, frf: &FullCarResponse, u: &[f64], out: &mut [[f64; K]]) {
-        // SAFETY (of the kernel's call): this function runs only where AVX2 and FMA are.
-        in_ln_f(u, out, |f, y| unsafe { self.integrands_lanes_avx2(frf, f, y) })
-    }
-
-    /// The [`K`] integrands of the stochastic metrics (output PSDs, weighted and not) at four
-    /// frequencies at once, into `out`: [`PreparedRoad::response_psd`] and the ISO 2631
-    /// weightings in one piece of vector code, the entry that the AVX2 loop of
-    /// `integrands_ln_avx2` calls (the same body inlined into the quadrature's own loop once cost 45 %
-    /// more instructions).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    unsafe fn integrands_lanes_avx2<const L: usize>(
-        &self,
-        frf: &FullCarResponse,
-        f: &[f64; L],
-        out: &mut [[f64; K]; L],
-    ) {
-        self.integrands_lanes_inline(frf, f, out)
-    }
-
-    #[inline(always)]
-    fn integrands_lanes_inline<const L: usize>(
-        &self,
-        frf: &FullCarResponse,
-        f: &[f64; L],
-        out: &mut [[f64; K]; L],
-    ) {
-        let omega = f.map(|f| 2.0 * std::f64::consts::PI * f);
-        let delay = Lanes::unit_phasor(&omega.map(|w| -w * self.delay));
-        let (zero, one) = (Lanes::ZERO, Lanes::real(1.0));
-        let inputs = [[one, zero, delay, zero], [zero, one, zero, delay]];
-        let gamma = self.coherence_lanes(f);
-        let gt = self.temporal_psd_lanes(f);
-        let g = frf.coherent_psd_lanes_inline(&omega, &inputs, &gamma, &gt);
-        let (wk, we) = (self.wk.lanes(f), self.we.lanes(f));
-        for (l, out) in out.iter_mut().enumerate() {
-            *out = integrands(|o| g[o][l], wk[l], we[l]);
-        }
-    }
-}
-
 /// The ten stochastic metrics of a design on a random road (SPEC §7).
 ///
 /// ```
@@ -301,25 +96,172 @@ pub fn stochastic(
     road: &RandomRoad,
 ) -> Result<StochasticEvaluation, RideError> {
     let prepared = PreparedRoad::new(vehicle, road)?;
-    stochastic_on(&prepared, &FullCar::new(vehicle, design)?)
+    // (The vehicle checked once: the road's preparation checked it.)
+    design.validate()?;
+    stochastic_on(&prepared, &FullCar::checked(vehicle, design))
 }
 
-/// [`stochastic`] on a prepared road (the vehicle it was prepared for).
+/// [`stochastic`] on a prepared road (the vehicle it was prepared for): the `full-seat`
+/// model's evaluation ([`Model::stochastic_on`]), its ten SPEC §7 metrics and fifteen
+/// outputs' RMS values.
 pub fn stochastic_on(
     road: &PreparedRoad,
     car: &FullCar,
 ) -> Result<StochasticEvaluation, RideError> {
-    let frf = car.frequency_response()?;
-    let peaks = match frf.peaks() {
+    let r = integrals_of::<FullSeatLayout, 8, 17, 4, 2, 25>(road, &car.mechanism)?;
+    let model = ModelStochastic::from_variances::<FullSeatLayout, 8, 17, 4, 2, 25>(
+        &r.value,
+        r.relative_error,
+        r.evaluations,
+    );
+    let (metrics, rms) = model.paper().expect("a full-seat model");
+    Ok(StochasticEvaluation {
+        metrics,
+        rms,
+        relative_error: r.relative_error,
+        frequencies: r.evaluations,
+    })
+}
+
+/// The band integrals of a layout's integrands for a mechanism of its family on a prepared
+/// road: its frequency response, the panels on its peaks (estimated, or the exact undamped
+/// modes where the response is not condensed), the adaptive quadrature.
+pub(crate) fn integrals_of<
+    Lay: Layout<N, O, W, P, K>,
+    const N: usize,
+    const O: usize,
+    const W: usize,
+    const P: usize,
+    const K: usize,
+>(
+    road: &PreparedRoad,
+    mech: &Mechanism,
+) -> Result<Integral<K>, RideError> {
+    integrals_with::<Lay, N, O, W, P, K, ()>(road, mech, |_| ()).map(|(r, ())| r)
+}
+
+/// [`integrals_of`], and `also` of its frequency response (what else needs its matrices).
+#[inline(always)]
+pub(crate) fn integrals_with<
+    Lay: Layout<N, O, W, P, K>,
+    const N: usize,
+    const O: usize,
+    const W: usize,
+    const P: usize,
+    const K: usize,
+    R,
+>(
+    road: &PreparedRoad,
+    mech: &Mechanism,
+    also: impl FnOnce(&FrequencyResponse<N, O, W>) -> R,
+) -> Result<(Integral<K>, R), RideError> {
+    let frf = FrequencyResponse::<N, O, W>::new(mech, &layout_outputs::<Lay, N, O, W, P, K>())?;
+    let policy = policy_of::<Lay, N, O, W, P, K>(mech);
+    let peaks = match frf.peaks().filter(|_| !policy.exact_peaks) {
         Some(peaks) => peaks,
-        None => resonances::<8>(&car.mechanism)?,
+        None => resonances::<N>(mech)?,
     };
-    let Integral { value, relative_error, evaluations } = road.integrate(&frf, &peaks);
-    if !value.iter().all(|v| v.is_finite() && *v >= 0.0) {
+    let r = road.integrate_layout::<Lay, N, O, W, P, K>(&frf, &peaks, policy);
+    // (A variance may be a rounding below zero where it cancels; see `ModelStochastic`.)
+    let largest = r.value.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if !r.value.iter().all(|v| v.is_finite() && *v >= -1e-12 * largest) {
         return Err(RideError::InvalidModel(
             "the response spectrum is not finite on the road's band".into(),
         ));
     }
-    let (metrics, per_output) = StochasticMetrics::from_variances(&value);
-    Ok(StochasticEvaluation { metrics, rms: per_output, relative_error, frequencies: evaluations })
+    Ok((r, also(&frf)))
+}
+
+/// The layout's policy for a mechanism: [`Layout::EXTENDED`] where it has inerters or
+/// anti-roll bars, [`Layout::PLAIN`] elsewhere.
+pub(crate) fn policy_of<
+    Lay: Layout<N, O, W, P, K>,
+    const N: usize,
+    const O: usize,
+    const W: usize,
+    const P: usize,
+    const K: usize,
+>(
+    mech: &Mechanism,
+) -> Policy {
+    if mech.has_diagonal_mass() && mech.bars.iter().all(|b| b.roll_stiffness == 0.0) {
+        Lay::PLAIN
+    } else {
+        Lay::EXTENDED
+    }
+}
+
+/// A layout's outputs as the frequency response's.
+pub(crate) fn layout_outputs<
+    Lay: Layout<N, O, W, P, K>,
+    const N: usize,
+    const O: usize,
+    const W: usize,
+    const P: usize,
+    const K: usize,
+>() -> [Output; O] {
+    let f = Lay::FAMILY;
+    let (first, wheels, seat) = (f.first_wheel(), f.wheels(), f.seat().unwrap_or(0));
+    Lay::OUTPUTS.map(|s| s.output(first, wheels, seat))
+}
+
+/// Runs `$f` with a family's spectral layout and sizes.
+macro_rules! by_layout {
+    ($family:expr, $f:ident($($arg:expr),*)) => {
+        match $family {
+            Family::Quarter => $f::<QuarterLayout, 2, 4, 1, 1, 6>($($arg),*),
+            Family::Half => $f::<HalfLayout, 4, 8, 2, 1, 12>($($arg),*),
+            Family::Full => $f::<FullLayout, 7, 15, 4, 2, 22>($($arg),*),
+            Family::FullSeat => $f::<FullSeatLayout, 8, 17, 4, 2, 25>($($arg),*),
+        }
+    };
+}
+pub(crate) use by_layout;
+
+impl Model {
+    /// The stochastic metrics of the model's family on a random road (SPEC §7, §8) and its
+    /// outputs' RMS values, with the road-holding, rattle-space and energy metrics `P_LO`,
+    /// `N_SD`, `P_D` ([`crate::spectral::holding`]; the static tyre loads solved once).
+    ///
+    /// ```
+    /// use ride::model::{Family, Model, RmsMetric};
+    /// use ride::spectral::{RandomRoad, RoadClass};
+    /// let e = Model::new(Family::Half).stochastic(&RandomRoad::class(RoadClass::C, 20.0))?;
+    /// assert!(e.metric(RmsMetric::WeightedBody).unwrap() > 0.1);
+    /// assert_eq!(e.metric(RmsMetric::WeightedRoll), None);
+    /// # Ok::<(), ride::RideError>(())
+    /// ```
+    pub fn stochastic(&self, road: &RandomRoad) -> Result<ModelStochastic, RideError> {
+        self.stochastic_on(&PreparedRoad::for_model(self, road)?)
+    }
+
+    /// [`Model::stochastic`] on a prepared road (its geometry taken from this model).
+    pub fn stochastic_on(&self, road: &PreparedRoad) -> Result<ModelStochastic, RideError> {
+        self.validate()?;
+        let road = road.at_geometry(self.wheelbase(), self.track_width().unwrap_or(0.0));
+        fn run<
+            Lay: Layout<N, O, W, P, K>,
+            const N: usize,
+            const O: usize,
+            const W: usize,
+            const P: usize,
+            const K: usize,
+        >(
+            road: &PreparedRoad,
+            mech: &Mechanism,
+            rattle: f64,
+        ) -> Result<ModelStochastic, RideError> {
+            let (r, k) =
+                integrals_with::<Lay, N, O, W, P, K, _>(road, mech, |frf| frf.stiffness())?;
+            let loads = static_tyre_loads::<N>(mech, Lay::FAMILY, Some(&k))?;
+            Ok(ModelStochastic::from_variances::<Lay, N, O, W, P, K>(
+                &r.value,
+                r.relative_error,
+                r.evaluations,
+            )
+            .with_holding(&loads, rattle, mech))
+        }
+        let rattle = self.value(Parameter::RattleSpace).expect("every family has it");
+        by_layout!(self.family(), run(&road, &self.mechanism(), rattle))
+    }
 }
