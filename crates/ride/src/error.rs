@@ -112,6 +112,32 @@ pub fn shown(v: f64) -> String {
     }
 }
 
+/// Input shown in a message: at most 60 characters of it (and a count of the rest), control
+/// characters escaped, so a message never echoes a file or a key whole.
+pub fn excerpt(text: &str) -> String {
+    const MAX: usize = 60;
+    let shown: String = text.chars().take(MAX).flat_map(char::escape_debug).collect();
+    let total = text.chars().count();
+    if total > MAX {
+        format!("{shown}… ({} more characters)", total - MAX)
+    } else {
+        shown
+    }
+}
+
+/// One line of a csv crate error, with its line number where it has one: what is wrong,
+/// whole (a CSV error holds no input text beyond a field's position).
+pub fn csv_message(e: &csv::Error) -> String {
+    let line = e.position().map(|p| format!("line {}: ", p.line())).unwrap_or_default();
+    match e.kind() {
+        csv::ErrorKind::UnequalLengths { expected_len, len, .. } => {
+            format!("{line}{len} fields where the header has {expected_len}")
+        }
+        csv::ErrorKind::Utf8 { .. } => format!("{line}not UTF-8 text"),
+        _ => format!("{line}{}", e.to_string().replace('\n', " ")),
+    }
+}
+
 /// Checks that `value` lies in the physically plausible range `[lo, hi]` (its unit named).
 pub(crate) fn in_range(
     name: &str,

@@ -207,20 +207,7 @@ pub fn exact(v: f64) -> String {
 }
 
 /// A number for a message: plain where it reads well, `1e300`-style where it is extreme.
-pub use ride::error::shown;
-
-/// Input shown in a message: at most 60 characters of it (and a count of the rest), control
-/// characters escaped, so a message never echoes a file or a key whole.
-pub fn excerpt(text: &str) -> String {
-    const MAX: usize = 60;
-    let shown: String = text.chars().take(MAX).flat_map(char::escape_debug).collect();
-    let total = text.chars().count();
-    if total > MAX {
-        format!("{shown}… ({} more characters)", total - MAX)
-    } else {
-        shown
-    }
-}
+pub use ride::error::{excerpt, shown};
 
 /// An error message as the one line it is printed on: control characters escaped (a path or
 /// a key with a newline in it stays on the line) and any run of more than

@@ -3,36 +3,12 @@
 
 use std::path::Path;
 
-use crate::error::RideError;
+use crate::error::{csv_message, excerpt, RideError};
 use crate::road::{Road, RoadProfile};
 
 /// Largest profile file read, bytes (about 4 million points of two tracks at full
 /// precision; the limit of every CSV file suspopt reads).
 pub const MAX_PROFILE_BYTES: u64 = 256 << 20;
-
-/// At most 60 characters of some input, for a message (control characters escaped).
-fn excerpt(text: &str) -> String {
-    let shown: String = text.chars().take(60).flat_map(char::escape_debug).collect();
-    match text.chars().count() {
-        n if n > 60 => format!("{shown}… ({} more characters)", n - 60),
-        _ => shown,
-    }
-}
-
-/// One line of a csv crate error: its position and what is wrong, whole (a CSV error
-/// holds no input text but a field's, which is shortened).
-fn csv_message(e: &csv::Error) -> String {
-    match e.kind() {
-        csv::ErrorKind::UnequalLengths { pos, expected_len, len } => format!(
-            "line {}: {len} fields where the header has {expected_len}",
-            pos.as_ref().map_or(0, |p| p.line())
-        ),
-        csv::ErrorKind::Utf8 { pos, .. } => {
-            format!("line {}: not UTF-8 text", pos.as_ref().map_or(0, |p| p.line()))
-        }
-        _ => e.to_string().replace('\n', " "),
-    }
-}
 
 impl Road {
     /// A profile road read from a CSV file whose header names its columns: `distance` and
@@ -68,8 +44,7 @@ impl Road {
             .comment(Some(b'#'))
             .from_path(path)
             .map_err(|e| io(e.to_string()))?;
-        let header =
-            reader.headers().map_err(|e| io(format!("line 1: {}", csv_message(&e))))?.clone();
+        let header = reader.headers().map_err(|e| io(csv_message(&e)))?.clone();
         let names: Vec<&str> = header.iter().collect();
         let column = |name: &str| names.iter().position(|h| *h == name);
         let columns: Vec<(usize, &str)> = match (column("distance"), column("height"), column("left"), column("right"), names.len()) {

@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
+use ride::error::csv_message;
 use ride::{Design, DESIGN_VARIABLES};
 
 use crate::error::{Error, Result};
@@ -221,17 +222,5 @@ impl Row<'_> {
             x[k] = self.number_of(name)?;
         }
         Ok(Design::from_array(x))
-    }
-}
-
-/// One line of a csv crate error, with its line number where it has one.
-fn csv_message(e: &csv::Error) -> String {
-    let line = e.position().map(|p| format!("line {}: ", p.line())).unwrap_or_default();
-    match e.kind() {
-        csv::ErrorKind::UnequalLengths { expected_len, len, .. } => {
-            format!("{line}{len} fields where the header has {expected_len}")
-        }
-        csv::ErrorKind::Utf8 { .. } => format!("{line}not UTF-8 text"),
-        _ => format!("{line}{}", e.to_string().replace('\n', " ")),
     }
 }
