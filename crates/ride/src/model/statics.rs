@@ -14,6 +14,7 @@ use crate::elements::Mechanism;
 use crate::error::RideError;
 use crate::model::evaluate::by_family;
 use crate::model::{Family, Model, MAX_WHEELS};
+use crate::sim::mass::{cholesky, cholesky_solve};
 
 /// Gravity, m/s².
 pub const GRAVITY: f64 = 9.81;
@@ -57,50 +58,9 @@ fn solve<const N: usize>(
             0.0
         }
     });
-    cholesky_solve(k, load).ok_or_else(|| {
+    cholesky(k).map(|l| cholesky_solve(&l, &load)).ok_or_else(|| {
         RideError::InvalidModel("the stiffness matrix is not positive definite".into())
     })
-}
-
-/// The solution x of `K x = b` for a symmetric `K` (by columns; its lower triangle is read)
-/// by its Cholesky factor `K = L Lᵀ`; `None` if K is not positive definite.
-fn cholesky_solve<const N: usize>(k: &[[f64; N]; N], b: [f64; N]) -> Option<[f64; N]> {
-    // l[i][j], j ≤ i, the factor's entries by rows.
-    let mut l = [[0.0; N]; N];
-    for j in 0..N {
-        let mut d = k[j][j];
-        for p in 0..j {
-            d -= l[j][p] * l[j][p];
-        }
-        // (A NaN is not positive either.)
-        if d.is_nan() || d <= 0.0 {
-            return None;
-        }
-        let d = d.sqrt();
-        l[j][j] = d;
-        for i in j + 1..N {
-            let mut s = k[j][i];
-            for p in 0..j {
-                s -= l[i][p] * l[j][p];
-            }
-            l[i][j] = s / d;
-        }
-    }
-    // L y = b, then Lᵀ x = y.
-    let mut x = b;
-    for i in 0..N {
-        for p in 0..i {
-            x[i] -= l[i][p] * x[p];
-        }
-        x[i] /= l[i][i];
-    }
-    for i in (0..N).rev() {
-        for p in i + 1..N {
-            x[i] -= l[p][i] * x[p];
-        }
-        x[i] /= l[i][i];
-    }
-    Some(x)
 }
 
 /// Each wheel's static tyre load `F_s,i = −k_t,i z_{s,i}` (N; wheels beyond the family's
