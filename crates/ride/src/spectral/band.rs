@@ -94,20 +94,12 @@ pub fn in_ln_f<const K: usize>(
     out: &mut [[f64; K]],
     mut kernel: impl FnMut(&[f64; 4], &mut [[f64; K]; 4]),
 ) {
-    for (u, out) in u.chunks(4).zip(out.chunks_mut(4)) {
-        let f = exp_lanes::<4>(&padded(u));
-        match <&mut [[f64; K]; 4]>::try_from(&mut *out) {
-            Ok(full) => kernel(&f, full),
-            Err(_) => {
-                let mut y = [[0.0; K]; 4];
-                kernel(&f, &mut y);
-                out.copy_from_slice(&y[..out.len()]);
-            }
-        }
-        for (y, f) in out.iter_mut().zip(f) {
+    in_ln_f_scaled(u, out, |f, y| {
+        kernel(f, y);
+        for (y, &f) in y.iter_mut().zip(f) {
             scale_by(y, f);
         }
-    }
+    })
 }
 
 /// [`in_ln_f`] for a `kernel` that writes `f·G(f)` itself (the product the same as
