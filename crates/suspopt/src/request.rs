@@ -81,13 +81,7 @@ impl Overrides {
                     AnyRoad::Random(RandomRoad { speed, spectrum: flags.apply(r.spectrum) })
                 }
                 time if !flags.any() => time.at_speed(speed),
-                _ => {
-                    return Err(Error::input(format!(
-                        "{} {} to random roads (--road iso8608:…), not to the configuration's road",
-                        flags.given(),
-                        if flags.given().contains(',') { "apply" } else { "applies" },
-                    )))
-                }
+                _ => return Err(flags.not_random("the configuration's road")),
             },
             Some(RoadChoice::Spelling(spec)) => roads::from_flag(spec, speed, flags)?,
             Some(RoadChoice::Spectrum(s)) => {

@@ -37,15 +37,20 @@ impl SpectrumFlags {
         self.coherence.is_some() || self.band.is_some() || self.waviness.is_some()
     }
 
-    /// The flags given, by name (`--band, --waviness`), for messages.
-    pub fn given(&self) -> String {
+    /// The error for these flags given with a road that is not random, `road` saying which
+    /// (`--road step`): it names the flags given (`--band, --waviness apply to …`).
+    pub fn not_random(&self, road: &str) -> Error {
         let names = [
             (self.coherence.is_some(), "--coherence"),
             (self.band.is_some(), "--band"),
             (self.waviness.is_some(), "--waviness"),
         ];
         let given: Vec<&str> = names.iter().filter(|n| n.0).map(|n| n.1).collect();
-        given.join(", ")
+        let verb = if given.len() > 1 { "apply" } else { "applies" };
+        Error::input(format!(
+            "{} {verb} to random roads (--road iso8608:…), not to {road}",
+            given.join(", ")
+        ))
     }
 
     /// The spectrum with the flags applied.
@@ -78,12 +83,7 @@ pub fn from_flag(spec: &str, speed: f64, flags: &SpectrumFlags) -> Result<AnyRoa
         return Ok(AnyRoad::Random(road));
     }
     if flags.any() {
-        return Err(Error::input(format!(
-            "{} {} to random roads (--road iso8608:…), not to --road {}",
-            flags.given(),
-            if flags.given().contains(',') { "apply" } else { "applies" },
-            crate::output::excerpt(spec)
-        )));
+        return Err(flags.not_random(&format!("--road {}", crate::output::excerpt(spec))));
     }
     let mut road = match spec {
         "step" => Road::paper_step(),
