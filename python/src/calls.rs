@@ -5,10 +5,8 @@
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use rayon::prelude::*;
-use ride::models::FullCar;
-use ride::spectral::stochastic::STOCHASTIC_CODES;
-use ride::{AnyRoad, Design};
-use suspopt::config::Config;
+use ride::AnyRoad;
+use suspopt::config::{Car, Config};
 use suspopt::measure::Scenarios;
 use suspopt::objectives::{Constraint, Objective};
 use suspopt::optimize::{problem, Goals};
@@ -67,11 +65,12 @@ pub(crate) fn call_config(
 /// `evaluate`, bit for bit).
 fn measure_all(
     py: Python<'_>,
-    cfg: &Config,
+    car: &Car,
     road: AnyRoad,
-    ds: &[Design],
+    ds: &[Vec<f64>],
 ) -> PyResult<Vec<Vec<f64>>> {
-    let scenarios = Scenarios::on_road(cfg.vehicle, road).map_err(value_error)?;
+    let scenarios =
+        Scenarios::on_road(car.model, car.variables.clone(), road).map_err(value_error)?;
     in_chunks(py, ds, |i, d| {
         scenarios.column_values(d).map_err(|f| {
             value_error(suspopt::error::Error::user_design(format!("X[{i}]"), f.error))
@@ -79,9 +78,11 @@ fn measure_all(
     })
 }
 
-/// The six peak metrics (SA PA RA TF TV SD) of every row of `x` on a road of a given shape.
+/// The model's peak metrics (the paper's car: SA PA RA TF TV SD BA) of every row of `x` (its
+/// columns the design variables) on a road of a given shape.
 #[pyfunction]
-#[pyo3(signature = (x, road=None, speed=None, vehicle=None, config=None))]
+#[pyo3(signature = (x, road=None, speed=None, vehicle=None, config=None, model=None, variables=None))]
+#[allow(clippy::too_many_arguments)]
 fn evaluate<'py>(
     py: Python<'py>,
     x: PyReadonlyArray2<'py, f64>,
@@ -89,29 +90,35 @@ fn evaluate<'py>(
     speed: Option<Bound<'py, PyAny>>,
     vehicle: Option<Bound<'py, PyAny>>,
     config: Option<&str>,
+    model: Option<Bound<'py, PyAny>>,
+    variables: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let kw = Keywords {
         road: road.as_ref(),
         speed: speed.as_ref(),
         vehicle: vehicle.as_ref(),
+        model: model.as_ref(),
+        variables: variables.as_ref(),
         ..Keywords::default()
     };
     let (cfg, o) = call_config(config, &kw)?;
-    let ds = designs(&x)?;
+    let car = cfg.evaluation_car(None).map_err(value_error)?;
+    let ds = designs(&x, &car)?;
     let r = o.road(&cfg).map_err(value_error)?;
     if r.random().is_some() {
         return Err(value_error(
             "road is a random road: its metrics are suspopt.stochastic(X, road_class=…)",
         ));
     }
-    let rows = measure_all(py, &cfg, r, &ds)?;
-    matrix(py, &rows, 6)
+    let cols = car.model.family().peak_metrics().len();
+    let rows = measure_all(py, &car, r, &ds)?;
+    matrix(py, &rows, cols)
 }
 
 /// The ten stochastic metrics of every row of `x` on a random road: `road_class` or `gd0`,
 /// else the configuration's road if it is random, else class C.
 #[pyfunction]
-#[pyo3(signature = (x, road_class=None, gd0=None, speed=None, coherence=None, band=None, waviness=None, vehicle=None, config=None))]
+#[pyo3(signature = (x, road_class=None, gd0=None, speed=None, coherence=None, band=None, waviness=None, vehicle=None, config=None, model=None, variables=None))]
 #[allow(clippy::too_many_arguments)]
 fn stochastic<'py>(
     py: Python<'py>,
@@ -124,6 +131,8 @@ fn stochastic<'py>(
     waviness: Option<Bound<'py, PyAny>>,
     vehicle: Option<Bound<'py, PyAny>>,
     config: Option<&str>,
+    model: Option<Bound<'py, PyAny>>,
+    variables: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let kw = Keywords {
         road_class: road_class.as_ref(),
@@ -133,6 +142,8 @@ fn stochastic<'py>(
         band: band.as_ref(),
         waviness: waviness.as_ref(),
         vehicle: vehicle.as_ref(),
+        model: model.as_ref(),
+        variables: variables.as_ref(),
         ..Keywords::default()
     };
     let (cfg, mut o) = call_config(config, &kw)?;
@@ -141,15 +152,17 @@ fn stochastic<'py>(
         let c = ride::spectral::RoadSpectrum::class(ride::spectral::RoadClass::C);
         o.road = Some(suspopt::request::RoadChoice::Spectrum(c));
     }
-    let ds = designs(&x)?;
+    let car = cfg.evaluation_car(None).map_err(value_error)?;
+    let ds = designs(&x, &car)?;
     let r = o.road(&cfg).map_err(value_error)?;
-    let rows = measure_all(py, &cfg, r, &ds)?;
-    matrix(py, &rows, STOCHASTIC_CODES.len())
+    let cols = car.model.family().rms_metrics().len();
+    let rows = measure_all(py, &car, r, &ds)?;
+    matrix(py, &rows, cols)
 }
 
 /// The time history of one design: (column names, samples × columns).
 #[pyfunction]
-#[pyo3(signature = (d, road=None, speed=None, sample=None, duration=None, comfort=false, vehicle=None, config=None))]
+#[pyo3(signature = (d, road=None, speed=None, sample=None, duration=None, comfort=false, vehicle=None, config=None, model=None, variables=None))]
 #[allow(clippy::too_many_arguments)]
 fn simulate<'py>(
     py: Python<'py>,
@@ -161,15 +174,20 @@ fn simulate<'py>(
     comfort: bool,
     vehicle: Option<Bound<'py, PyAny>>,
     config: Option<&str>,
+    model: Option<Bound<'py, PyAny>>,
+    variables: Option<Bound<'py, PyAny>>,
 ) -> PyResult<(Vec<String>, Bound<'py, PyArray2<f64>>)> {
     let kw = Keywords {
         road: road.as_ref(),
         speed: speed.as_ref(),
         vehicle: vehicle.as_ref(),
+        model: model.as_ref(),
+        variables: variables.as_ref(),
         ..Keywords::default()
     };
     let (cfg, o) = call_config(config, &kw)?;
-    let d = design(&d)?;
+    let car = cfg.evaluation_car(None).map_err(value_error)?;
+    let d = design(&d, &car)?;
     let sample = crate::request::opt_real(sample.as_ref(), "sample")?.unwrap_or(1e-3);
     let duration = crate::request::opt_real(duration.as_ref(), "duration")?;
     let any = o.road(&cfg).map_err(value_error)?;
@@ -178,28 +196,35 @@ fn simulate<'py>(
             "road is a spectrum, not one history: synthesise a realisation first (suspopt road)",
         ));
     };
-    let v = cfg.vehicle;
+    let m = car.with(&d).map_err(value_error)?;
+    suspopt::scenarios::check_road(&m, &any).map_err(value_error)?;
     let names = Names { sample: "sample =", duration: "duration =" };
     let table =
-        guarded(py, || history(&v, &d, &r, sample, duration, comfort, names).map_err(value_error))?;
+        guarded(py, || history(&m, &r, sample, duration, comfort, names).map_err(value_error))?;
     let cols = table.columns.len();
     Ok((table.columns, matrix(py, &table.rows, cols)?))
 }
 
 /// The modes of one design: (label, natural Hz, damped Hz, damping ratio) each.
 #[pyfunction]
-#[pyo3(signature = (d, vehicle=None, config=None))]
+#[pyo3(signature = (d, vehicle=None, config=None, model=None, variables=None))]
 fn modes(
     d: PyReadonlyArray1<'_, f64>,
     vehicle: Option<Bound<'_, PyAny>>,
     config: Option<&str>,
+    model: Option<Bound<'_, PyAny>>,
+    variables: Option<Bound<'_, PyAny>>,
 ) -> PyResult<Vec<(String, f64, f64, f64)>> {
-    let kw = Keywords { vehicle: vehicle.as_ref(), ..Keywords::default() };
+    let kw = Keywords {
+        vehicle: vehicle.as_ref(),
+        model: model.as_ref(),
+        variables: variables.as_ref(),
+        ..Keywords::default()
+    };
     let (cfg, _) = call_config(config, &kw)?;
-    let d = design(&d)?;
-    let car = FullCar::new(&cfg.vehicle, &d).map_err(value_error)?;
-    let m = ride::modal::modes(&car.mechanism, &ride::modal::FULL_CAR_MODE_LABELS)
-        .map_err(value_error)?;
+    let car = cfg.evaluation_car(None).map_err(value_error)?;
+    let d = design(&d, &car)?;
+    let m = car.with(&d).and_then(|m| m.modes()).map_err(value_error)?;
     Ok(m.into_iter()
         .map(|x| (x.label, x.natural_frequency, x.damped_frequency, x.damping_ratio))
         .collect())
@@ -228,7 +253,7 @@ pub(crate) fn study_problem(
 /// pymoo needs numbers: G's last column is 1 for a design that cannot be measured (its F is
 /// then 0) and 0 otherwise. A row that is not a valid design is a `ValueError`.
 #[pyfunction]
-#[pyo3(signature = (x, objectives, constraints, road=None, speed=None, vehicle=None, bounds=None, config=None))]
+#[pyo3(signature = (x, objectives, constraints, road=None, speed=None, vehicle=None, bounds=None, config=None, model=None, variables=None))]
 #[allow(clippy::type_complexity, clippy::too_many_arguments)]
 fn problem_evaluate<'py>(
     py: Python<'py>,
@@ -240,17 +265,20 @@ fn problem_evaluate<'py>(
     vehicle: Option<Bound<'py, PyAny>>,
     bounds: Option<Bound<'py, PyAny>>,
     config: Option<&str>,
+    model: Option<Bound<'py, PyAny>>,
+    variables: Option<Bound<'py, PyAny>>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
     let kw = Keywords {
         road: road.as_ref(),
         speed: speed.as_ref(),
         vehicle: vehicle.as_ref(),
         bounds: bounds.as_ref(),
+        model: model.as_ref(),
+        variables: variables.as_ref(),
         ..Keywords::default()
     };
     let (_, p) = study_problem(&objectives, &constraints, &kw, config)?;
-    let ds = designs(&x)?;
-    let xs: Vec<Vec<f64>> = ds.iter().map(|d| d.to_array().to_vec()).collect();
+    let xs = designs(&x, p.car())?;
     let (m, c) = (moea::Problem::objectives(&p), moea::Problem::constraints(&p));
     let out = in_chunks(py, &xs, |i, x| {
         moea::Problem::evaluate(&p, x).map_err(|e| value_error(format!("X[{i}]: {e}")))
@@ -265,17 +293,118 @@ fn problem_evaluate<'py>(
     Ok((matrix(py, &f, m)?, matrix(py, &g, c + 1)?))
 }
 
-/// The design-variable bounds (lower, upper) of the configuration, in DESIGN_VARIABLES order.
+/// The design variables' bounds (lower, upper) of the configuration, in their order.
 #[pyfunction]
-#[pyo3(signature = (vehicle=None, bounds=None, config=None))]
+#[pyo3(signature = (vehicle=None, bounds=None, config=None, model=None, variables=None))]
 fn bounds(
     vehicle: Option<Bound<'_, PyAny>>,
     bounds: Option<Bound<'_, PyAny>>,
     config: Option<&str>,
+    model: Option<Bound<'_, PyAny>>,
+    variables: Option<Bound<'_, PyAny>>,
 ) -> PyResult<Vec<(f64, f64)>> {
-    let kw = Keywords { vehicle: vehicle.as_ref(), bounds: bounds.as_ref(), ..Keywords::default() };
+    let kw = Keywords {
+        vehicle: vehicle.as_ref(),
+        bounds: bounds.as_ref(),
+        model: model.as_ref(),
+        variables: variables.as_ref(),
+        ..Keywords::default()
+    };
     let (cfg, _) = call_config(config, &kw)?;
-    Ok(cfg.bounds.pairs())
+    Ok(cfg.car().map_err(value_error)?.variables.bounds().to_vec())
+}
+
+/// The design variables, peak codes and random-road codes of a call's car: its model
+/// (`model=`, else `config`'s) and variables (`variables=`, else `config`'s, else the
+/// model's).
+#[pyfunction]
+#[pyo3(signature = (vehicle=None, config=None, model=None, variables=None))]
+#[allow(clippy::type_complexity)]
+fn layout(
+    vehicle: Option<Bound<'_, PyAny>>,
+    config: Option<&str>,
+    model: Option<Bound<'_, PyAny>>,
+    variables: Option<Bound<'_, PyAny>>,
+) -> PyResult<(String, Vec<String>, Vec<String>, Vec<String>)> {
+    let kw = Keywords {
+        vehicle: vehicle.as_ref(),
+        model: model.as_ref(),
+        variables: variables.as_ref(),
+        ..Keywords::default()
+    };
+    let (cfg, _) = call_config(config, &kw)?;
+    let car = cfg.evaluation_car(None).map_err(value_error)?;
+    let f = car.model.family();
+    let codes = |c: Vec<&str>| c.into_iter().map(String::from).collect::<Vec<_>>();
+    Ok((
+        f.name().to_string(),
+        car.names().iter().map(|n| n.to_string()).collect(),
+        codes(f.peak_metrics().iter().map(|m| m.code()).collect()),
+        codes(f.rms_metrics().iter().map(|m| m.code()).collect()),
+    ))
+}
+
+/// The reference design W of a call's car over its design variables (the CLI's
+/// `--design w`).
+#[pyfunction]
+#[pyo3(signature = (vehicle=None, config=None, model=None, variables=None))]
+fn reference(
+    vehicle: Option<Bound<'_, PyAny>>,
+    config: Option<&str>,
+    model: Option<Bound<'_, PyAny>>,
+    variables: Option<Bound<'_, PyAny>>,
+) -> PyResult<Vec<f64>> {
+    let kw = Keywords {
+        vehicle: vehicle.as_ref(),
+        model: model.as_ref(),
+        variables: variables.as_ref(),
+        ..Keywords::default()
+    };
+    let (cfg, _) = call_config(config, &kw)?;
+    Ok(cfg.evaluation_car(None).map_err(value_error)?.reference())
+}
+
+/// The names of the model families.
+#[pyfunction]
+fn models() -> Vec<&'static str> {
+    ride::model::Family::ALL.iter().map(|f| f.name()).collect()
+}
+
+/// A model's parameters: dicts of name, section (`vehicle` or `suspension`), unit, default,
+/// plausible range, default bounds (None for a vehicle key) and meaning; its peak and
+/// random-road codes and default design variables.
+#[pyfunction]
+fn parameters<'py>(py: Python<'py>, model: &str) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    use pyo3::types::PyDict;
+    let f = ride::model::Family::from_name(model).map_err(|_| {
+        value_error(format!(
+            "model = \"{}\": expected one of {}",
+            suspopt::output::excerpt(model),
+            suspopt::config::family_names()
+        ))
+    })?;
+    let out = PyDict::new(py);
+    let params = f
+        .parameters()
+        .iter()
+        .map(|p| {
+            let d = PyDict::new(py);
+            d.set_item("name", p.name)?;
+            d.set_item("section", p.kind.section())?;
+            d.set_item("unit", p.unit)?;
+            d.set_item("default", p.default)?;
+            d.set_item("range", p.range)?;
+            d.set_item("bounds", p.bounds)?;
+            d.set_item("meaning", p.meaning)?;
+            Ok(d)
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    out.set_item("model", f.name())?;
+    out.set_item("parameters", params)?;
+    out.set_item("peak_codes", f.peak_metrics().iter().map(|m| m.code()).collect::<Vec<_>>())?;
+    out.set_item("random_codes", f.rms_metrics().iter().map(|m| m.code()).collect::<Vec<_>>())?;
+    out.set_item("variables", f.default_variables().to_vec())?;
+    Ok(out)
 }
 
 /// The International Roughness Index of each track of a profile file, or its expectation
@@ -314,5 +443,9 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(modes, m)?)?;
     m.add_function(wrap_pyfunction!(problem_evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(bounds, m)?)?;
+    m.add_function(wrap_pyfunction!(models, m)?)?;
+    m.add_function(wrap_pyfunction!(layout, m)?)?;
+    m.add_function(wrap_pyfunction!(reference, m)?)?;
+    m.add_function(wrap_pyfunction!(parameters, m)?)?;
     Ok(())
 }

@@ -12,7 +12,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use numpy::{PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use ride::{Design, DESIGN_VARIABLES};
+use suspopt::config::Car;
 
 /// An error of suspopt as a Python `ValueError` with the CLI's message.
 pub(crate) fn value_error(e: impl std::fmt::Display) -> PyErr {
@@ -48,44 +48,56 @@ pub(crate) fn too_many_rows(rows: usize) -> PyErr {
     ))
 }
 
-/// The designs of an (n, 6) array, each checked as the CLI checks a `--designs` row.
-pub(crate) fn designs(x: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<Design>> {
+/// The designs of an (n, k) array whose columns are the car's k design variables, each row
+/// checked as the CLI checks a `--designs` row.
+pub(crate) fn designs(x: &PyReadonlyArray2<'_, f64>, car: &Car) -> PyResult<Vec<Vec<f64>>> {
     let shape = x.shape();
     if shape[0] > MAX_DESIGNS {
         return Err(too_many_rows(shape[0]));
     }
-    if shape[1] != DESIGN_VARIABLES.len() {
+    let k = car.names().len();
+    if shape[1] != k {
         return Err(PyTypeError::new_err(format!(
-            "X has shape ({}, {}): expected (n, 6), columns {}",
+            "X has shape ({}, {}): expected (n, {k}), columns {} (model {}'s design variables; choose them with variables=)",
             shape[0],
             shape[1],
-            DESIGN_VARIABLES.join(", ")
+            car.names().join(", "),
+            car.model.family()
         )));
     }
     let a = x.as_array();
     (0..shape[0])
         .map(|i| {
-            let v: [f64; 6] = std::array::from_fn(|j| a[[i, j]]);
-            let d = Design::from_array(v);
-            d.validate().map_err(|e| PyValueError::new_err(format!("X[{i}]: {e}")))?;
-            Ok(d)
+            let v: Vec<f64> = (0..k).map(|j| a[[i, j]]).collect();
+            check(car, &v).map_err(|e| PyValueError::new_err(format!("X[{i}]: {e}")))?;
+            Ok(v)
         })
         .collect()
 }
 
-/// One design of a (6,) array.
-pub(crate) fn design(x: &PyReadonlyArray1<'_, f64>) -> PyResult<Design> {
+/// Checks a design's values against their parameters' plausible ranges.
+fn check(car: &Car, x: &[f64]) -> Result<(), ride::RideError> {
+    let mut m = car.model;
+    for (n, v) in car.names().iter().zip(x) {
+        m.set(n, *v)?;
+    }
+    Ok(())
+}
+
+/// One design of a (k,) array of the car's design variables.
+pub(crate) fn design(x: &PyReadonlyArray1<'_, f64>, car: &Car) -> PyResult<Vec<f64>> {
     let a = x.as_slice().map_err(|e| PyTypeError::new_err(e.to_string()))?;
-    if a.len() != 6 {
+    if a.len() != car.names().len() {
         return Err(PyTypeError::new_err(format!(
-            "design has {} values: expected 6, {}",
+            "design has {} values: expected {}, {} (model {}'s design variables; choose them with variables=)",
             a.len(),
-            DESIGN_VARIABLES.join(", ")
+            car.names().len(),
+            car.names().join(", "),
+            car.model.family()
         )));
     }
-    let d = Design::from_array(std::array::from_fn(|j| a[j]));
-    d.validate().map_err(|e| PyValueError::new_err(format!("design: {e}")))?;
-    Ok(d)
+    check(car, a).map_err(|e| PyValueError::new_err(format!("design: {e}")))?;
+    Ok(a.to_vec())
 }
 
 /// A panic inside the guard, for the test that proves it is caught.

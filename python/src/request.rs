@@ -210,6 +210,8 @@ pub(crate) struct Keywords<'a, 'py> {
     pub band: Option<&'a Bound<'py, PyAny>>,
     pub waviness: Option<&'a Bound<'py, PyAny>>,
     pub vehicle: Option<&'a Bound<'py, PyAny>>,
+    pub model: Option<&'a Bound<'py, PyAny>>,
+    pub variables: Option<&'a Bound<'py, PyAny>>,
     pub bounds: Option<&'a Bound<'py, PyAny>>,
     pub pop: Option<&'a Bound<'py, PyAny>>,
     pub generations: Option<&'a Bound<'py, PyAny>>,
@@ -285,7 +287,17 @@ impl Keywords<'_, '_> {
                     spec::waviness,
                 )?,
             },
+            model: opt_name(self.model, "model", |s| {
+                ride::model::Family::from_name(s)
+                    .map_err(|_| format!("one of {}", suspopt::config::family_names()))
+            })?,
             vehicle,
+            suspension: Vec::new(),
+            variables: self
+                .variables
+                .filter(|v| !v.is_none())
+                .map(|v| names(v, "variables"))
+                .transpose()?,
             bounds,
             study: StudyOverrides {
                 seed: opt_whole(self.seed, "seed", check_seed)?,
@@ -300,6 +312,25 @@ impl Keywords<'_, '_> {
             constraints: None,
         })
     }
+}
+
+/// A list of names (`variables=["k", "c"]`): a list or tuple of strings.
+fn names(v: &Bound<'_, PyAny>, field: &str) -> PyResult<Vec<String>> {
+    if v.is_instance_of::<pyo3::types::PyString>() {
+        return Err(value_error(format!(
+            "{field}: expected a list of parameter names, e.g. [\"k\", \"c\"], not one string"
+        )));
+    }
+    let list: Vec<Bound<'_, PyAny>> = v
+        .try_iter()
+        .map_err(|_| value_error(format!("{field}: expected a list of parameter names")))?
+        .collect::<PyResult<_>>()?;
+    list.iter()
+        .map(|x| {
+            x.extract::<String>()
+                .map_err(|_| value_error(format!("{field}: expected names (strings)")))
+        })
+        .collect()
 }
 
 /// The configuration document given as text (`config=`), or the built-in default.

@@ -18,7 +18,7 @@ use crate::{guarded, value_error};
 /// Runs one study; returns a dict of the front (X, F, columns, values), the chosen points
 /// and the history.
 #[pyfunction]
-#[pyo3(signature = (objectives, constraints, road=None, speed=None, vehicle=None, bounds=None, config=None, pop=None, generations=None, seed=None, scheme=None, knee=None, algorithm=None, partitions=None))]
+#[pyo3(signature = (objectives, constraints, road=None, speed=None, vehicle=None, bounds=None, config=None, pop=None, generations=None, seed=None, scheme=None, knee=None, algorithm=None, partitions=None, model=None, variables=None))]
 #[allow(clippy::too_many_arguments)]
 fn optimize<'py>(
     py: Python<'py>,
@@ -36,6 +36,8 @@ fn optimize<'py>(
     knee: Option<Bound<'py, PyAny>>,
     algorithm: Option<Bound<'py, PyAny>>,
     partitions: Option<Bound<'py, PyAny>>,
+    model: Option<Bound<'py, PyAny>>,
+    variables: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let kw = Keywords {
         road: road.as_ref(),
@@ -49,6 +51,8 @@ fn optimize<'py>(
         knee: knee.as_ref(),
         algorithm: algorithm.as_ref(),
         partitions: partitions.as_ref(),
+        model: model.as_ref(),
+        variables: variables.as_ref(),
         ..Keywords::default()
     };
     let (cfg, problem) = study_problem(&objectives, &constraints, &kw, config)?;
@@ -84,21 +88,23 @@ fn optimize<'py>(
     let measured = measured_columns(&problem);
     let points = choose_points(std::slice::from_ref(&result), measured);
     let m = result.objectives.len();
-    let x: Vec<Vec<f64>> = result.front.iter().map(|p| p.design.to_array().to_vec()).collect();
+    let k = result.variables.len();
+    let x: Vec<Vec<f64>> = result.front.iter().map(|p| p.design.clone()).collect();
     let f: Vec<Vec<f64>> = result.front.iter().map(|p| p.f.clone()).collect();
     let values: Vec<Vec<f64>> = result.front.iter().map(|p| p.values.clone()).collect();
     let out = PyDict::new(py);
     out.set_item("study", &result.name)?;
     out.set_item("objectives", result.objectives.iter().map(|o| o.code()).collect::<Vec<_>>())?;
-    out.set_item("X", matrix(py, &x, 6)?)?;
+    out.set_item("variables", result.variables.clone())?;
+    out.set_item("X", matrix(py, &x, k)?)?;
     out.set_item("F", matrix(py, &f, m)?)?;
     out.set_item("columns", result.columns.iter().map(|c| c.code()).collect::<Vec<_>>())?;
     out.set_item("values", matrix(py, &values, result.columns.len())?)?;
     let labels: Vec<String> = points.iter().map(|p| p.label.to_string()).collect();
-    let px: Vec<Vec<f64>> = points.iter().map(|p| p.design.to_array().to_vec()).collect();
+    let px: Vec<Vec<f64>> = points.iter().map(|p| p.design.clone()).collect();
     let pf: Vec<Vec<f64>> = points.iter().map(|p| p.f.clone()).collect();
     out.set_item("point_labels", labels)?;
-    out.set_item("point_X", matrix(py, &px, 6)?)?;
+    out.set_item("point_X", matrix(py, &px, k)?)?;
     out.set_item("point_F", matrix(py, &pf, m)?)?;
     let h = &result.history;
     out.set_item(

@@ -33,9 +33,10 @@ __version__ = _core.version()
 #: The six design variables, the columns of ``X`` (N/m, N·s/m).
 DESIGN_VARIABLES = ("k_front", "k_rear", "c_front", "c_rear", "k_seat", "c_seat")
 #: The six peak metrics of :func:`evaluate`, in column order.
-METRICS = ("SA", "PA", "RA", "TF", "TV", "SD")
+METRICS = ("SA", "PA", "RA", "TF", "TV", "SD", "BA")
 #: The ten stochastic metrics of :func:`stochastic`.
-STOCHASTIC_METRICS = ("aw_SA", "aw_PA", "aw_RA", "av", "rms_SA", "rms_PA", "rms_RA", "rms_TF", "rms_TV", "rms_SD")
+STOCHASTIC_METRICS = ("aw_SA", "aw_PA", "aw_RA", "av", "rms_SA", "rms_PA", "rms_RA", "rms_TF", "rms_TV", "rms_SD",
+                      "aw_BA", "rms_BA", "P_LO", "N_SD", "P_D")
 #: The reference design W of Shirahatti et al. (2008), in DESIGN_VARIABLES order.
 W = (96861.0, 52310.0, 2460.0, 2281.0, 98935.0, 615.0)
 #: The most designs (rows of ``X``) one call takes: 10⁷, about what the CLI's largest
@@ -77,68 +78,111 @@ def _unmasked(a: Any, name: str) -> Any:
     return np.ma.getdata(a)
 
 
-def _designs(X: Designs, name: str = "X") -> np.ndarray:
-    """``X`` as a C-contiguous float64 (n, 6) array: an array, rows, or a mapping of the
-    six named columns; at most ``MAX_DESIGNS`` rows, checked before anything is copied."""
+MODELS = tuple(_core.models())
+"""The model families: ``quarter``, ``half``, ``full`` (no seat) and ``full-seat`` (the paper's car)."""
+
+
+def parameters(model: str = "full-seat") -> dict:
+    """A model's parameter table: ``parameters`` (dicts of name, section ``vehicle`` or
+    ``suspension``, unit, default, plausible range, default design bounds or None, meaning),
+    ``peak_codes``, ``random_codes`` and its default design ``variables``."""
+    return _core.parameters(model)
+
+
+def _layout(vehicle: Any = None, config: Optional[str] = None, model: Any = None, variables: Any = None) -> tuple:
+    """(model, design variables, peak codes, random-road codes) of a call's car."""
+    if model is None and variables is None and config is None and vehicle is None:
+        return ("full-seat", DESIGN_VARIABLES, METRICS, STOCHASTIC_METRICS)
+    return _core.layout(vehicle, config, model, variables)
+
+
+def _designs(X: Designs, name: str = "X", names: Sequence[str] = None) -> np.ndarray:
+    """``X`` as a C-contiguous float64 (n, k) array of the k design variables ``names``
+    (default the paper's six): an array, rows, or a mapping of the named columns; at most
+    ``MAX_DESIGNS`` rows, checked before anything is copied."""
+    names = tuple(DESIGN_VARIABLES if names is None else names)
+    k = len(names)
     if isinstance(X, Mapping):
-        missing = [n for n in DESIGN_VARIABLES if n not in X]
+        missing = [n for n in names if n not in X]
         if missing:
-            raise TypeError(f"{name} lacks the columns {missing}: expected all of {list(DESIGN_VARIABLES)}")
-        X = np.ma.column_stack([np.ma.asarray(X[n]) for n in DESIGN_VARIABLES])
+            raise TypeError(f"{name} lacks the columns {missing}: expected all of {list(names)}")
+        X = np.ma.column_stack([np.ma.asarray(X[n]) for n in names])
     a = np.asarray(_unmasked(X, name))
     if a.dtype.kind not in "fiu":
         raise TypeError(f"{name} has dtype {a.dtype}: expected real numbers (float64)")
-    if a.ndim == 1 and a.shape[0] == 6:
+    if a.ndim == 1 and a.shape[0] == k:
         a = a[None, :]
-    if a.ndim != 2 or a.shape[1] != 6:
-        raise TypeError(f"{name} has shape {a.shape}: expected (n, 6), columns {', '.join(DESIGN_VARIABLES)}")
+    if a.ndim != 2 or a.shape[1] != k:
+        raise TypeError(f"{name} has shape {a.shape}: expected (n, {k}), columns {', '.join(names)}")
     if a.shape[0] > MAX_DESIGNS:
         raise ValueError(f"{name} has {a.shape[0]} rows: expected at most {MAX_DESIGNS} (suspopt.MAX_DESIGNS) "
                          "designs per call; evaluate them in parts")
     return np.ascontiguousarray(a, dtype=np.float64)
 
 
-def _design(d: Any) -> np.ndarray:
-    """One design: ``"w"`` or six values (a sequence, an array or named columns)."""
+def _design(d: Any, names: Sequence[str] = None, w: Any = None) -> np.ndarray:
+    """One design: ``"w"`` (``w``, default the paper's W) or one value per design variable
+    ``names`` (a sequence, an array or named columns)."""
+    names = tuple(DESIGN_VARIABLES if names is None else names)
+    k = len(names)
     if isinstance(d, str):
         if d.lower() == "w":
-            return np.array(W, dtype=np.float64)
-        raise ValueError(f"unknown design {_shown(d)}: expected 'w' or six values")
+            return np.array(W if w is None else w, dtype=np.float64)
+        raise ValueError(f"unknown design {_shown(d)}: expected 'w' or {k} values")
     if d is None or isinstance(d, (bytes, bytearray)):
-        raise TypeError(f"design = {_shown(d)}: expected 'w' or six values ({', '.join(DESIGN_VARIABLES)})")
-    a = _designs(d, "design")
+        raise TypeError(f"design = {_shown(d)}: expected 'w' or {k} values ({', '.join(names)})")
+    a = _designs(d, "design", names)
     if a.shape[0] != 1:
-        raise TypeError(f"design has shape {a.shape}: expected one design of 6 values")
+        raise TypeError(f"design has shape {a.shape}: expected one design of {k} values")
     return a[0].copy()
 
 
+def _reference(names: Sequence[str], model: str, vehicle: Any, config: Optional[str]) -> Any:
+    """The model's reference design W over ``names`` (None: the paper's W)."""
+    if tuple(names) == DESIGN_VARIABLES and model == "full-seat" and config is None and vehicle is None:
+        return None
+    table = {p["name"]: p["default"] for p in parameters(model)["parameters"]}
+    # A configuration's own values are the CLI's --design w: evaluate through the core.
+    return _core.reference(vehicle, config, model, list(names)) if config is not None or vehicle is not None \
+        else [table[n] for n in names]
+
+
 def evaluate(X: Designs, road: Optional[str] = None, speed: Optional[float] = None,
-             vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None) -> np.ndarray:
+             vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None,
+             model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> np.ndarray:
     """The six peak metrics (``METRICS`` order) of every design of ``X`` (n, 6, at most
     ``MAX_DESIGNS`` rows) on a road of a given shape: ``step``, ``bumps-low``, ``bumps-high``
     or a profile CSV file (as ``--road``; see :func:`profile_road` for arrays); ``None``: the
     road of ``config`` (the paper's step by default). Parallel in Rust, in input order, the
     same bits as ``suspopt evaluate --format csv``. ``vehicle`` overrides ``[vehicle]`` keys
-    (a dict of numbers); ``config`` is a whole configuration document (TOML text)."""
-    return _core.evaluate(_designs(X), road, speed, vehicle, config)
+    (a dict of numbers); ``config`` is a whole configuration document (TOML text).
+    ``model`` is one of ``MODELS`` and ``variables`` the design variables, X's columns in
+    that order (default the model's; :func:`parameters` lists them); the columns of the
+    result are the model's peak codes (the paper's car: ``METRICS``)."""
+    _, names, _, _ = _layout(vehicle, config, model, variables)
+    return _core.evaluate(_designs(X, names=names), road, speed, vehicle, config, model, _list(variables))
 
 
 def stochastic(X: Designs, road_class: Optional[str] = None, speed: Optional[float] = None,
                coherence: Optional[str] = None, band: Optional[Sequence[float]] = None,
                waviness: Optional[float] = None, vehicle: Optional[Mapping[str, Any]] = None,
-               gd0: Optional[float] = None, config: Optional[str] = None) -> dict:
+               gd0: Optional[float] = None, config: Optional[str] = None,
+               model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> dict:
     """The ten stochastic metrics of every design on an ISO 8608 random road: a dict
     ``code -> (n,) array``. ``road_class`` A–H, or ``gd0`` (m³) instead (not both); neither:
     the road of ``config`` if it is a random one, else class C. ``speed`` (m/s, default the
     configuration's, 20), ``coherence`` (default isotropic), ``band`` ``(n_min, n_max)`` in
     cycles/m (default (0.01, 10)) and ``waviness`` (default 2) change that road."""
-    a = _core.stochastic(_designs(X), road_class, gd0, speed, coherence, band, waviness, vehicle, config)
-    return {c: a[:, k] for k, c in enumerate(STOCHASTIC_METRICS)}
+    _, names, _, codes = _layout(vehicle, config, model, variables)
+    a = _core.stochastic(_designs(X, names=names), road_class, gd0, speed, coherence, band, waviness, vehicle,
+                         config, model, _list(variables))
+    return {c: a[:, k] for k, c in enumerate(codes)}
 
 
 def simulate(design: Any = "w", road: Optional[str] = None, speed: Optional[float] = None,
              sample: Optional[float] = None, duration: Optional[float] = None, comfort: bool = False,
-             vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None) -> dict:
+             vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None,
+             model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> dict:
     """The time history of one design, every channel of ``suspopt simulate``: a dict
     ``name -> array`` (``time``, coordinates, road inputs, SA PA RA, TF1..TV4..SD4, and
     ``SA_Wk`` with ``comfort=True``). ``road`` ``None``: the road of ``config`` (the step by
@@ -146,14 +190,25 @@ def simulate(design: Any = "w", road: Optional[str] = None, speed: Optional[floa
     has decayed, as the CLI)."""
     if not isinstance(comfort, bool):
         raise TypeError(f"comfort = {comfort!r}: expected True or False")
-    names, a = _core.simulate(_design(design), road, speed, sample, duration, comfort, vehicle, config)
+    m, v, _, _ = _layout(vehicle, config, model, variables)
+    d = _design(design, v, _reference(v, m, vehicle, config))
+    names, a = _core.simulate(d, road, speed, sample, duration, comfort, vehicle, config, model, _list(variables))
     return {n: a[:, k] for k, n in enumerate(names)}
 
 
-def modes(design: Any = "w", vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None) -> list:
-    """The eight modes of a design: dicts of label, natural_hz, damped_hz, damping_ratio."""
-    return [dict(label=l, natural_hz=n, damped_hz=d, damping_ratio=z)
-            for l, n, d, z in _core.modes(_design(design), vehicle, config)]
+def modes(design: Any = "w", vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None,
+          model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> list:
+    """The modes of a design (the paper's car: eight): dicts of label, natural_hz,
+    damped_hz, damping_ratio."""
+    m, v, _, _ = _layout(vehicle, config, model, variables)
+    d = _design(design, v, _reference(v, m, vehicle, config))
+    return [dict(label=l, natural_hz=n, damped_hz=dd, damping_ratio=z)
+            for l, n, dd, z in _core.modes(d, vehicle, config, model, _list(variables))]
+
+
+def _list(v: Any) -> Any:
+    """``variables=`` as a list for the core (a tuple is a list; a str is refused there)."""
+    return list(v) if isinstance(v, tuple) else v
 
 
 def iri(road: Optional[str] = None, road_class: Optional[str] = None, gd0: Optional[float] = None,
@@ -198,11 +253,13 @@ def profile_road(path: str, distance: Sequence[float], height: Optional[Sequence
 
 
 def default_bounds(vehicle: Optional[Mapping[str, Any]] = None, bounds: Optional[Mapping[str, Any]] = None,
-                   config: Optional[str] = None) -> np.ndarray:
-    """The design-variable bounds, (6, 2): lower, upper in DESIGN_VARIABLES order (the
-    defaults, or ``config``'s, with ``bounds`` overriding some: ``{"k_front": (lower,
-    upper)}`` or, as in TOML, ``{"k_front": {"lower": …}}`` keeping the other end)."""
-    return np.array(_core.bounds(vehicle, bounds, config), dtype=float)
+                   config: Optional[str] = None, model: Optional[str] = None,
+                   variables: Optional[Sequence[str]] = None) -> np.ndarray:
+    """The design variables' bounds, (k, 2): lower, upper in the variables' order (the
+    paper's car: DESIGN_VARIABLES; the defaults, or ``config``'s, with ``bounds`` overriding
+    some: ``{"k_front": (lower, upper)}`` or, as in TOML, ``{"k_front": {"lower": …}}``
+    keeping the other end; a ``[vehicle]`` key as a variable needs both)."""
+    return np.array(_core.bounds(vehicle, bounds, config, model, _list(variables)), dtype=float)
 
 
 @dataclass
@@ -229,7 +286,8 @@ def optimize(objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str
              bounds: Optional[Mapping[str, Any]] = None, pop: Optional[int] = None,
              generations: Optional[int] = None, seed: Optional[int] = None, scheme: Optional[str] = None,
              knee: Optional[str] = None, algorithm: Optional[str] = None, partitions: Optional[int] = None,
-             config: Optional[str] = None) -> Result:
+             config: Optional[str] = None, model: Optional[str] = None,
+             variables: Optional[Sequence[str]] = None) -> Result:
     """suspopt's own study (NSGA-II, or NSGA-III for three or more objectives), run in Rust:
     the same front as ``suspopt optimize`` with the same settings, bit for bit. ``config``
     is a whole configuration document (TOML text, e.g. with ``[[scenario]]`` tables);
@@ -242,7 +300,8 @@ def optimize(objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str
     ``road`` ``None``: the road of ``config`` (the step by default). Ctrl-C stops the run
     between generations with ``KeyboardInterrupt``."""
     r = _core.optimize(_codes(objectives, "objectives"), _codes(constraints, "constraints"), road, speed, vehicle,
-                       bounds, config, pop, generations, seed, scheme, knee, algorithm, partitions)
+                       bounds, config, pop, generations, seed, scheme, knee, algorithm, partitions, model,
+                       _list(variables))
     points = {l: (r["point_X"][k], r["point_F"][k]) for k, l in enumerate(r["point_labels"])}
     history = {k: r[k] for k in ("generation", "evaluations", "hypervolume")}
     history["reference_point"] = r["reference_point"]
@@ -253,5 +312,5 @@ def optimize(objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str
 
 from .problem import Problem  # noqa: E402  (needs the functions above)
 
-__all__ = ["DESIGN_VARIABLES", "METRICS", "STOCHASTIC_METRICS", "W", "MAX_DESIGNS", "evaluate", "stochastic", "simulate",
+__all__ = ["DESIGN_VARIABLES", "MODELS", "parameters", "METRICS", "STOCHASTIC_METRICS", "W", "MAX_DESIGNS", "evaluate", "stochastic", "simulate",
            "modes", "optimize", "Result", "Problem", "profile_road", "default_bounds", "iri"]

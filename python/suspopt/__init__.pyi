@@ -8,7 +8,8 @@ from .problem import Problem as Problem
 
 __version__: str
 DESIGN_VARIABLES: tuple[str, str, str, str, str, str]
-METRICS: tuple[str, str, str, str, str, str]
+METRICS: tuple[str, ...]
+MODELS: tuple[str, ...]
 STOCHASTIC_METRICS: tuple[str, ...]
 W: tuple[float, float, float, float, float, float]
 MAX_DESIGNS: int
@@ -16,24 +17,30 @@ MAX_DESIGNS: int
 Designs = Union[npt.ArrayLike, Mapping[str, Sequence[float]]]
 
 def evaluate(X: Designs, road: Optional[str] = None, speed: Optional[float] = None,
-             vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None) -> npt.NDArray[np.float64]: ...
+             vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None,
+             model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> npt.NDArray[np.float64]: ...
 def stochastic(X: Designs, road_class: Optional[str] = None, speed: Optional[float] = None,
                coherence: Optional[str] = None,
                band: Optional[Sequence[float]] = None, waviness: Optional[float] = None,
                vehicle: Optional[Mapping[str, Any]] = None, gd0: Optional[float] = None,
-               config: Optional[str] = None) -> dict[str, npt.NDArray[np.float64]]: ...
+               config: Optional[str] = None,
+               model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> dict[str, npt.NDArray[np.float64]]: ...
 def simulate(design: Any = "w", road: Optional[str] = None, speed: Optional[float] = None,
              sample: Optional[float] = None,
              duration: Optional[float] = None, comfort: bool = False,
-             vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None) -> dict[str, npt.NDArray[np.float64]]: ...
+             vehicle: Optional[Mapping[str, Any]] = None, config: Optional[str] = None,
+             model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> dict[str, npt.NDArray[np.float64]]: ...
 def modes(design: Any = "w", vehicle: Optional[Mapping[str, Any]] = None,
-          config: Optional[str] = None) -> list[dict[str, Any]]: ...
+          config: Optional[str] = None,
+          model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> list[dict[str, Any]]: ...
 def iri(road: Optional[str] = None, road_class: Optional[str] = None, gd0: Optional[float] = None,
         band: Optional[Sequence[float]] = None, waviness: Optional[float] = None) -> dict[str, float]: ...
 def profile_road(path: str, distance: Sequence[float], height: Optional[Sequence[float]] = None,
                  left: Optional[Sequence[float]] = None, right: Optional[Sequence[float]] = None) -> str: ...
 def default_bounds(vehicle: Optional[Mapping[str, Any]] = None, bounds: Optional[Mapping[str, Any]] = None,
-                   config: Optional[str] = None) -> npt.NDArray[np.float64]: ...
+                   config: Optional[str] = None,
+                   model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> npt.NDArray[np.float64]: ...
+def parameters(model: str = "full-seat") -> dict[str, Any]: ...
 
 @dataclass
 class Result:
@@ -54,4 +61,5 @@ def optimize(objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str
              bounds: Optional[Mapping[str, Any]] = None, pop: Optional[int] = None,
              generations: Optional[int] = None, seed: Optional[int] = None, scheme: Optional[str] = None,
              knee: Optional[str] = None, algorithm: Optional[str] = None, partitions: Optional[int] = None,
-             config: Optional[str] = None) -> Result: ...
+             config: Optional[str] = None,
+             model: Optional[str] = None, variables: Optional[Sequence[str]] = None) -> Result: ...

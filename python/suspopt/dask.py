@@ -41,7 +41,9 @@ def evaluate(client: Any, X: Any, chunk_size: Optional[int] = None, **kwargs) ->
     import suspopt
 
     check_client(client)
-    a = suspopt._designs(X)
+    _, names, _, _ = suspopt._layout(kwargs.get("vehicle"), kwargs.get("config"), kwargs.get("model"),
+                                     kwargs.get("variables"))
+    a = suspopt._designs(X, names=names)
     if len(a) == 0:  # no chunk: the local call, which checks the keywords and shapes the result
         return suspopt.evaluate(a, **kwargs)
     parts = [client.submit(suspopt.evaluate, a[s:e], pure=False, **kwargs) for s, e in _chunks(len(a), client, chunk_size)]
@@ -53,12 +55,14 @@ def stochastic(client: Any, X: Any, chunk_size: Optional[int] = None, **kwargs) 
     import suspopt
 
     check_client(client)
-    a = suspopt._designs(X)
+    _, names, _, codes = suspopt._layout(kwargs.get("vehicle"), kwargs.get("config"), kwargs.get("model"),
+                                         kwargs.get("variables"))
+    a = suspopt._designs(X, names=names)
     if len(a) == 0:
         return suspopt.stochastic(a, **kwargs)
     parts = client.gather([client.submit(suspopt.stochastic, a[s:e], pure=False, **kwargs)
                            for s, e in _chunks(len(a), client, chunk_size)])
-    return {k: np.concatenate([p[k] for p in parts]) for k in suspopt.STOCHASTIC_METRICS}
+    return {k: np.concatenate([p[k] for p in parts]) for k in codes}
 
 
 def _batch(problem: Any, X: np.ndarray):

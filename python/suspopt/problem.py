@@ -16,7 +16,8 @@ except ImportError:  # pymoo is optional: the class then explains what is missin
 
 
 class Problem(_PymooProblem):
-    """The suspension problem for pymoo: six design variables in their bounds, the given
+    """The suspension problem for pymoo: the design variables in their bounds (the paper's
+    car's six, or ``variables`` of ``model``), the given
     objectives (the CLI's codes, ``@scenario``/``@max``/``@mean``/``@road`` included) and
     constraints ``G ≤ 0`` (one per constraint code, then one that is 1 for a design that
     cannot be measured, e.g. one that does not decay, and 0 otherwise).
@@ -32,38 +33,43 @@ class Problem(_PymooProblem):
     def __init__(self, objectives: Sequence[str] = ("SA", "TF"), constraints: Sequence[str] = (),
                  road: Optional[str] = None, speed: Optional[float] = None,
                  bounds: Optional[Mapping[str, Any]] = None, vehicle: Optional[Mapping[str, Any]] = None,
-                 config: Optional[str] = None, client: Any = None, chunk_size: Optional[int] = None):
+                 config: Optional[str] = None, client: Any = None, chunk_size: Optional[int] = None,
+                 model: Optional[str] = None, variables: Optional[Sequence[str]] = None):
         if _PymooProblem is object:
             raise ImportError("suspopt.Problem needs pymoo: pip install pymoo")
-        from . import _codes, W
+        from . import _codes, _layout, _list, _reference, W
         self.objectives = _codes(objectives, "objectives")
         self.constraint_codes = _codes(constraints, "constraints")
         self.road, self.speed = road, speed
         self.vehicle, self.bound_overrides, self.config = vehicle, bounds, config
+        self.model, self.variables = model, _list(variables)
+        family, self.names, _, _ = _layout(vehicle, config, model, variables)
+        self.names = tuple(self.names)
+        w = _reference(self.names, family, vehicle, config)
         if client is not None:
             from .dask import check_client
             check_client(client)
         self.client, self.chunk_size = client, chunk_size
         # Checks every code now (a bad one is a ValueError here, not in the first generation).
-        F, G = self.batch(np.array([W]))
-        b = np.array(_core.bounds(vehicle, bounds, config))
-        super().__init__(n_var=6, n_obj=F.shape[1], n_ieq_constr=G.shape[1], xl=b[:, 0], xu=b[:, 1],
+        F, G = self.batch(np.array([W if w is None else w]))
+        b = np.array(_core.bounds(vehicle, bounds, config, model, self.variables))
+        super().__init__(n_var=len(self.names), n_obj=F.shape[1], n_ieq_constr=G.shape[1], xl=b[:, 0], xu=b[:, 1],
                          vtype=float)
 
     def batch(self, X: np.ndarray):
         """(F, G) of a batch of designs, locally."""
         from . import _designs
-        return _core.problem_evaluate(_designs(X), self.objectives,
+        return _core.problem_evaluate(_designs(X, names=self.names), self.objectives,
                                       self.constraint_codes, self.road, self.speed, self.vehicle, self.bound_overrides,
-                                      self.config)
+                                      self.config, self.model, self.variables)
 
     def evaluate(self, X, *args, **kwargs):
-        """pymoo's ``evaluate``, ``X`` checked first: (n, 6) or one design of 6 (pymoo's
+        """pymoo's ``evaluate``, ``X`` checked first: (n, k) or one design of k (pymoo's
         own check is an ``AssertionError``)."""
-        from . import DESIGN_VARIABLES
         shape = np.shape(X)
-        if len(shape) not in (1, 2) or shape[-1] != 6:
-            raise TypeError(f"X has shape {shape}: expected (n, 6) or (6,), columns {', '.join(DESIGN_VARIABLES)}")
+        k = len(self.names)
+        if len(shape) not in (1, 2) or shape[-1] != k:
+            raise TypeError(f"X has shape {shape}: expected (n, {k}) or ({k},), columns {', '.join(self.names)}")
         return super().evaluate(X, *args, **kwargs)
 
     def _evaluate(self, X, out, *args, **kwargs):

@@ -56,4 +56,4 @@ def test_bad_settings_are_value_errors_with_the_clis_message(call, match):
 def test_a_rust_panic_is_a_runtime_error_and_the_interpreter_survives():
     with pytest.raises(RuntimeError, match="panic"):
         suspopt._core._check_panic_guard()
-    assert suspopt.evaluate([W]).shape == (1, 6)
+    assert suspopt.evaluate([W]).shape == (1, 7)

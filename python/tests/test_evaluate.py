@@ -27,8 +27,8 @@ def cli_csv(cli, X, tmp_path, *args):
 def test_design_w_reproduces_table_4():
     F = suspopt.evaluate([suspopt.W])
     paper = [5.2357, 2.9651, 5.4345, 39246.0, 6.4914, 0.1760]
-    assert np.allclose(F[0], paper, rtol=3.5e-3)
-    assert F.shape == (1, 6) and F.dtype == np.float64
+    assert np.allclose(F[0, :6], paper, rtol=3.5e-3)
+    assert F.shape == (1, 7) and F.dtype == np.float64
 
 
 @pytest.mark.parametrize("road", ["step", "bumps-low", "bumps-high"])
@@ -59,7 +59,7 @@ def test_named_columns_vehicle_overrides_and_profiles(tmp_path):
     # A profile from arrays: the step as a polyline with a 10 cm ramp equals the ramped step.
     path = suspopt.profile_road(str(tmp_path / "p.csv"), [0.0, 1.0, 1.1, 50.0], height=[0, 0, 0.05, 0.05])
     F = suspopt.evaluate([suspopt.W], road=path)
-    assert F.shape == (1, 6) and np.all(np.isfinite(F))
+    assert F.shape == (1, 7) and np.all(np.isfinite(F))
 
 
 def test_simulate_and_modes():

@@ -22,15 +22,15 @@ W = list(suspopt.W)
 ])
 def test_dict_keys_are_keys_not_toml_text(vehicle):
     """Regression: keys were pasted into TOML text, so a key could set other keys."""
-    with pytest.raises(ValueError, match="unknown vehicle key"):
+    with pytest.raises(ValueError, match="has no vehicle parameter"):
         suspopt.evaluate([W], vehicle=vehicle)
 
 
 def test_bounds_keys_are_design_variables_not_toml_text():
     pytest.importorskip("pymoo")
-    with pytest.raises(ValueError, match="unknown design variable"):
+    with pytest.raises(ValueError, match="has no parameter"):
         suspopt.Problem(bounds={"k_front = { lower = 1000.0, upper = 2000.0 }\n#": (1, 2)})
-    with pytest.raises(ValueError, match="unknown design variable"):
+    with pytest.raises(ValueError, match="has no parameter"):
         suspopt.default_bounds(bounds={"k_front = 1\n#": (1, 2)})
 
 
@@ -383,7 +383,7 @@ def test_zero_rows_give_an_empty_result_locally_and_on_dask(client):
     remote = sd.stochastic(client, empty)
     assert list(remote) == list(suspopt.STOCHASTIC_METRICS)
     assert all(remote[k].shape == local[k].shape == (0,) for k in remote)
-    assert sd.evaluate(client, empty).shape == suspopt.evaluate(empty).shape == (0, 6)
+    assert sd.evaluate(client, empty).shape == suspopt.evaluate(empty).shape == (0, 7)
     # Zero rows still check the keywords, as the local call does.
     with pytest.raises(ValueError, match="speed"):
         sd.stochastic(client, empty, speed=-1.0)

@@ -11,12 +11,12 @@ use suspopt::measure::Scenarios;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
+    let car = suspopt::config::Config::default().car().expect("the paper's car");
     let designs =
-        suspopt::designs::read_csv(std::path::Path::new(&args[1])).expect("a designs CSV");
+        suspopt::designs::read_csv(std::path::Path::new(&args[1]), &car).expect("a designs CSV");
     let repeats: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(5);
-    let v = ride::Vehicle::default();
-    let scenarios =
-        Scenarios::on_road(v, ride::AnyRoad::Time(ride::Road::paper_step())).expect("one scenario");
+    let road = ride::AnyRoad::Time(ride::Road::paper_step());
+    let scenarios = Scenarios::on_road(car.model, car.variables, road).expect("one scenario");
     let mut times = Vec::new();
     for _ in 0..repeats {
         let t = Instant::now();

@@ -3,27 +3,35 @@
 
 use std::path::Path;
 
-use ride::{Design, DESIGN_VARIABLES};
+use ride::model::Model;
 
+use crate::config::Car;
 use crate::error::{Error, Result};
 use crate::studydir::csvfile::CsvFile;
 
-/// Reads and validates every design of `path`, row by row (a file of a million designs
-/// holds 48 MB of designs, not its text); errors name the file, the line and the field.
-pub fn read_csv(path: &Path) -> Result<Vec<Design>> {
+/// Reads and validates every design of `path` for `car`, row by row (a file of a million
+/// designs holds its values, not its text); errors name the file, the line and the field.
+/// The header names the car's design variables in any order; other columns (a front's
+/// metrics) are ignored, but a parameter of the model that is not a design variable is an
+/// error (it would be silently replaced by the model's value).
+pub fn read_csv(path: &Path, car: &Car) -> Result<Vec<Vec<f64>>> {
     let mut out = Vec::new();
     let mut checked = false;
+    let names = car.names();
     CsvFile::stream(path, |row| {
         if !checked {
-            check_header(path, row.header())?;
+            check_header(path, row.header(), car)?;
             checked = true;
         }
-        let d = row.design()?;
-        d.validate().map_err(|e| row.damaged(e))?;
+        let d = row.design(names)?;
+        let mut m: Model = car.model;
+        for (n, v) in names.iter().zip(&d) {
+            m.set(n, *v).map_err(|e| row.damaged(e))?;
+        }
         out.push(d);
         Ok(())
     })
-    .and_then(|file| if checked { Ok(()) } else { check_header(path, file.header()) })?;
+    .and_then(|file| if checked { Ok(()) } else { check_header(path, file.header(), car) })?;
     if out.is_empty() {
         return Err(Error::input(format!(
             "{}: no designs (the file has a header but no rows)",
@@ -33,15 +41,25 @@ pub fn read_csv(path: &Path) -> Result<Vec<Design>> {
     Ok(out)
 }
 
-fn check_header(path: &Path, header: &[String]) -> Result<()> {
-    for name in DESIGN_VARIABLES {
+fn check_header(path: &Path, header: &[String], car: &Car) -> Result<()> {
+    let family = car.model.family();
+    for name in car.names() {
         if !header.iter().any(|h| h == name) {
             return Err(Error::input(format!(
-                "{}: the header has no column {name:?} (expected the columns {})",
+                "{}: the header has no column {name:?}: the design variables of model {family} are {} (any order)",
                 path.display(),
-                DESIGN_VARIABLES.join(",")
+                car.names().join(",")
             )));
         }
+    }
+    if let Some(h) =
+        header.iter().find(|h| family.spec(h).is_some() && !car.names().contains(&h.as_str()))
+    {
+        return Err(Error::input(format!(
+            "{}: column {h:?} is a parameter of model {family} but not a design variable (the variables: {}); give it with --variables, or in [suspension]/[vehicle]",
+            path.display(),
+            car.names().join(",")
+        )));
     }
     Ok(())
 }

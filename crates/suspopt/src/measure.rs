@@ -1,15 +1,16 @@
 //! Measuring a design in every scenario of a study, and reading objectives, constraints and
 //! file columns off the measurements.
 //!
-//! A scenario on a road of a given shape gives the six peak metrics (exact simulation);
-//! one on a random road gives the ten stochastic metrics. A design that fails in a scenario
+//! A design is the values of the study's design variables; in each scenario they are set on
+//! the scenario's model. A scenario on a road of a given shape gives the model's peak
+//! metrics (exact simulation); one on a random road gives its stochastic metrics. A design that fails in a scenario
 //! (it does not decay, or needs too many steps) is a [`Failure`] naming the scenario and
 //! the reason. Where a code is read is resolved once, into a [`Reading`], before any design
 //! is measured.
 
-use ride::models::FullCar;
-use ride::spectral::{stochastic_on, PreparedRoad, StochasticMetric, StochasticMetrics};
-use ride::{AnyRoad, Design, Metric, RideError, RideMetrics, SimOptions, Vehicle};
+use ride::model::{DesignVariables, Model, ModelPeaks};
+use ride::spectral::{ModelStochastic, PreparedRoad};
+use ride::{AnyRoad, RideError, SimOptions};
 
 use crate::error::{Error, Result};
 use crate::objectives::{At, Objective, Quantity, Weighting};
@@ -19,10 +20,10 @@ use crate::scenarios::Scenario;
 /// What one scenario measured of a design.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Values {
-    /// The six peak metrics.
-    Peak(RideMetrics),
-    /// The ten stochastic metrics.
-    Stochastic(StochasticMetrics),
+    /// The model's peak metrics.
+    Peak(ModelPeaks),
+    /// The model's stochastic metrics.
+    Stochastic(ModelStochastic),
 }
 
 /// A design that could not be measured in a scenario.
@@ -68,36 +69,50 @@ impl Reading {
 pub struct Scenarios {
     scenarios: Vec<Scenario>,
     prepared: Vec<Option<PreparedRoad>>,
+    variables: DesignVariables,
 }
 
 impl Scenarios {
-    /// Prepares the scenarios (random roads for their vehicles).
-    pub fn new(scenarios: Vec<Scenario>) -> Result<Self> {
+    /// Prepares the scenarios (random roads for their models) for designs of `variables`.
+    pub fn new(scenarios: Vec<Scenario>, variables: DesignVariables) -> Result<Self> {
         let prepared = scenarios
             .iter()
-            .map(|s| match &s.road {
-                AnyRoad::Random(r) => PreparedRoad::new(&s.vehicle, r)
-                    .map(Some)
-                    .map_err(|e| Error::input(format!("scenario {}: {e}", s.name))),
-                AnyRoad::Time(_) => Ok(None),
+            .map(|s| {
+                if s.model.family() != variables.family() {
+                    return Err(Error::input(format!(
+                        "scenario {}: model {} has no design variables of model {}",
+                        s.name,
+                        s.model.family(),
+                        variables.family()
+                    )));
+                }
+                match &s.road {
+                    AnyRoad::Random(r) => PreparedRoad::for_model(&s.model, r)
+                        .map(Some)
+                        .map_err(|e| Error::input(format!("scenario {}: {e}", s.name))),
+                    AnyRoad::Time(_) => Ok(None),
+                }
             })
             .collect::<Result<Vec<_>>>()?;
-        Ok(Self { scenarios, prepared })
+        Ok(Self { scenarios, prepared, variables })
     }
 
-    /// The one scenario of `suspopt evaluate`: `vehicle` on `road`, plain column codes.
-    pub fn on_road(vehicle: Vehicle, road: AnyRoad) -> Result<Self> {
-        Self::new(vec![Scenario {
-            name: "road".into(),
-            vehicle,
-            road,
-            weight: 1.0,
-            declared: false,
-        }])
+    /// The one scenario of `suspopt evaluate`: `model` on `road`, plain column codes.
+    pub fn on_road(model: Model, variables: DesignVariables, road: AnyRoad) -> Result<Self> {
+        crate::scenarios::check_road(&model, &road)?;
+        Self::new(
+            vec![Scenario { name: "road".into(), model, road, weight: 1.0, declared: false }],
+            variables,
+        )
+    }
+
+    /// The design variables.
+    pub fn variables(&self) -> &DesignVariables {
+        &self.variables
     }
 
     /// A design's value of every column ([`Scenarios::columns`]), in order.
-    pub fn column_values(&self, design: &Design) -> std::result::Result<Vec<f64>, Failure> {
+    pub fn column_values(&self, design: &[f64]) -> std::result::Result<Vec<f64>, Failure> {
         let m = self.measure(design)?;
         Ok(self.columns().iter().map(|c| self.read_column(c, &m)).collect())
     }
@@ -122,22 +137,20 @@ impl Scenarios {
     }
 
     /// Measures a design in every scenario, in order.
-    pub fn measure(&self, design: &Design) -> std::result::Result<Vec<Values>, Failure> {
+    pub fn measure(&self, design: &[f64]) -> std::result::Result<Vec<Values>, Failure> {
         self.scenarios
             .iter()
             .zip(&self.prepared)
             .map(|(s, prepared)| {
                 let fail = |error| Failure { scenario: s.name.clone(), error };
+                let model = self.variables.with(&s.model, design).map_err(fail)?;
                 match (&s.road, prepared) {
                     (AnyRoad::Time(road), _) => {
-                        ride::evaluate(&s.vehicle, design, road, SimOptions::default())
-                            .map(|e| Values::Peak(e.metrics))
-                            .map_err(fail)
+                        model.peaks(road, SimOptions::default()).map(Values::Peak).map_err(fail)
                     }
-                    (AnyRoad::Random(_), Some(p)) => FullCar::new(&s.vehicle, design)
-                        .and_then(|car| stochastic_on(p, &car))
-                        .map(|e| Values::Stochastic(e.metrics))
-                        .map_err(fail),
+                    (AnyRoad::Random(_), Some(p)) => {
+                        model.stochastic_on(p).map(Values::Stochastic).map_err(fail)
+                    }
                     (AnyRoad::Random(_), None) => unreachable!("random roads are prepared"),
                 }
             })
@@ -149,10 +162,13 @@ impl Scenarios {
     pub fn columns(&self) -> Vec<Objective> {
         let mut out = Vec::new();
         for s in &self.scenarios {
+            let family = s.model.family();
             let quantities: Vec<Quantity> = match s.road {
-                AnyRoad::Time(_) => Metric::ALL.into_iter().map(Quantity::Peak).collect(),
+                AnyRoad::Time(_) => {
+                    family.peak_metrics().iter().copied().map(Quantity::Peak).collect()
+                }
                 AnyRoad::Random(_) => {
-                    StochasticMetric::ALL.into_iter().map(Quantity::Stochastic).collect()
+                    family.rms_metrics().iter().copied().map(Quantity::Stochastic).collect()
                 }
             };
             for q in quantities {
@@ -182,7 +198,7 @@ impl Scenarios {
             (0..self.scenarios.len()).filter(|&i| self.scenarios[i].declared).collect();
         let check = |i: usize| -> Result<usize> {
             if measures(i) {
-                return Ok(i);
+                return self.has(i, o).map(|_| i);
             }
             let s = &self.scenarios[i];
             Err(Error::input(format!(
@@ -233,13 +249,37 @@ impl Scenarios {
         }
     }
 
+    /// Checks that scenario `i`'s model has `o`'s quantity (SNC and SNS: the paper's six
+    /// peak metrics).
+    fn has(&self, i: usize, o: &Objective) -> Result<()> {
+        let s = &self.scenarios[i];
+        let f = s.model.family();
+        let at = |e: ride::RideError| Error::input(format!("{o}: scenario {}: {e}", s.name));
+        match o.quantity {
+            Quantity::Peak(m) => f.peak_metric(m.code()).map(|_| ()).map_err(at),
+            Quantity::Stochastic(m) => f.rms_metric(m.code()).map(|_| ()).map_err(at),
+            Quantity::Snc | Quantity::Sns => {
+                let all = ride::Metric::ALL.iter().all(|&m| f.peak_metrics().contains(&m.into()));
+                if all {
+                    Ok(())
+                } else {
+                    Err(Error::input(format!(
+                        "{o}: scenario {}: SNC and SNS weigh the six peak metrics SA PA RA TF TV SD, which model {f} has not all of (its codes: {})",
+                        s.name,
+                        f.peak_metrics().iter().map(|m| m.code()).collect::<Vec<_>>().join(" ")
+                    )))
+                }
+            }
+        }
+    }
+
     /// Whether two readings are the same value under two spellings (`SA@step` and `SA` on
     /// the step): the same quantity read the same way from scenarios of the same vehicle on
     /// the same road.
     pub fn equivalent(&self, a: &Reading, b: &Reading) -> bool {
         let same = |i: usize, j: usize| {
             let (x, y) = (&self.scenarios[i], &self.scenarios[j]);
-            x.vehicle == y.vehicle && x.road == y.road
+            x.model == y.model && x.road == y.road
         };
         a.objective.quantity == b.objective.quantity
             && match (&a.source, &b.source) {
@@ -272,11 +312,14 @@ impl Scenarios {
 /// A quantity of one scenario's values; NaN where it does not apply (or a weighted sum
 /// without a weighting: the optimizer refuses NaN, and studies check before they start).
 fn quantity_value(q: Quantity, v: &Values, w: Option<&Weighting>) -> f64 {
+    fn paper(r: &ModelPeaks) -> impl Fn(ride::Metric) -> f64 + '_ {
+        move |m| r.metric(m.into()).unwrap_or(f64::NAN)
+    }
     match (q, v) {
-        (Quantity::Peak(m), Values::Peak(r)) => r.get(m),
-        (Quantity::Snc, Values::Peak(r)) => w.map_or(f64::NAN, |w| w.snc(r)),
-        (Quantity::Sns, Values::Peak(r)) => w.map_or(f64::NAN, |w| w.sns(r)),
-        (Quantity::Stochastic(m), Values::Stochastic(s)) => s.get(m),
+        (Quantity::Peak(m), Values::Peak(r)) => r.metric(m).unwrap_or(f64::NAN),
+        (Quantity::Snc, Values::Peak(r)) => w.map_or(f64::NAN, |w| w.snc(paper(r))),
+        (Quantity::Sns, Values::Peak(r)) => w.map_or(f64::NAN, |w| w.sns(paper(r))),
+        (Quantity::Stochastic(m), Values::Stochastic(s)) => s.metric(m).unwrap_or(f64::NAN),
         _ => f64::NAN,
     }
 }
@@ -284,32 +327,45 @@ fn quantity_value(q: Quantity, v: &Values, w: Option<&Weighting>) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ride::model::{Family, PeakMetric};
     use ride::spectral::{RandomRoad, RoadClass};
-    use ride::{Road, Vehicle};
+    use ride::Road;
 
     fn scenario(name: &str, road: AnyRoad, weight: f64) -> Scenario {
-        Scenario { name: name.into(), vehicle: Vehicle::default(), road, weight, declared: true }
+        Scenario { name: name.into(), model: Model::default(), road, weight, declared: true }
+    }
+
+    fn paper() -> DesignVariables {
+        DesignVariables::default_for(Family::FullSeat)
+    }
+
+    fn w() -> [f64; 6] {
+        ride::Design::W.to_array()
     }
 
     #[test]
     fn aggregates_take_the_max_and_the_weighted_mean_of_the_scenarios() {
         let slow = AnyRoad::Time(Road { speed: 10.0, ..Road::paper_step() });
-        let s = Scenarios::new(vec![
-            scenario("fast", AnyRoad::Time(Road::paper_step()), 1.0),
-            scenario("slow", slow, 3.0),
-            scenario("rough", AnyRoad::Random(RandomRoad::class(RoadClass::C, 20.0)), 1.0),
-        ])
+        let s = Scenarios::new(
+            vec![
+                scenario("fast", AnyRoad::Time(Road::paper_step()), 1.0),
+                scenario("slow", slow, 3.0),
+                scenario("rough", AnyRoad::Random(RandomRoad::class(RoadClass::C, 20.0)), 1.0),
+            ],
+            paper(),
+        )
         .unwrap();
-        let m = s.measure(&Design::W).unwrap();
+        let m = s.measure(&w()).unwrap();
+        let sd = PeakMetric::SuspensionDeflection;
         let (a, b) = match (m[0], m[1]) {
-            (Values::Peak(a), Values::Peak(b)) => (a.SD, b.SD),
+            (Values::Peak(a), Values::Peak(b)) => (a.metric(sd).unwrap(), b.metric(sd).unwrap()),
             _ => panic!("peak metrics expected"),
         };
         let sd_max: Objective = "SD@max".parse().unwrap();
         // @max over scenarios that measure SD: "rough" is random, so resolving refuses it.
         assert!(s.resolve(&sd_max).unwrap_err().to_string().contains("rough"));
-        let two = Scenarios::new(s.list()[..2].to_vec()).unwrap();
-        let m2 = two.measure(&Design::W).unwrap();
+        let two = Scenarios::new(s.list()[..2].to_vec(), paper()).unwrap();
+        let m2 = two.measure(&w()).unwrap();
         assert_eq!(two.read(&two.resolve(&sd_max).unwrap(), &m2, None), a.max(b));
         let mean = two.resolve(&"SD@mean".parse().unwrap()).unwrap();
         assert!((two.read(&mean, &m2, None) - (a + 3.0 * b) / 4.0).abs() < 1e-15);
@@ -319,7 +375,8 @@ mod tests {
         assert!(s.resolve(&bare).unwrap_err().to_string().contains("SA@fast"));
         let cols: Vec<String> = s.columns().iter().map(|c| c.code()).collect();
         assert_eq!(cols[0], "SA@fast");
-        assert_eq!(cols[12], "aw_SA@rough");
-        assert_eq!(cols.len(), 6 + 6 + 10);
+        assert_eq!(cols[6], "BA@fast");
+        assert_eq!(cols[14], "aw_SA@rough");
+        assert_eq!(cols.len(), 7 + 7 + 15);
     }
 }

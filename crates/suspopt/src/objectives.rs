@@ -1,8 +1,10 @@
 //! What a study minimises and constrains, parsed once from its codes into types.
 //!
-//! A code names a quantity — one of the six peak metrics (`SA` … `SD`, SPEC §3), one of
-//! the ten stochastic metrics of SPEC §7 (`aw_SA` … `rms_SD`), or a weighted sum `SNC`,
-//! `SNS` (SPEC §5 step 4) — and, after an `@`, where it is taken: `SA@laden` in one
+//! A code names a quantity — a peak metric (`SA` … `SD`, `BA`), a stochastic metric on a
+//! random road (`aw_SA` … `rms_SD`, `aw_BA`, `rms_BA`, and the road-holding `P_LO`, `N_SD`,
+//! `P_D`), or a weighted sum `SNC`, `SNS` of the paper's six peak metrics — each model has
+//! its own codes ([`ride::model::Family::peak_metrics`]), checked when a plan is resolved —
+//! and, after an `@`, where it is taken: `SA@laden` in one
 //! scenario, `SA@max` / `SA@mean` over all of them (the mean weighted by each scenario's
 //! `weight`), or `aw_SA@iso8608:C` on a road of its own (any `--road` spelling: the
 //! study's vehicle on that road). A bare code is taken in the study's only scenario.
@@ -11,7 +13,7 @@
 use std::fmt;
 use std::str::FromStr;
 
-use ride::spectral::StochasticMetric;
+use ride::model::{PeakMetric, RmsMetric};
 use ride::{Metric, RideMetrics};
 use serde::{Deserialize, Serialize};
 
@@ -28,21 +30,21 @@ pub struct Weighting {
 }
 
 impl Weighting {
-    fn sum(&self, m: &RideMetrics, comfort: bool) -> f64 {
+    fn sum(&self, m: impl Fn(Metric) -> f64, comfort: bool) -> f64 {
         Metric::ALL
             .into_iter()
             .filter(|q| q.is_comfort() == comfort)
-            .map(|q| self.weights.get(q) * m.get(q) / self.scales.get(q))
+            .map(|q| self.weights.get(q) * m(q) / self.scales.get(q))
             .sum()
     }
 
-    /// SNC = Σ_{SA,PA,RA} w_q f_q / s_q.
-    pub fn snc(&self, m: &RideMetrics) -> f64 {
+    /// SNC = Σ_{SA,PA,RA} w_q f_q / s_q, with `m` each metric's value f_q.
+    pub fn snc(&self, m: impl Fn(Metric) -> f64) -> f64 {
         self.sum(m, true)
     }
 
-    /// SNS = Σ_{TF,TV,SD} w_q f_q / s_q.
-    pub fn sns(&self, m: &RideMetrics) -> f64 {
+    /// SNS = Σ_{TF,TV,SD} w_q f_q / s_q, with `m` each metric's value f_q.
+    pub fn sns(&self, m: impl Fn(Metric) -> f64) -> f64 {
         self.sum(m, false)
     }
 }
@@ -51,9 +53,9 @@ impl Weighting {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Quantity {
     /// A peak metric on a road of a given shape.
-    Peak(Metric),
+    Peak(PeakMetric),
     /// A stochastic metric on a random road.
-    Stochastic(StochasticMetric),
+    Stochastic(RmsMetric),
     /// The weighted comfort sum SNC of the peak metrics.
     Snc,
     /// The weighted safety sum SNS of the peak metrics.
@@ -62,7 +64,7 @@ pub enum Quantity {
 
 impl Quantity {
     /// Every code, for messages.
-    pub const CODES: &'static str = "SA PA RA TF TV SD SNC SNS (peak, on a step, bumps or profile road), aw_SA aw_PA aw_RA av rms_SA rms_PA rms_RA rms_TF rms_TV rms_SD (on a random road)";
+    pub const CODES: &'static str = "SA PA RA TF TV SD BA SNC SNS (peak, on a step, bumps or profile road), aw_SA aw_PA aw_RA av rms_SA rms_PA rms_RA rms_TF rms_TV rms_SD aw_BA rms_BA P_LO N_SD P_D (on a random road); each model has its own";
 
     /// Its code.
     pub fn code(self) -> &'static str {
@@ -118,13 +120,13 @@ impl FromStr for Quantity {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self, Error> {
         let t = s.trim();
-        if let Some(m) = StochasticMetric::from_code(t) {
+        if let Some(m) = RmsMetric::from_code(t) {
             return Ok(Quantity::Stochastic(m));
         }
         match t.to_ascii_uppercase().as_str() {
             "SNC" => Ok(Quantity::Snc),
             "SNS" => Ok(Quantity::Sns),
-            _ => Metric::from_code(t).map(Quantity::Peak).ok_or_else(|| {
+            _ => PeakMetric::from_code(t).map(Quantity::Peak).ok_or_else(|| {
                 Error::input(format!("unknown metric {t:?}: expected one of {}", Self::CODES))
             }),
         }
@@ -163,7 +165,7 @@ impl Objective {
 
     /// A peak metric in the only scenario.
     pub fn metric(m: Metric) -> Self {
-        Self::only(Quantity::Peak(m))
+        Self::only(Quantity::Peak(m.into()))
     }
 
     /// The quantity in scenario `name`.
@@ -190,7 +192,7 @@ impl Objective {
     /// The peak metric it is, if it is a bare peak metric (the paper's objectives).
     pub fn as_metric(&self) -> Option<Metric> {
         match (self.quantity, &self.at) {
-            (Quantity::Peak(m), At::Only) => Some(m),
+            (Quantity::Peak(m), At::Only) => m.paper(),
             _ => None,
         }
     }
@@ -341,6 +343,11 @@ mod tests {
             "aw_SA",
             "rms_TF",
             "av",
+            "BA",
+            "aw_BA",
+            "P_LO",
+            "N_SD@rough",
+            "P_D",
             "SA@laden",
             "TF@max",
             "SD@mean",
@@ -374,7 +381,7 @@ mod tests {
             weights: RideMetrics::from_array([1.0, 1.0, 2.0, 1.0, 0.5, 1.0]),
         };
         let m = RideMetrics::from_array([2.0, 2.0, 2.0, 3.0, 4.0, 5.0]);
-        assert_eq!(w.snc(&m), 1.0 + 0.5 + 0.5);
-        assert_eq!(w.sns(&m), 3.0 + 2.0 + 5.0);
+        assert_eq!(w.snc(|q| m.get(q)), 1.0 + 0.5 + 0.5);
+        assert_eq!(w.sns(|q| m.get(q)), 3.0 + 2.0 + 5.0);
     }
 }

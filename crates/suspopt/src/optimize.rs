@@ -36,14 +36,9 @@ pub fn problem(config: &Config, goals: &Goals) -> Result<SuspensionProblem> {
         config.optimize.scales.map(|scales| Weighting { scales, weights: config.study.weights });
     let codes: Vec<&Objective> =
         objectives.iter().chain(constraints.iter().map(|c| &c.objective)).collect();
-    let scenarios = scenarios::resolve(
-        &config.scenarios,
-        &config.vehicle,
-        config.road(),
-        &codes,
-        &config.base,
-    )?;
-    SuspensionProblem::new(scenarios, config.bounds, objectives, constraints, weighting)
+    let scenarios =
+        scenarios::resolve(&config.scenarios, &config.model, config.road(), &codes, &config.base)?;
+    SuspensionProblem::new(scenarios, config.car()?, objectives, constraints, weighting)
 }
 
 /// The run of a custom study, set up before anything is written.
@@ -65,12 +60,15 @@ pub fn optimize(config: &Config, run: StudyRun, dir: &StudyDir) -> Result<Summar
     files::write_study(dir, &r)?;
     let measured = measured_columns(&problem);
     let points = choose_points(std::slice::from_ref(&r), measured);
-    files::write_points(dir, &config.vehicle, &points, &problem.columns()[..measured])?;
+    files::write_points(dir, problem.car(), &points, &problem.columns()[..measured])?;
     let random_road = match problem.scenarios().iter().find_map(|s| Some((s, s.road.random()?))) {
         Some((s, road)) => {
-            let designs: Vec<(String, ride::Design)> =
-                points.iter().map(|p| (p.label.to_string().replace(' ', "_"), p.design)).collect();
-            Some(crate::study::spectra::write(dir, &s.vehicle, road, &describe(&s.road), &designs)?)
+            let designs: Vec<(String, Vec<f64>)> = points
+                .iter()
+                .map(|p| (p.label.to_string().replace(' ', "_"), p.design.clone()))
+                .collect();
+            let name = describe(&s.road);
+            Some(crate::study::spectra::write(dir, problem.car(), &s.model, road, &name, &designs)?)
         }
         None => None,
     };

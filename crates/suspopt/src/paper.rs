@@ -57,7 +57,7 @@ fn paper_scenario(config: &Config) -> Result<Vec<Scenario>> {
             describe(config.road())
         )));
     }
-    scenarios::resolve(&[], &config.vehicle, config.road(), &[], &config.base)
+    scenarios::resolve(&[], &config.model, config.road(), &[], &config.base)
 }
 
 /// The paper's double-objective studies, checked and set up before anything is written.
@@ -97,7 +97,7 @@ fn problem(
 ) -> Result<SuspensionProblem> {
     SuspensionProblem::new(
         paper_scenario(config)?,
-        config.bounds,
+        config.car()?,
         objectives,
         Vec::new(),
         weighting,
@@ -137,14 +137,15 @@ pub fn reproduce(
     let measured = measured_columns(weighted_problem);
     let points = choose_points(&results, measured);
     let columns = weighted_problem.columns()[..measured].to_vec();
-    files::write_points(dir, &config.vehicle, &points, &columns)?;
+    files::write_points(dir, weighted_problem.car(), &points, &columns)?;
     let first = &results[0];
     let z1 = points
         .iter()
         .find(|p| p.study == first.name && p.label.is_tradeoff())
         .ok_or_else(|| Error::Failed("the first study has no trade-off point".into()))?;
     let road = config.road().time().expect("the paper's road is checked to be a shape");
-    let bumps = responses::write(dir, &config.vehicle, road, &z1.label.to_string(), &z1.design)?;
+    let bumps =
+        responses::write(dir, weighted_problem.car(), road, &z1.label.to_string(), &z1.design)?;
     let summary = run_summary(
         config,
         weighted_problem,

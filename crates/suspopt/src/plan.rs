@@ -2,7 +2,7 @@
 //! and file column resolved to the scenarios it is read from, once, before any design is
 //! measured. A design then gives its values, or a typed [`Failure`] — never a sentinel.
 
-use ride::Design;
+use ride::model::DesignVariables;
 
 use crate::error::{Error, Result};
 use crate::measure::{Failure, Reading, Scenarios, Values};
@@ -35,6 +35,7 @@ impl Plan {
     /// column can be read off the scenarios; then resolves them.
     pub fn new(
         scenarios: Vec<Scenario>,
+        variables: DesignVariables,
         objectives: Vec<Objective>,
         constraints: Vec<Constraint>,
         weighting: Option<Weighting>,
@@ -75,7 +76,7 @@ impl Plan {
             }
         }
         check_constraints(&constraints)?;
-        let scenarios = Scenarios::new(scenarios)?;
+        let scenarios = Scenarios::new(scenarios, variables)?;
         let resolve = |o: &Objective| scenarios.resolve(o);
         let objectives = objectives.iter().map(resolve).collect::<Result<Vec<_>>>()?;
         for (i, a) in objectives.iter().enumerate() {
@@ -104,7 +105,7 @@ impl Plan {
     }
 
     /// Measures a design in every scenario: its measurements, or why it could not be.
-    pub fn measure(&self, design: &Design) -> std::result::Result<Vec<Values>, Failure> {
+    pub fn measure(&self, design: &[f64]) -> std::result::Result<Vec<Values>, Failure> {
         self.scenarios.measure(design)
     }
 
@@ -170,6 +171,11 @@ impl Plan {
     /// The scenarios.
     pub fn scenarios(&self) -> &[Scenario] {
         self.scenarios.list()
+    }
+
+    /// The design variables.
+    pub fn variables(&self) -> &DesignVariables {
+        self.scenarios.variables()
     }
 }
 

@@ -1,12 +1,15 @@
-//! The suspension design problem for the optimizer: six variables within the bounds, and
+//! The suspension design problem for the optimizer: the design variables within their
+//! bounds, and
 //! the study's [`Plan`] — its objectives and constraints, each design measured in every
 //! scenario. A design that cannot be measured in some scenario (it does not decay, or needs
 //! too many steps) is [`Outcome::Unmeasurable`] with the reason: infeasible, ranked after
 //! every measured design, never a crash.
 
 use moea::{Evaluation, Outcome, Problem};
-use ride::{Design, DesignBounds, RideError};
+use ride::model::DesignVariables;
+use ride::RideError;
 
+use crate::config::Car;
 use crate::error::Result;
 use crate::measure::{Failure, Values};
 use crate::objectives::{Constraint, Objective, Weighting};
@@ -16,22 +19,31 @@ use crate::scenarios::Scenario;
 /// The problem a study solves.
 #[derive(Debug, Clone)]
 pub struct SuspensionProblem {
-    bounds: DesignBounds,
+    car: Car,
     plan: Plan,
 }
 
 impl SuspensionProblem {
-    /// Checks the bounds and builds the plan ([`Plan::new`]).
+    /// Builds the plan ([`Plan::new`]) for designs of the car's variables.
     pub fn new(
         scenarios: Vec<Scenario>,
-        bounds: DesignBounds,
+        car: Car,
         objectives: Vec<Objective>,
         constraints: Vec<Constraint>,
         weighting: Option<Weighting>,
     ) -> Result<Self> {
-        bounds.validate()?;
-        let plan = Plan::new(scenarios, objectives, constraints, weighting)?;
-        Ok(Self { bounds, plan })
+        let plan = Plan::new(scenarios, car.variables.clone(), objectives, constraints, weighting)?;
+        Ok(Self { car, plan })
+    }
+
+    /// The study's car: its model (with the reference design W) and design variables.
+    pub fn car(&self) -> &Car {
+        &self.car
+    }
+
+    /// The reference design W.
+    pub fn reference(&self) -> Vec<f64> {
+        self.car.reference()
     }
 
     /// The plan.
@@ -40,7 +52,7 @@ impl SuspensionProblem {
     }
 
     /// The measurements of a design in every scenario.
-    pub fn measure(&self, design: &Design) -> std::result::Result<Vec<Values>, Failure> {
+    pub fn measure(&self, design: &[f64]) -> std::result::Result<Vec<Values>, Failure> {
         self.plan.measure(design)
     }
 
@@ -74,9 +86,9 @@ impl SuspensionProblem {
         self.plan.scenarios()
     }
 
-    /// The bounds.
-    pub fn design_bounds(&self) -> &DesignBounds {
-        &self.bounds
+    /// The design variables and their bounds.
+    pub fn variables(&self) -> &DesignVariables {
+        self.plan.variables()
     }
 }
 
@@ -84,7 +96,7 @@ impl Problem for SuspensionProblem {
     type Error = RideError;
 
     fn bounds(&self) -> Vec<(f64, f64)> {
-        self.bounds.pairs()
+        self.variables().bounds().to_vec()
     }
 
     fn objectives(&self) -> usize {
@@ -96,8 +108,7 @@ impl Problem for SuspensionProblem {
     }
 
     fn evaluate(&self, x: &[f64]) -> std::result::Result<Outcome, RideError> {
-        let design = Design::try_from(x)?;
-        Ok(match self.measure(&design) {
+        Ok(match self.measure(x) {
             Ok(m) => {
                 let v = self.plan.values(&m);
                 Outcome::Evaluated(Evaluation { f: v.f, g: v.g })

@@ -5,8 +5,9 @@
 //! `--speed` or `speed=`), builds [`Overrides`], and [`Overrides::apply`] checks the whole
 //! once. Nothing here knows clap, PyO3 or TOML text.
 
+use ride::model::{Family, Model, ParamKind};
 use ride::spectral::{RandomRoad, RoadSpectrum};
-use ride::{AnyRoad, DesignBounds, Range, DESIGN_VARIABLES};
+use ride::AnyRoad;
 
 use crate::config::{AlgorithmChoice, Config, Knee, Scheme};
 use crate::error::{Error, Result};
@@ -51,8 +52,15 @@ pub struct Overrides {
     pub speed: Option<f64>,
     /// A random road's coherence, band and waviness.
     pub spectrum: SpectrumFlags,
+    /// The model's family (`[vehicle] model`): another family than the configuration's
+    /// starts from its own defaults.
+    pub model: Option<Family>,
     /// `[vehicle]` keys and values, in order.
     pub vehicle: Vec<(String, f64)>,
+    /// `[suspension]` keys and values, in order.
+    pub suspension: Vec<(String, f64)>,
+    /// The design variables (`[design] variables`), in order.
+    pub variables: Option<Vec<String>>,
     /// Bounds of design variables: name, lower, upper (a missing end keeps the
     /// configuration's, as in `[bounds] k_front = { lower = … }`).
     pub bounds: Vec<(String, Option<f64>, Option<f64>)>,
@@ -88,19 +96,45 @@ impl Overrides {
                 AnyRoad::Random(RandomRoad { speed, spectrum: flags.apply(*s) })
             }
         };
-        road.validate(config.vehicle.tyre_damping)?;
+        if flags.coherence.is_some() && config.model.family().tracks() == 1 {
+            return Err(Error::input(format!(
+                "--coherence: model {} drives one track, so the coherence of two has no effect: leave it out",
+                config.model.family()
+            )));
+        }
+        crate::scenarios::check_road(&config.model, &road)?;
         Ok(road)
     }
 
     /// The configuration with every override applied, checked as a whole.
     pub fn apply(&self, mut config: Config) -> Result<Config> {
+        if let Some(f) = self.model {
+            if f != config.model.family() {
+                config.model = Model::new(f);
+            }
+        }
+        let table = |kv: &[(String, f64)]| -> toml::Table {
+            kv.iter().map(|(k, v)| (k.clone(), toml::Value::Float(*v))).collect()
+        };
         if !self.vehicle.is_empty() {
-            let table: toml::Table =
-                self.vehicle.iter().map(|(k, v)| (k.clone(), toml::Value::Float(*v))).collect();
-            config.vehicle = vehicle_with(&config.vehicle, &table, "vehicle")?;
+            config.model = vehicle_with(&config.model, &table(&self.vehicle), "vehicle")?;
+        }
+        if !self.suspension.is_empty() {
+            let t = table(&self.suspension);
+            crate::config::set_parameters(
+                &mut config.model,
+                &t,
+                ParamKind::Suspension,
+                "suspension",
+            )
+            .map_err(|e| Error::input(e.to_string()))?;
+        }
+        if let Some(v) = &self.variables {
+            config.variables = Some(v.clone());
         }
         for (name, lower, upper) in &self.bounds {
-            set_bound(&mut config.bounds, name, *lower, *upper)?;
+            let slot = config.bounds.entry(name.clone()).or_insert((None, None));
+            *slot = (lower.or(slot.0), upper.or(slot.1));
         }
         if self.names_a_road() {
             config.road.road = self.road(&config)?;
@@ -123,33 +157,10 @@ impl Overrides {
         if let Some(v) = &self.constraints {
             config.optimize.constraints = v.clone();
         }
-        config.validate()?;
+        config.validate().map_err(|e| match e {
+            Error::Key { message, .. } => Error::input(message),
+            e => e,
+        })?;
         Ok(config)
     }
-}
-
-/// Sets the bounds of one design variable by name; a missing end keeps its value.
-fn set_bound(
-    bounds: &mut DesignBounds,
-    name: &str,
-    lower: Option<f64>,
-    upper: Option<f64>,
-) -> Result<()> {
-    let slot = match name {
-        "k_front" => &mut bounds.k_front,
-        "k_rear" => &mut bounds.k_rear,
-        "c_front" => &mut bounds.c_front,
-        "c_rear" => &mut bounds.c_rear,
-        "k_seat" => &mut bounds.k_seat,
-        "c_seat" => &mut bounds.c_seat,
-        _ => {
-            return Err(Error::input(format!(
-                "bounds.{}: unknown design variable (expected one of {})",
-                crate::output::excerpt(name),
-                DESIGN_VARIABLES.join(", ")
-            )))
-        }
-    };
-    *slot = Range { lower: lower.unwrap_or(slot.lower), upper: upper.unwrap_or(slot.upper) };
-    Ok(())
 }

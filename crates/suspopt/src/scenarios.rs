@@ -15,7 +15,8 @@
 
 use std::path::Path;
 
-use ride::{AnyRoad, Vehicle};
+use ride::model::{Model, ParamKind, Parameter};
+use ride::AnyRoad;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
@@ -45,13 +46,13 @@ pub struct ScenarioConfig {
     pub weight: Option<f64>,
 }
 
-/// A scenario resolved: a vehicle on a road, with its weight.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// A scenario resolved: a model on a road, with its weight.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
     /// Its name.
     pub name: String,
-    /// The vehicle.
-    pub vehicle: Vehicle,
+    /// The model (the study's, with the scenario's vehicle keys).
+    pub model: Model,
     /// The road at its speed.
     pub road: AnyRoad,
     /// Weight in `@mean`.
@@ -61,33 +62,49 @@ pub struct Scenario {
     pub declared: bool,
 }
 
-/// The base vehicle with overrides of its keys (typed values, not text); unknown keys are
-/// refused, and messages name each key under `prefix` (`vehicle`, `scenario[0].vehicle`).
-pub fn vehicle_with(base: &Vehicle, overrides: &toml::Table, prefix: &str) -> Result<Vehicle> {
-    let mut table = toml::Table::try_from(base)
-        .map_err(|e| Error::Failed(format!("the vehicle as TOML: {e}")))?;
-    for (k, v) in overrides {
-        if !table.contains_key(k) {
-            let keys: Vec<&str> = table.keys().map(String::as_str).collect();
-            return Err(Error::input(format!(
-                "{prefix}.{}: unknown vehicle key (expected one of {})",
-                crate::output::excerpt(k),
-                keys.join(", ")
-            )));
-        }
-        table.insert(k.clone(), v.clone());
+impl Serialize for Scenario {
+    /// Name, road, weight and the whole model (for fingerprints and records).
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let (vehicle, suspension) = crate::config::model_tables(&self.model);
+        let mut st = s.serialize_struct("Scenario", 6)?;
+        st.serialize_field("name", &self.name)?;
+        st.serialize_field("vehicle", &vehicle)?;
+        st.serialize_field("suspension", &suspension)?;
+        st.serialize_field("road", &self.road)?;
+        st.serialize_field("weight", &self.weight)?;
+        st.serialize_field("declared", &self.declared)?;
+        st.end()
     }
-    let v: Vehicle = toml::Value::Table(table)
-        .try_into()
-        .map_err(|e: toml::de::Error| Error::input(format!("{prefix}: {}", e.message())))?;
-    v.validate().map_err(|e| Error::input(format!("{prefix}: {e}")))?;
-    check_seat(&v, prefix)?;
-    Ok(v)
 }
 
-/// Checks that the seat sits on the body: laterally within the track (|e| ≤ d/2) and
-/// longitudinally between the axles (−b ≤ f ≤ a); messages name the key under `prefix`.
-pub fn check_seat(v: &Vehicle, prefix: &str) -> Result<()> {
+/// The base model with overrides of its `[vehicle]` keys (typed values, not text); keys the
+/// model lacks are refused, and messages name each key under `prefix` (`vehicle`,
+/// `scenario[0].vehicle`).
+pub fn vehicle_with(base: &Model, overrides: &toml::Table, prefix: &str) -> Result<Model> {
+    let mut m = *base;
+    crate::config::set_parameters(&mut m, overrides, ParamKind::Vehicle, prefix)
+        .map_err(|e| Error::input(e.to_string()))?;
+    check_seat(&m, prefix)?;
+    Ok(m)
+}
+
+/// Checks that a road suits a model: an ideal step with tyre damping is refused (its tyre
+/// force would be infinite), and a two-track profile on a model of one track.
+pub fn check_road(model: &Model, road: &AnyRoad) -> Result<()> {
+    let damping = model.value(Parameter::TyreDamping).unwrap_or(0.0);
+    road.validate(damping)?;
+    if let AnyRoad::Time(r) = road {
+        model.road_input(r).map_err(|e| Error::input(e.to_string()))?;
+    }
+    Ok(())
+}
+
+/// Checks that the seat of a model that has one sits on the body: laterally within the
+/// track (|e| ≤ d/2) and longitudinally between the axles (−b ≤ f ≤ a); messages name the
+/// key under `prefix`.
+pub fn check_seat(m: &Model, prefix: &str) -> Result<()> {
+    let Some(v) = m.vehicle() else { return Ok(()) };
     let half = v.track_width / 2.0;
     if v.seat_lateral_offset.abs() > half {
         return Err(Error::input(format!(
@@ -156,24 +173,26 @@ pub const WEIGHTS: (f64, f64) = (1e-6, 1e6);
 /// only its speed is checked here.)
 pub fn check_scenarios(
     declared: &[ScenarioConfig],
-    vehicle: &Vehicle,
+    model: &Model,
     road: &AnyRoad,
     base: &Path,
 ) -> Result<()> {
     check_declarations(declared)?;
     for (k, s) in declared.iter().enumerate() {
         let at = format!("scenario[{k}] ({:?})", s.name);
-        let vehicle = vehicle_with(vehicle, &s.vehicle, &format!("{at}.vehicle"))?;
+        let model = vehicle_with(model, &s.vehicle, &format!("{at}.vehicle"))?;
         let speed = s.speed.unwrap_or(road.speed());
-        let (road, damping) = match &s.road {
-            Some(spec) => (
-                scenario_road(spec, speed, base)
-                    .map_err(|e| Error::input(format!("{at}.road: {e}")))?,
-                vehicle.tyre_damping,
-            ),
-            None => (road.at_speed(speed), 0.0),
-        };
-        road.validate(damping).map_err(|e| Error::input(format!("{at}: {e}")))?;
+        match &s.road {
+            Some(spec) => {
+                let road = scenario_road(spec, speed, base)
+                    .map_err(|e| Error::input(format!("{at}.road: {e}")))?;
+                check_road(&model, &road).map_err(|e| Error::input(format!("{at}: {e}")))?;
+            }
+            None => road
+                .at_speed(speed)
+                .validate(0.0)
+                .map_err(|e| Error::input(format!("{at}: {e}")))?,
+        }
     }
     Ok(())
 }
@@ -194,7 +213,7 @@ fn scenario_road(spec: &str, speed: f64, base: &Path) -> Result<AnyRoad> {
 /// spelling that `codes` name with `@` and no scenario has as its name.
 pub fn resolve(
     declared: &[ScenarioConfig],
-    vehicle: &Vehicle,
+    model: &Model,
     road: &AnyRoad,
     codes: &[&Objective],
     base: &Path,
@@ -210,15 +229,15 @@ pub fn resolve(
             Some(spec) => scenario_road(spec, speed, base)
                 .map_err(|e| Error::input(format!("{at}.road: {e}")))?,
         };
-        let vehicle = vehicle_with(vehicle, &s.vehicle, &format!("{at}.vehicle"))?;
-        road.validate(vehicle.tyre_damping).map_err(|e| Error::input(format!("{at}: {e}")))?;
-        out.push(Scenario { name: s.name.clone(), vehicle, road, weight, declared: true });
+        let model = vehicle_with(model, &s.vehicle, &format!("{at}.vehicle"))?;
+        check_road(&model, &road).map_err(|e| Error::input(format!("{at}: {e}")))?;
+        out.push(Scenario { name: s.name.clone(), model, road, weight, declared: true });
     }
     if out.is_empty() {
-        road.validate(vehicle.tyre_damping)?;
+        check_road(model, road)?;
         out.push(Scenario {
             name: "study".into(),
-            vehicle: *vehicle,
+            model: *model,
             road: road.clone(),
             weight: 1.0,
             declared: false,
@@ -239,10 +258,10 @@ pub fn resolve(
             }
             let r = from_flag(name, road.speed(), &SpectrumFlags::default())
                 .map_err(|e| Error::input(format!("{o}: {e}")))?;
-            r.validate(vehicle.tyre_damping).map_err(|e| Error::input(format!("{o}: {e}")))?;
+            check_road(model, &r).map_err(|e| Error::input(format!("{o}: {e}")))?;
             out.push(Scenario {
                 name: name.clone(),
-                vehicle: *vehicle,
+                model: *model,
                 road: r,
                 weight: 1.0,
                 declared: false,

@@ -2,7 +2,8 @@
 //! simulate` writes and `suspopt.simulate` returns, with the checks of the sample step and
 //! the duration that both share.
 
-use ride::{Design, FullCarHistory, FullCarSimulator, Road, SimOptions, Vehicle};
+use ride::model::{Model, ModelHistory};
+use ride::{FullCarSimulator, Road, SimOptions};
 
 use crate::error::{Error, Result};
 use crate::output::shown;
@@ -36,8 +37,7 @@ pub struct Names {
 /// sample step must be positive and at most the duration (a history has two samples or
 /// more), the duration at most [`MAX_DURATION`].
 pub fn history(
-    vehicle: &Vehicle,
-    design: &Design,
+    model: &Model,
     road: &Road,
     sample: f64,
     duration: Option<f64>,
@@ -61,13 +61,12 @@ pub fn history(
             )));
         }
     }
-    let model = |e| Error::user_design(format!("simulating on {}", describe_time(road)), e);
-    let sim = ride::simulator(vehicle, design, SimOptions::default())?;
-    let input = road.input(vehicle);
+    let what = |e| Error::user_design(format!("simulating on {}", describe_time(road)), e);
     let (duration, given) = match duration {
         Some(d) => (d, format!("{} {}", names.duration, shown(d))),
         None => {
-            let d = (sim.peaks(&input).map_err(model)?.decay_time + 1.0).ceil();
+            let peaks = model.peaks(road, SimOptions::default()).map_err(what)?;
+            let d = (peaks.decay_time + 1.0).ceil();
             (d, format!("the default duration of {} s", shown(d)))
         }
     };
@@ -82,19 +81,19 @@ pub fn history(
     FullCarSimulator::samples(sample, duration).map_err(|e| {
         Error::input(format!("{} {} with {given}: {e}", names.sample, shown(sample)))
     })?;
-    let h = sim.history(&input, sample, duration).map_err(model)?;
+    let h = model.history(road, sample, duration).map_err(what)?;
     let weighted = if comfort {
-        Some(ride::comfort::weighted_seat_of(&sim, &input, sample, duration).map_err(model)?)
+        Some(model.weighted_acceleration(road, sample, duration).map_err(what)?)
     } else {
         None
     };
-    let mut columns = FullCarHistory::columns();
+    let mut columns = ModelHistory::columns(model.family());
     if weighted.is_some() {
-        columns.push("SA_Wk".into());
+        columns.push(format!("{}_Wk", crate::spectra::comfort_signal(model.family()).code()));
     }
-    let rows = (0..h.time.len())
+    let rows = (0..h.len())
         .map(|k| {
-            let mut row = h.row(k);
+            let mut row = h.row(k).to_vec();
             if let Some(w) = &weighted {
                 row.push(w[k]);
             }

@@ -4,10 +4,8 @@
 
 use std::f64::consts::PI;
 
-use ride::models::FullCar;
-use ride::spectral::stochastic::PreparedRoad;
-use ride::spectral::{iso_weighting, RandomRoad, Weighting};
-use ride::{Design, RideOutput, Vehicle, Wheel};
+use ride::model::{Family, Model, Signal};
+use ride::spectral::{RandomRoad, Weighting};
 
 use crate::error::{Error, Result};
 
@@ -32,24 +30,34 @@ pub fn log_grid(f_min: f64, f_max: f64, points: usize) -> Result<Vec<f64>> {
         .collect())
 }
 
-/// The columns of [`frf_table`]: `f_hz`, then per output and wheel `<out>_r<w>_mag` and
-/// `<out>_r<w>_phase_deg`, then, on a random road, `road_psd` and per output `<out>_psd` and
-/// for SA PA RA `<out>_wpsd` (weighted).
-pub fn frf_columns(random: bool) -> Vec<String> {
+/// The ISO 2631-1 weighting of an output, where its metrics are weighted (the seat's and
+/// the body's heave acceleration Wk, pitch and roll We).
+pub fn weighting_of(s: Signal) -> Option<Weighting> {
+    match s {
+        Signal::SeatAcc | Signal::BodyAcc => Some(Weighting::Wk),
+        Signal::PitchAcc | Signal::RollAcc => Some(Weighting::We),
+        _ => None,
+    }
+}
+
+/// The columns of `suspopt frf` for a family: `f_hz`, then per output and wheel its
+/// magnitude and phase (`SA_r1_mag`, `SA_r1_phase_deg`, …), and on a random road the road's
+/// temporal PSD, every output's PSD and the weighted PSD of the weighted outputs.
+pub fn frf_columns(family: Family, random: bool) -> Vec<String> {
     let mut c = vec!["f_hz".to_string()];
-    for o in RideOutput::ALL {
-        for w in Wheel::ALL {
-            c.push(format!("{}_r{}_mag", o.code(), w.number()));
-            c.push(format!("{}_r{}_phase_deg", o.code(), w.number()));
+    for o in family.outputs() {
+        for w in 1..=family.wheels() {
+            c.push(format!("{}_r{w}_mag", o.code()));
+            c.push(format!("{}_r{w}_phase_deg", o.code()));
         }
     }
     if random {
         c.push("road_psd".into());
-        for o in RideOutput::ALL {
+        for o in family.outputs() {
             c.push(format!("{}_psd", o.code()));
         }
-        for o in RideOutput::ALL {
-            if iso_weighting(o).is_some() {
+        for o in family.outputs() {
+            if weighting_of(*o).is_some() {
                 c.push(format!("{}_wpsd", o.code()));
             }
         }
@@ -57,35 +65,28 @@ pub fn frf_columns(random: bool) -> Vec<String> {
     c
 }
 
-/// The rows of the frequency response table, one per frequency of `grid`.
-pub fn frf_table(
-    vehicle: &Vehicle,
-    design: &Design,
-    road: Option<&RandomRoad>,
-    grid: &[f64],
-) -> Result<Vec<Vec<f64>>> {
-    let car = FullCar::new(vehicle, design)?;
-    let frf = car.frequency_response()?;
-    let prepared = road.map(|r| PreparedRoad::new(vehicle, r)).transpose()?;
+/// The rows of [`frf_columns`] for a model on a grid (Hz), on `road` if given.
+pub fn frf_table(model: &Model, road: Option<&RandomRoad>, grid: &[f64]) -> Result<Vec<Vec<f64>>> {
+    let t = model.frequency_response(grid, road)?;
+    let outputs = model.family().outputs();
     Ok(grid
         .iter()
-        .map(|&f| {
-            let h = frf.at(2.0 * PI * f);
+        .enumerate()
+        .map(|(k, &f)| {
             let mut row = vec![f];
-            for o in RideOutput::ALL {
-                for w in Wheel::ALL {
-                    let z = h[o.index()][w.index()];
+            for o in 0..outputs.len() {
+                for w in 0..model.family().wheels() {
+                    let z = t.at(k, o, w);
                     row.push(z.norm());
                     row.push(z.arg().to_degrees());
                 }
             }
-            if let (Some(p), Some(r)) = (&prepared, road) {
+            if let Some(r) = road {
                 row.push(r.temporal_psd(f));
-                let g = p.response_psd(&frf, f);
-                row.extend(g);
-                for o in RideOutput::ALL {
-                    if let Some(wt) = iso_weighting(o) {
-                        row.push(g[o.index()] * wt.power(f));
+                row.extend((0..outputs.len()).map(|o| t.psd(k, o).unwrap_or(f64::NAN)));
+                for (o, s) in outputs.iter().enumerate() {
+                    if let Some(wt) = weighting_of(*s) {
+                        row.push(t.psd(k, o).unwrap_or(f64::NAN) * wt.power(f));
                     }
                 }
             }
@@ -94,25 +95,38 @@ pub fn frf_table(
         .collect())
 }
 
-/// Per frequency of `grid`, from one frequency response of the design: the seat's heave
-/// transmissibility `|z̈p| / |z̈_road|` with all four wheels moving together
-/// (`|Σ_w H_SA,w| / ω²`), and the Wk-weighted seat-acceleration PSD ((m/s²)²/Hz) on `road`.
-pub fn seat_spectra(
-    vehicle: &Vehicle,
-    design: &Design,
+/// The output a model's comfort is judged by: the seat's acceleration where it has a seat,
+/// else the body's heave acceleration.
+pub fn comfort_signal(family: Family) -> Signal {
+    if family.has_seat() {
+        Signal::SeatAcc
+    } else {
+        Signal::BodyAcc
+    }
+}
+
+/// The heave transmissibility of a model's comfort output ([`comfort_signal`]) — its
+/// acceleration over the road's, all wheels driven together, `|Σ_w H_w| / ω²` — and its
+/// Wk-weighted PSD on `road`, on a grid (Hz).
+pub fn comfort_spectra(
+    model: &Model,
     road: &RandomRoad,
     grid: &[f64],
 ) -> Result<(Vec<f64>, Vec<f64>)> {
-    let frf = FullCar::new(vehicle, design)?.frequency_response()?;
-    let p = PreparedRoad::new(vehicle, road)?;
-    let seat = RideOutput::SeatAcc.index();
+    let t = model.frequency_response(grid, Some(road))?;
+    let family = model.family();
+    let o = family
+        .outputs()
+        .iter()
+        .position(|s| *s == comfort_signal(family))
+        .expect("every family has its comfort output");
     Ok(grid
         .iter()
-        .map(|&f| {
+        .enumerate()
+        .map(|(k, &f)| {
             let omega = 2.0 * PI * f;
-            let h = frf.at(omega)[seat];
-            let t = h.iter().sum::<num_complex::Complex64>().norm() / (omega * omega);
-            (t, p.response_psd(&frf, f)[seat] * Weighting::Wk.power(f))
+            let h: num_complex::Complex64 = (0..family.wheels()).map(|w| t.at(k, o, w)).sum();
+            (h.norm() / (omega * omega), t.psd(k, o).unwrap_or(f64::NAN) * Weighting::Wk.power(f))
         })
         .unzip())
 }
@@ -133,19 +147,24 @@ mod tests {
     }
 
     #[test]
-    fn the_seat_moves_with_the_road_at_low_frequency() {
+    fn the_seat_and_the_body_move_with_the_road_at_low_frequency() {
         // Far below the body modes the car follows the road: transmissibility → 1.
         let road = RandomRoad::class(ride::spectral::RoadClass::C, 20.0);
-        let (t, _) = seat_spectra(&Vehicle::default(), &Design::W, &road, &[0.01]).unwrap();
-        assert!((t[0] - 1.0).abs() < 1e-3, "{}", t[0]);
+        for f in Family::ALL {
+            let (t, _) = comfort_spectra(&Model::new(f), &road, &[0.01]).unwrap();
+            assert!((t[0] - 1.0).abs() < 1e-3, "{f}: {}", t[0]);
+        }
     }
 
     #[test]
     fn frf_rows_have_their_columns() {
         let road = RandomRoad::class(ride::spectral::RoadClass::C, 20.0);
-        let rows = frf_table(&Vehicle::default(), &Design::W, Some(&road), &[1.0, 2.0]).unwrap();
-        assert_eq!(rows[0].len(), frf_columns(true).len());
-        let rows = frf_table(&Vehicle::default(), &Design::W, None, &[1.0]).unwrap();
-        assert_eq!(rows[0].len(), frf_columns(false).len());
+        for f in Family::ALL {
+            let m = Model::new(f);
+            let rows = frf_table(&m, Some(&road), &[1.0, 2.0]).unwrap();
+            assert_eq!(rows[0].len(), frf_columns(f, true).len());
+            let rows = frf_table(&m, None, &[1.0]).unwrap();
+            assert_eq!(rows[0].len(), frf_columns(f, false).len());
+        }
     }
 }

@@ -71,7 +71,7 @@ fn batch_evaluation_keeps_input_order_and_matches_single_runs() {
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     let lines: Vec<&str> = out.lines().collect();
-    assert_eq!(lines[0], "k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD");
+    assert_eq!(lines[0], "k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD,BA");
     assert_eq!(lines.len(), 5);
     for (row, line) in rows.iter().zip(&lines[1..]) {
         let x: Vec<&str> = row.split(',').collect();
@@ -109,7 +109,8 @@ fn simulate_writes_every_column_and_settles() {
     let mut lines = text.lines();
     assert!(lines.next().unwrap().starts_with("# suspopt"));
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(header.len(), 1 + 8 + 4 + 3 + 12);
+    // time, 8 coordinates, 4 road inputs, SA PA RA, 12 wheel outputs, BA.
+    assert_eq!(header.len(), 1 + 8 + 4 + 3 + 12 + 1);
     assert_eq!(&header[..3], &["time", "z", "theta"]);
     let rows: Vec<Vec<f64>> =
         lines.map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();

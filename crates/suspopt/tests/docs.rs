@@ -329,7 +329,7 @@ fn check_text(doc: &str) -> Vec<Finding> {
 
 #[test]
 fn a_digit_moved_in_an_example_output_fails() {
-    let shown = "```console\n$ suspopt evaluate --design w\non step h = 0.05 m, ideal, v = 20 m/s\ndesign  SA [m/s²]  PA [rad/s²]  RA [rad/s²]  TF [N]  TV [m/s]   SD [m]\nW          5.2357       2.9651       5.4345   39250    6.4914  0.17598\n```\n";
+    let shown = "```console\n$ suspopt evaluate --design w\non step h = 0.05 m, ideal, v = 20 m/s\ndesign  SA [m/s²]  PA [rad/s²]  RA [rad/s²]  TF [N]  TV [m/s]   SD [m]  BA [m/s²]\nW          5.2357       2.9651       5.4345   39250    6.4914  0.17598     2.5834\n```\n";
     assert!(check_text(shown).is_empty(), "the unchanged example must pass");
     let findings = check_text(&shown.replace("0.17598", "0.17599"));
     assert_eq!(findings.len(), 1);

@@ -66,7 +66,7 @@ fn road_is_seeded_and_reads_back_as_a_two_track_profile() {
         "--comfort",
     ]));
     let header = out.lines().next().unwrap();
-    assert!(header.ends_with("SA,PA,RA,TF,TV,SD,aw_SA,VDV_SA,MTVV_SA,CF_SA"), "{header}");
+    assert!(header.ends_with("SA,PA,RA,TF,TV,SD,BA,aw_SA,VDV_SA,MTVV_SA,CF_SA"), "{header}");
 }
 
 #[test]
@@ -92,7 +92,8 @@ fn the_weighted_seat_psd_of_frf_integrates_to_the_stochastic_aw_sa() {
         path.to_str().unwrap(),
     ]);
     let (header, rows) = csv(&path);
-    assert_eq!(header.len(), 1 + 15 * 4 * 2 + 1 + 15 + 3);
+    // 16 outputs (the 15 of the paper and BA) to 4 wheels; PSDs of each; SA PA RA BA weighted.
+    assert_eq!(header.len(), 1 + 16 * 4 * 2 + 1 + 16 + 4);
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
     let (f, w, sa) = (col("f_hz"), col("SA_wpsd"), col("SA_psd"));
     let mut integral = 0.0;
@@ -154,5 +155,9 @@ fn a_random_road_study_writes_spectra_and_comfort_figures() {
     let report = std::fs::read_to_string(out.join("report.html")).unwrap();
     assert!(report.contains("comfort-bands.svg") && report.contains("Annex C"));
     let points = std::fs::read_to_string(out.join("points.csv")).unwrap();
-    assert!(points.lines().next().unwrap().ends_with("rms_TF,rms_TV,rms_SD"));
+    assert!(points
+        .lines()
+        .next()
+        .unwrap()
+        .ends_with("rms_TF,rms_TV,rms_SD,aw_BA,rms_BA,P_LO,N_SD,P_D"));
 }

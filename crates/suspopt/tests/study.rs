@@ -46,7 +46,7 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
 }
 
 const STUDIES: [&str; 6] = ["SA-TF", "SA-TV", "SA-SD", "PA-TF", "RA-TF", "SNC-SNS"];
-const HEADER: &str = "k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD";
+const HEADER: &str = "k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD,BA";
 
 #[test]
 fn reproduce_writes_every_file_with_consistent_content() {
@@ -98,7 +98,7 @@ fn reproduce_writes_every_file_with_consistent_content() {
         let path = out.join("fronts").join(format!("{s}.csv"));
         let o = run(&["evaluate", "--designs", path.to_str().unwrap(), "--format", "csv"]);
         let again = String::from_utf8(o.stdout).unwrap();
-        let rows: Vec<String> = fronts[s].1.iter().map(|r| r[..12].join(",")).collect();
+        let rows: Vec<String> = fronts[s].1.iter().map(|r| r[..13].join(",")).collect();
         assert_eq!(again.lines().skip(1).collect::<Vec<_>>(), rows, "{s}: re-evaluation differs");
     }
     // points.csv: X has the front's best first objective, Y the best second; rows re-evaluate.

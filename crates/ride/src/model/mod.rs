@@ -52,12 +52,25 @@ pub use statics::{Statics, GRAVITY};
 use crate::error::{in_range, RideError};
 use crate::vehicle::{Design, Vehicle};
 
-/// A family and the value of each of its parameters (SI units).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A family and the value of each of its parameters (SI units). Two models are equal when
+/// their families and the values of the family's parameters are.
+#[derive(Debug, Clone, Copy)]
 pub struct Model {
     family: Family,
     /// By [`Parameter`]; those the family lacks are NaN and never read.
     values: [f64; Parameter::COUNT],
+}
+
+impl PartialEq for Model {
+    fn eq(&self, other: &Self) -> bool {
+        // The slots of parameters a family lacks hold NaN, which equals nothing: compare the
+        // family's own.
+        self.family == other.family
+            && self.family.parameters().iter().all(|p| {
+                let k = p.parameter as usize;
+                self.values[k] == other.values[k]
+            })
+    }
 }
 
 impl Default for Model {

@@ -114,3 +114,14 @@ fn inerters_and_bars_appear_in_the_elements_only_where_they_are_not_zero() {
     assert_eq!(q.mass_matrix()[(0, 1)], -30.0);
     assert!(Model::new(Family::Half).mechanism().inerters.is_empty());
 }
+
+#[test]
+fn models_are_equal_by_their_familys_values() {
+    for f in Family::ALL {
+        assert_eq!(Model::new(f), Model::new(f), "{f}");
+        let mut m = Model::new(f);
+        m.set("tyre_stiffness", 1.5e5).unwrap();
+        assert_ne!(m, Model::new(f), "{f}");
+    }
+    assert_ne!(Model::new(Family::Full), Model::new(Family::FullSeat));
+}

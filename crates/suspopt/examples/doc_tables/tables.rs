@@ -105,6 +105,24 @@ fn convergence(dir: &Path) -> Result<String> {
     Ok(out)
 }
 
+/// The bounds of a run of the paper's six design variables.
+fn paper_bounds(s: &Summary) -> Result<DesignBounds> {
+    let car = s.config.car().map_err(|e| e.to_string())?;
+    if car.names() != ride::DESIGN_VARIABLES {
+        return Err(format!("the run designs {}, not the paper's six variables", car.header()));
+    }
+    let b = car.variables.bounds();
+    let r = |k: usize| ride::Range { lower: b[k].0, upper: b[k].1 };
+    Ok(DesignBounds {
+        k_front: r(0),
+        k_rear: r(1),
+        c_front: r(2),
+        c_rear: r(3),
+        k_seat: r(4),
+        c_seat: r(5),
+    })
+}
+
 /// One metric of the run's car on its road, minimised over its bounds.
 struct OneMetric {
     metric: Metric,
@@ -223,9 +241,9 @@ fn extremes(dir: &Path) -> Result<String> {
                 None => {
                     let one = OneMetric {
                         metric: *m,
-                        vehicle: s.config.vehicle,
+                        vehicle: s.config.model.vehicle().unwrap_or_default(),
                         road: road.clone(),
-                        bounds: s.config.bounds,
+                        bounds: paper_bounds(&s)?,
                     };
                     let v = one.minimum()?;
                     minima[*m as usize] = Some(v);

@@ -77,11 +77,22 @@ pub enum Command {
     /// Write report.html and figures/ for an existing study directory.
     #[command(after_help = "Examples:\n  suspopt report out/paper")]
     Report(ReportArgs),
+    /// List the model families, or one model's parameters (key, section, unit, default,
+    /// range, default bounds), codes and default design variables.
+    #[command(after_help = "Examples:\n  suspopt models\n  suspopt models quarter")]
+    Models(ModelsArgs),
     /// Print a configuration file.
     #[command(
         after_help = "Examples:\n  suspopt config --default > car.toml\n  suspopt config --default-study > study.toml"
     )]
     Config(ConfigArgs),
+}
+
+/// `suspopt models`.
+#[derive(Debug, Args)]
+pub struct ModelsArgs {
+    /// A model: quarter, half, full or full-seat.
+    pub model: Option<String>,
 }
 
 /// `suspopt report`.
@@ -148,9 +159,9 @@ pub struct ReproduceArgs {
 /// `suspopt optimize`.
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
-    /// Comma-separated objectives to minimise: two or more of SA PA RA TF TV SD SNC SNS
+    /// Comma-separated objectives to minimise: two or more of SA PA RA TF TV SD BA SNC SNS
     /// (peaks), or on a random road aw_SA aw_PA aw_RA av rms_SA rms_PA rms_RA rms_TF rms_TV
-    /// rms_SD, each optionally @SCENARIO, @max, @mean or @ROAD (e.g. aw_SA@iso8608:C).
+    /// rms_SD aw_BA rms_BA P_LO N_SD P_D (each model has its own codes), each optionally @SCENARIO, @max, @mean or @ROAD (e.g. aw_SA@iso8608:C).
     ///
     /// Peak metrics, maxima over time on a road of a given shape: SA seat acceleration
     /// max|z̈p| (m/s²), PA body pitch and RA body roll acceleration (rad/s²); TF dynamic tyre
@@ -174,6 +185,10 @@ pub struct OptimizeArgs {
     /// deflections, m).
     #[arg(long, allow_hyphen_values = true)]
     pub constraint: Vec<String>,
+    /// The design variables, comma-separated parameter names (default: the config's
+    /// [design] variables, else the model's); e.g. k_front,c_front,b_front,k_arb_front.
+    #[arg(long, value_name = "NAMES", value_delimiter = ',')]
+    pub variables: Option<Vec<String>>,
     #[command(flatten)]
     /// The road.
     pub road: RoadArgs,
@@ -196,9 +211,18 @@ pub struct ConfigFile {
 /// One design, by name or by its six variables.
 #[derive(Debug, Args, Default)]
 pub struct DesignArgs {
-    /// A named design: `w` (Shirahatti et al. 2008, the paper's reference).
+    /// A named design: `w`, the model's reference design (its [suspension] values; for the
+    /// paper's car Shirahatti et al. 2008's).
     #[arg(long, value_name = "NAME")]
     pub design: Option<String>,
+    /// The design variables, comma-separated parameter names (default: the config's
+    /// [design] variables, else the model's; with --designs, the header's parameters).
+    #[arg(long, value_name = "NAMES", value_delimiter = ',')]
+    pub variables: Option<Vec<String>>,
+    /// Set a parameter of the model for this design: KEY=VALUE, repeatable (any [vehicle]
+    /// or [suspension] key, e.g. --set b_front=100 --set k_arb_front=20000).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
     /// Front suspension stiffness k1 = k2, N/m.
     #[arg(long, value_name = "N/m", allow_hyphen_values = true, value_parser = values::stiffness)]
     pub k_front: Option<f64>,

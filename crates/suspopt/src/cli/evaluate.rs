@@ -6,11 +6,10 @@
 //! cost their values (8 bytes each), not their text.
 
 use rayon::prelude::*;
-use ride::comfort::{seat_comfort, COMFORT_CODES, COMFORT_UNITS};
-use ride::{Design, DESIGN_VARIABLES};
+use ride::comfort::COMFORT_UNITS;
 
 use crate::cli::args::{EvaluateArgs, Format};
-use crate::cli::inputs::{load_config, road, single_design, thread_pool};
+use crate::cli::inputs::{design_car, load_config, road, single_design, thread_pool};
 use crate::cli::stdout_writer;
 use crate::designs;
 use crate::error::{Error, Result};
@@ -28,15 +27,22 @@ const BATCH: usize = 4096;
 pub fn run(a: &EvaluateArgs) -> Result<()> {
     let config = load_config(&a.config)?;
     let road = road(&a.road, &config)?;
-    let (names, designs): (Option<String>, Vec<Design>) = match &a.designs {
-        Some(path) => (None, designs::read_csv(path)?),
+    let (names, car, designs) = match &a.designs {
+        Some(path) => {
+            let mut args =
+                crate::cli::args::DesignArgs { set: a.design.set.clone(), ..Default::default() };
+            args.variables = a.design.variables.clone();
+            let car = design_car(&args, &config)?;
+            let d = designs::read_csv(path, &car)?;
+            (None, car, d)
+        }
         None => {
-            let (name, d) = single_design(&a.design)?;
-            (Some(name), vec![d])
+            let (name, car, d) = single_design(&a.design, &config)?;
+            (Some(name), car, vec![d])
         }
     };
     let name = |i: usize| names.clone().unwrap_or_else(|| format!("{}", i + 1));
-    let scenarios = Scenarios::on_road(config.vehicle, road.clone())?;
+    let scenarios = Scenarios::on_road(car.model, car.variables.clone(), road.clone())?;
     let columns = scenarios.columns();
     let comfort_road = match (a.comfort, road.time()) {
         (false, _) => None,
@@ -48,8 +54,13 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
             )))
         }
     };
-    let extra: Vec<(&str, &str)> = match comfort_road {
-        Some(_) => COMFORT_CODES.iter().copied().zip(COMFORT_UNITS).collect(),
+    let signal = crate::spectra::comfort_signal(car.model.family()).code();
+    let extra: Vec<(String, &str)> = match comfort_road {
+        Some(_) => ["aw", "VDV", "MTVV", "CF"]
+            .iter()
+            .map(|c| format!("{c}_{signal}"))
+            .zip(COMFORT_UNITS)
+            .collect(),
         None => Vec::new(),
     };
     let width = columns.len() + extra.len();
@@ -70,11 +81,10 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
                         .column_values(d)
                         .map_err(|f| Error::user_design(what(), f.error))?;
                     if let Some(r) = &comfort_road {
-                        let c =
-                            seat_comfort(&config.vehicle, d, r, COMFORT_SAMPLE).map_err(|e| {
-                                Error::user_design(format!("{}, comfort run", what()), e)
-                            })?;
-                        v.extend(c.to_array());
+                        let c = car.with(d).and_then(|m| m.comfort(r, COMFORT_SAMPLE)).map_err(
+                            |e| Error::user_design(format!("{}, comfort run", what()), e),
+                        )?;
+                        v.extend(c.values.to_array());
                     }
                     Ok(v)
                 })
@@ -84,7 +94,7 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
     }
     let rows = || values.chunks(width).enumerate();
     let codes: Vec<String> =
-        columns.iter().map(|c| c.code()).chain(extra.iter().map(|e| e.0.to_string())).collect();
+        columns.iter().map(|c| c.code()).chain(extra.iter().map(|e| e.0.clone())).collect();
     match a.format {
         Format::Table => {
             let mut header = vec!["design".to_string()];
@@ -108,13 +118,12 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
         }
         Format::Csv => {
             let mut out = stdout_writer()?;
-            let mut header: Vec<String> = DESIGN_VARIABLES.iter().map(|s| s.to_string()).collect();
+            let mut header: Vec<String> = car.names().iter().map(|s| s.to_string()).collect();
             header.extend(codes);
             let result = (|| {
                 out.write_all((header.join(",") + "\n").as_bytes())?;
                 for ((_, v), d) in rows().zip(&designs) {
-                    let cells: Vec<String> =
-                        d.to_array().iter().chain(v).map(|x| exact(*x)).collect();
+                    let cells: Vec<String> = d.iter().chain(v).map(|x| exact(*x)).collect();
                     out.write_all((cells.join(",") + "\n").as_bytes())?;
                 }
                 Ok(())
@@ -135,8 +144,14 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
                 for ((i, v), d) in rows().zip(&designs) {
                     let metrics: serde_json::Map<String, serde_json::Value> =
                         codes.iter().cloned().zip(v.iter().map(|x| serde_json::json!(x))).collect();
+                    let variables: serde_json::Map<String, serde_json::Value> = car
+                        .names()
+                        .iter()
+                        .zip(d)
+                        .map(|(n, x)| (n.to_string(), serde_json::json!(x)))
+                        .collect();
                     let one = json(&serde_json::json!({
-                        "design": name(i), "variables": d, "metrics": metrics,
+                        "design": name(i), "variables": variables, "metrics": metrics,
                     }))?;
                     let mut text = String::with_capacity(one.len() + 64);
                     if i > 0 {
@@ -154,7 +169,8 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
                     }
                 }
                 let tail = format!(
-                    "\n  ],\n  \"road\": {},\n  \"suspopt\": {}\n}}\n",
+                    "\n  ],\n  \"model\": {},\n  \"road\": {},\n  \"suspopt\": {}\n}}\n",
+                    json(&serde_json::json!(car.model.family().name()))?,
                     json(&serde_json::json!(describe(&road)))?,
                     json(&serde_json::json!(env!("CARGO_PKG_VERSION")))?
                 );

@@ -15,7 +15,8 @@ use crate::spectra::{frf_columns, frf_table, log_grid};
 pub fn run(a: &FrfArgs) -> Result<()> {
     let config = load_config(&a.config)?;
     out_file(&a.out)?;
-    let (name, design) = single_design(&a.design)?;
+    let (name, car, design) = single_design(&a.design, &config)?;
+    let model = car.with(&design)?;
     let random = if road_overrides(&a.road).names_a_road() || config.road().random().is_some() {
         let r = road(&a.road, &config)?;
         r.random().copied().map(|rr| (rr, describe(&r)))
@@ -23,21 +24,20 @@ pub fn run(a: &FrfArgs) -> Result<()> {
         None
     };
     let grid = log_grid(a.fmin, a.fmax, a.points)?;
-    let rows = frf_table(&config.vehicle, &design, random.as_ref().map(|r| &r.0), &grid)?;
+    if let Some((r, _)) = &random {
+        crate::scenarios::check_road(&model, &ride::AnyRoad::Random(*r))?;
+    }
+    let rows = frf_table(&model, random.as_ref().map(|r| &r.0), &grid)?;
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "# suspopt {} frf: design {name} ({}); {}; magnitude per unit input at one wheel (m, or rad, or N per m of road), phase in degrees; PSDs one-sided per Hz",
+        "# suspopt {} frf: model {}, design {name} ({}); {}; magnitude per unit input at one wheel (m, or rad, or N per m of road), phase in degrees; PSDs one-sided per Hz",
         env!("CARGO_PKG_VERSION"),
-        ride::DESIGN_VARIABLES
-            .iter()
-            .zip(design.to_array())
-            .map(|(n, v)| format!("{n} = {v}"))
-            .collect::<Vec<_>>()
-            .join(", "),
+        model.family(),
+        car.describe(&design),
         random.as_ref().map_or("no road PSD (give --road iso8608:…)".to_string(), |r| format!("road {}", r.1)),
     );
-    out.push_str(&frf_columns(random.is_some()).join(","));
+    out.push_str(&frf_columns(model.family(), random.is_some()).join(","));
     out.push('\n');
     for row in rows {
         out.push_str(&row.iter().map(|v| exact(*v)).collect::<Vec<_>>().join(","));

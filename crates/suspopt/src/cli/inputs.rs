@@ -4,7 +4,7 @@
 use ride::{AnyRoad, Design, DESIGN_VARIABLES};
 
 use crate::cli::args::{ConfigFile, DesignArgs, RoadArgs, SpectrumArgs, StudyArgs};
-use crate::config::Config;
+use crate::config::{Car, Config};
 use crate::error::{Error, Result};
 use crate::request::{Overrides, RoadChoice, StudyOverrides};
 use crate::roads::SpectrumFlags;
@@ -24,23 +24,81 @@ pub fn load_config(c: &ConfigFile) -> Result<Config> {
     }
 }
 
-/// The one design given by `--design NAME` or by all six variable flags, with its name.
-pub fn single_design(a: &DesignArgs) -> Result<(String, Design)> {
+/// The `--set KEY=VALUE` pairs, each value a number.
+fn settings(a: &DesignArgs) -> Result<Vec<(String, f64)>> {
+    a.set
+        .iter()
+        .map(|kv| {
+            let (k, v) = kv.split_once('=').ok_or_else(|| {
+                Error::input(format!(
+                    "--set {}: expected KEY=VALUE, e.g. --set b_front=100",
+                    crate::output::excerpt(kv)
+                ))
+            })?;
+            let x: f64 = v.trim().parse().map_err(|_| {
+                Error::input(format!(
+                    "--set {}: {:?} is not a number",
+                    crate::output::excerpt(kv),
+                    crate::output::excerpt(v)
+                ))
+            })?;
+            Ok((k.trim().to_string(), x))
+        })
+        .collect()
+}
+
+/// The car of a command on one design or many: the configuration's model with `--set`
+/// applied, and the `--variables` (default: the configuration's, else the model's).
+pub fn design_car(a: &DesignArgs, config: &Config) -> Result<Car> {
+    let mut model = config.model;
+    for (k, x) in settings(a)? {
+        let p = model.family().spec(&k).ok_or_else(|| {
+            Error::input(format!(
+                "--set {}: model {} has no parameter {:?} (its parameters: {})",
+                crate::output::excerpt(&k),
+                model.family(),
+                crate::output::excerpt(&k),
+                model.family().parameter_list()
+            ))
+        })?;
+        model.set(p.name, x).map_err(|e| Error::input(format!("--set: {e}")))?;
+    }
+    crate::scenarios::check_seat(&model, "--set")?;
+    let config = Config { model, ..config.clone() };
+    config.evaluation_car(a.variables.as_deref()).map_err(|e| match &a.variables {
+        Some(_) => Error::input(format!("--variables: {e}")),
+        None => e,
+    })
+}
+
+/// The one design given by `--design NAME`, by `--set` on the model's reference design, or
+/// by all six variable flags of the paper's car: its name, its car and its values of the
+/// car's variables.
+pub fn single_design(a: &DesignArgs, config: &Config) -> Result<(String, Car, Vec<f64>)> {
     let flags = [a.k_front, a.k_rear, a.c_front, a.c_rear, a.k_seat, a.c_seat];
     let given = flags.iter().filter(|f| f.is_some()).count();
     if let Some(name) = &a.design {
         if given > 0 {
             return Err(Error::input("give either --design or the six variable flags, not both"));
         }
-        let d = Design::named(name).ok_or_else(|| {
-            Error::input(format!(
-                "unknown design {name:?}: expected `w` or the six flags --k-front … --c-seat"
-            ))
-        })?;
-        return Ok((name.to_uppercase(), d));
+        if !name.trim().eq_ignore_ascii_case("w") {
+            return Err(Error::input(format!(
+                "unknown design {:?}: expected `w` (the model's reference design), --set KEY=VALUE on it, or the six flags --k-front … --c-seat",
+                crate::output::excerpt(name)
+            )));
+        }
+        let car = design_car(a, config)?;
+        let x = car.reference();
+        let label = if a.set.is_empty() { "W" } else { "custom" };
+        return Ok((label.into(), car, x));
     }
     if given == 0 {
-        return Err(Error::input("no design: give --design w, or all six of --k-front --k-rear --c-front --c-rear --k-seat --c-seat"));
+        if !a.set.is_empty() {
+            let car = design_car(a, config)?;
+            let x = car.reference();
+            return Ok(("custom".into(), car, x));
+        }
+        return Err(Error::input("no design: give --design w (optionally with --set KEY=VALUE), or all six of --k-front --k-rear --c-front --c-rear --k-seat --c-seat"));
     }
     let mut x = [0.0; 6];
     for (k, f) in flags.iter().enumerate() {
@@ -51,9 +109,20 @@ pub fn single_design(a: &DesignArgs) -> Result<(String, Design)> {
             ))
         })?;
     }
+    if config.model.family() != ride::model::Family::FullSeat {
+        return Err(Error::input(format!(
+            "--k-front … --c-seat are the paper's car's six variables; model {} takes --design w with --set KEY=VALUE",
+            config.model.family()
+        )));
+    }
     let d = Design::from_array(x);
     d.validate()?;
-    Ok(("custom".into(), d))
+    let mut car = design_car(a, config)?;
+    for (n, v) in DESIGN_VARIABLES.iter().zip(x) {
+        car.model.set(n, v)?;
+    }
+    let values = car.reference();
+    Ok(("custom".into(), car, values))
 }
 
 /// The spectrum flags `--coherence`, `--band`, `--waviness` (checked as they were parsed).

@@ -6,6 +6,7 @@ pub mod evaluate;
 pub mod frf;
 pub mod inputs;
 pub mod iri;
+pub mod models;
 pub mod modes;
 pub mod road;
 pub mod simulate;
@@ -29,6 +30,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Road(a) => road::run(&a),
         Command::Frf(a) => frf::run(&a),
         Command::Iri(a) => iri::run(&a),
+        Command::Models(a) => models::run(&a),
         Command::Reproduce(a) => study::reproduce(&a),
         Command::Optimize(a) => study::optimize(&a),
         Command::Report(a) => {

@@ -2,9 +2,6 @@
 
 use std::fmt::Write as _;
 
-use ride::modal::{modes, FULL_CAR_MODE_LABELS};
-use ride::models::FullCar;
-
 use crate::cli::args::{Format, ModesArgs};
 use crate::cli::emit;
 use crate::cli::inputs::{load_config, single_design};
@@ -14,9 +11,10 @@ use crate::output::text_table;
 /// Runs the command.
 pub fn run(a: &ModesArgs) -> Result<()> {
     let config = load_config(&a.config)?;
-    let (name, design) = single_design(&a.design)?;
-    let car = FullCar::new(&config.vehicle, &design)?;
-    let m = modes(&car.mechanism, &FULL_CAR_MODE_LABELS)
+    let (name, car, design) = single_design(&a.design, &config)?;
+    let m = car
+        .with(&design)
+        .and_then(|m| m.modes())
         .map_err(|e| Error::user_design(format!("modes of {name}"), e))?;
     match a.format {
         Format::Table => {
@@ -35,7 +33,11 @@ pub fn run(a: &ModesArgs) -> Result<()> {
                     ]
                 })
                 .collect();
-            emit(&format!("modes of {name}\n{}", text_table(&header, &rows)))
+            emit(&format!(
+                "modes of {name} (model {})\n{}",
+                car.model.family(),
+                text_table(&header, &rows)
+            ))
         }
         Format::Csv => {
             let mut out = String::from("mode,natural_hz,damped_hz,damping_ratio\n");

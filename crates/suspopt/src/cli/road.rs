@@ -44,7 +44,9 @@ pub fn run(a: &RoadCommandArgs) -> Result<()> {
         seed: a.seed,
         per_decade: a.per_decade,
     };
-    let points = synthesize(&spectrum, config.vehicle.track_width, &opts).map_err(|e| match e {
+    // A model of one track is driven on the right track of the two the road writes.
+    let track = config.model.track_width().unwrap_or(ride::Vehicle::default().track_width);
+    let points = synthesize(&spectrum, track, &opts).map_err(|e| match e {
         ride::RideError::WorkBudget { what, limit, cause } => Error::input(format!(
             "--length {} with --spacing {} and --per-decade {}: {cause} would be more than {limit} {what}",
             shown(a.length),
@@ -63,7 +65,7 @@ pub fn run(a: &RoadCommandArgs) -> Result<()> {
         shown(a.spacing),
         a.seed,
         a.per_decade,
-        shown(config.vehicle.track_width),
+        shown(track),
     );
     out.push_str("distance,left,right\n");
     for (s, l, r) in &points {

@@ -3,8 +3,6 @@
 
 use std::fmt::Write as _;
 
-use ride::DESIGN_VARIABLES;
-
 use crate::cli::args::SimulateArgs;
 use crate::cli::inputs::{load_config, out_file, road, single_design};
 use crate::error::{Error, Result};
@@ -24,17 +22,18 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
             describe(&any)
         )));
     };
-    let (name, design) = single_design(&a.design)?;
+    let (name, car, design) = single_design(&a.design, &config)?;
     let names = Names { sample: "--sample", duration: "--duration" };
-    let table = history(&config.vehicle, &design, &road, a.sample, a.duration, a.comfort, names)?;
+    let model = car.with(&design)?;
+    crate::scenarios::check_road(&model, &any)?;
+    let table = history(&model, &road, a.sample, a.duration, a.comfort, names)?;
     let mut out = String::new();
-    let variables: Vec<String> =
-        DESIGN_VARIABLES.iter().zip(design.to_array()).map(|(n, v)| format!("{n} = {v}")).collect();
     let _ = writeln!(
         out,
-        "# suspopt {} simulate: design {}; road {}; sample {} s",
+        "# suspopt {} simulate: model {}, design {}; road {}; sample {} s",
         env!("CARGO_PKG_VERSION"),
-        variables.join(", "),
+        model.family(),
+        car.describe(&design),
         describe_time(&road),
         a.sample,
     );

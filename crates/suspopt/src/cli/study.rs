@@ -131,7 +131,12 @@ fn finish<T>(taken: &Taken, command: RunKind, outcome: Result<T>) -> Result<T> {
 
 /// `suspopt optimize`.
 pub fn optimize(a: &OptimizeArgs) -> Result<()> {
-    let config = with_road(study_config(&a.study)?, &a.road)?;
+    let mut config = with_road(study_config(&a.study)?, &a.road)?;
+    if let Some(v) = &a.variables {
+        config = crate::request::Overrides { variables: Some(v.clone()), ..Default::default() }
+            .apply(config)
+            .map_err(|e| Error::input(format!("--variables: {e}")))?;
+    }
     check_study_road(&config)?;
     let goals = Goals {
         objectives: a

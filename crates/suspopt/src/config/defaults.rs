@@ -6,6 +6,8 @@ pub const DEFAULT_CONFIG: &str = r#"# suspopt configuration: the paper's car (Ta
 # Every key is optional; a missing key keeps the value shown here. SI units throughout.
 
 [vehicle]
+model = "full-seat"             # "quarter", "half", "full" (no seat) or "full-seat";
+                                # `suspopt models MODEL` lists its keys
 track_width = 1.45              # d, m (wheels at ±d/2)
 cg_to_front_axle = 1.524        # a, m
 cg_to_rear_axle = 1.156         # b, m
@@ -19,8 +21,28 @@ tyre_stiffness = 200000.0       # k_t, N/m
 tyre_damping = 0.0              # c_t, N·s/m (> 0 needs a ramped step)
 seat_lateral_offset = 0.375     # e, m (positive to the right)
 seat_longitudinal_offset = 0.234  # f, m (positive forward)
+rattle_space = 0.08             # s, m: strut travel either side of static (N_SD)
 
-# Design-variable bounds; a missing lower or upper keeps the value shown.
+# The suspension: the reference design W (Table 3), inerters and anti-roll bars (0: none).
+# Parameters that are not design variables keep these values.
+[suspension]
+k_front = 96861.0               # k1 = k2, N/m
+k_rear = 52310.0                # k3 = k4, N/m
+c_front = 2460.0                # c1 = c2, N·s/m
+c_rear = 2281.0                 # c3 = c4, N·s/m
+k_seat = 98935.0                # k_p, N/m
+c_seat = 615.0                  # c_p, N·s/m
+b_front = 0.0                   # inerter, kg
+b_rear = 0.0                    # inerter, kg
+k_arb_front = 0.0               # anti-roll bar, N·m/rad
+k_arb_rear = 0.0                # anti-roll bar, N·m/rad
+
+# What the optimizer varies: any [suspension] key, or a [vehicle] key with its bounds.
+[design]
+variables = ["k_front", "k_rear", "c_front", "c_rear", "k_seat", "c_seat"]
+
+# Design-variable bounds; a missing lower or upper keeps the default shown (inerters
+# [0, 500] kg, anti-roll bars [0, 60000] N·m/rad; a [vehicle] key needs both).
 [bounds]
 k_front = { lower = 75000.0, upper = 100000.0 }   # k1 = k2, N/m
 k_rear = { lower = 32000.0, upper = 70000.0 }     # k3 = k4, N/m
@@ -65,9 +87,10 @@ pairs = [["SA", "TF"], ["SA", "TV"], ["SA", "SD"], ["PA", "TF"], ["RA", "TF"]]
 weights = { SA = 1.0, PA = 1.0, RA = 1.0, TF = 1.0, TV = 1.0, SD = 1.0 }
 
 [optimize]
-objectives = ["SA", "TF"]       # two or more of SA PA RA TF TV SD SNC SNS (peak), or of
+objectives = ["SA", "TF"]       # two or more of SA PA RA TF TV SD BA SNC SNS (peak), or of
                                 # aw_SA aw_PA aw_RA av rms_SA rms_PA rms_RA rms_TF rms_TV
-                                # rms_SD on a random road; each may say where it is taken:
+                                # rms_SD aw_BA rms_BA P_LO N_SD P_D on a random road (each
+                                # model has its own); each may say where it is taken:
                                 # CODE@SCENARIO, CODE@max, CODE@mean (over the scenarios,
                                 # weighted) or CODE@ROAD (step, bumps-low, iso8608:C, …)
 constraints = []                # e.g. ["SD<=0.2", "TF<=40000", "SD@laden<=0.18"]

@@ -23,15 +23,32 @@ pub fn line_of_key(text: &str, key: &str) -> Option<usize> {
     struct Top<T> {
         road: T,
     }
+    #[derive(Deserialize, Default)]
+    #[serde(default)]
+    struct Sections {
+        road: BTreeMap<String, Spanned<toml::Value>>,
+        vehicle: BTreeMap<String, Spanned<toml::Value>>,
+        suspension: BTreeMap<String, Spanned<toml::Value>>,
+        design: BTreeMap<String, Spanned<toml::Value>>,
+        bounds: BTreeMap<String, Spanned<toml::Value>>,
+    }
     let parts: Vec<&str> = key.split('.').collect();
     let span = match parts[..] {
         ["road", "profile", k, ..] => {
             let t: Top<Profile> = toml::from_str(text).ok()?;
             t.road.profile.get(k.split('[').next()?)?.span()
         }
-        ["road", k, ..] => {
-            let t: Top<BTreeMap<String, Spanned<toml::Value>>> = toml::from_str(text).ok()?;
-            t.road.get(k.split('[').next()?)?.span()
+        [section, k, ..] => {
+            let t: Sections = toml::from_str(text).ok()?;
+            let table = match section {
+                "road" => &t.road,
+                "vehicle" => &t.vehicle,
+                "suspension" => &t.suspension,
+                "design" => &t.design,
+                "bounds" => &t.bounds,
+                _ => return None,
+            };
+            table.get(k.split('[').next()?)?.span()
         }
         _ => return None,
     };

@@ -6,6 +6,7 @@
 //! the file, the line and the key. [`DEFAULT_CONFIG`] and [`DEFAULT_STUDY`] parse to
 //! [`Config::default`] (tested).
 
+mod car;
 mod defaults;
 mod lines;
 mod settings;
@@ -13,9 +14,11 @@ mod shape;
 
 use std::path::Path;
 
-use ride::{AnyRoad, DesignBounds, Metric, Vehicle, DESIGN_VARIABLES};
+use ride::model::{DesignVariables, Model};
+use ride::{AnyRoad, Metric};
 use serde::{Deserialize, Deserializer, Serialize};
 
+pub use car::{family_names, number, set_parameters, tables_of as model_tables, Car, GivenBounds};
 pub use defaults::{DEFAULT_CONFIG, DEFAULT_STUDY};
 pub use settings::{
     check_generations, check_partitions, check_population, check_seed, AlgorithmChoice, Knee,
@@ -38,13 +41,16 @@ pub const MAX_CONFIG_BYTES: u64 = 16 << 20;
 use crate::roads::RoadConfig;
 use crate::scenarios::ScenarioConfig;
 
-/// Vehicle, bounds and road of a run, and the settings of studies.
+/// Model, design variables, bounds and road of a run, and the settings of studies.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Config {
-    /// Fixed vehicle parameters.
-    pub vehicle: Vehicle,
-    /// Design-variable bounds.
-    pub bounds: DesignBounds,
+    /// The model: its family (`[vehicle] model`), vehicle parameters and suspension values
+    /// (`[suspension]`, the reference design W).
+    pub model: Model,
+    /// The design variables (`[design] variables`; none given: the family's defaults).
+    pub variables: Option<Vec<String>>,
+    /// Bounds as given (`[bounds]`); a design variable without them takes its defaults.
+    pub bounds: GivenBounds,
     /// The road of the study (the paper's step road by default).
     pub road: RoadConfig,
     /// Settings of `reproduce` and `optimize`.
@@ -58,50 +64,23 @@ pub struct Config {
     pub base: std::path::PathBuf,
 }
 
-/// Bounds by variable; a bound not given keeps the paper's (Table 2).
-fn bounds_or_paper<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<DesignBounds, D::Error> {
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    struct Partial {
-        lower: Option<f64>,
-        upper: Option<f64>,
-    }
-    #[derive(Deserialize)]
-    #[serde(deny_unknown_fields)]
-    struct Bounds {
-        k_front: Option<Partial>,
-        k_rear: Option<Partial>,
-        c_front: Option<Partial>,
-        c_rear: Option<Partial>,
-        k_seat: Option<Partial>,
-        c_seat: Option<Partial>,
-    }
-    let b = Bounds::deserialize(d)?;
-    let mut out = DesignBounds::default();
-    let slots = [
-        (b.k_front, &mut out.k_front),
-        (b.k_rear, &mut out.k_rear),
-        (b.c_front, &mut out.c_front),
-        (b.c_rear, &mut out.c_rear),
-        (b.k_seat, &mut out.k_seat),
-        (b.c_seat, &mut out.c_seat),
-    ];
-    for (given, range) in slots {
-        if let Some(p) = given {
-            range.lower = p.lower.unwrap_or(range.lower);
-            range.upper = p.upper.unwrap_or(range.upper);
-        }
-    }
-    Ok(out)
+/// `[design]`: the design variables.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DesignSection {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    variables: Option<Vec<String>>,
 }
 
-/// The file's sections as read: the road stays a table until its files can be found.
+/// The file's sections as read: the model, bounds and road stay tables until the family is
+/// known and the road's files can be found.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, default)]
 struct Sections {
-    vehicle: Vehicle,
-    #[serde(deserialize_with = "bounds_or_paper")]
-    bounds: DesignBounds,
+    vehicle: toml::Table,
+    suspension: toml::Table,
+    design: DesignSection,
+    bounds: toml::Table,
     road: toml::Table,
     study: StudySettings,
     optimize: OptimizeSettings,
@@ -112,8 +91,10 @@ impl Default for Sections {
     fn default() -> Self {
         let c = Config::default();
         Self {
-            vehicle: c.vehicle,
-            bounds: c.bounds,
+            vehicle: toml::Table::new(),
+            suspension: toml::Table::new(),
+            design: DesignSection::default(),
+            bounds: toml::Table::new(),
             road: toml::Table::new(),
             study: c.study,
             optimize: c.optimize,
@@ -122,11 +103,14 @@ impl Default for Sections {
     }
 }
 
-/// The sections as written (and in `summary.json`).
+/// The sections as written (and in `summary.json`): the whole model, the design variables
+/// and the bounds of each (with those given for other keys).
 #[derive(Serialize)]
 struct Written<'a> {
-    vehicle: &'a Vehicle,
-    bounds: &'a DesignBounds,
+    vehicle: toml::Table,
+    suspension: toml::Table,
+    design: DesignSection,
+    bounds: toml::Table,
     road: toml::Table,
     study: &'a StudySettings,
     optimize: &'a OptimizeSettings,
@@ -136,9 +120,20 @@ struct Written<'a> {
 
 impl Serialize for Config {
     fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let (vehicle, suspension) = car::tables_of(&self.model);
+        let mut bounds = self.bounds.clone();
+        let mut design = DesignSection { variables: self.variables.clone() };
+        if let Ok(v) = self.design_variables() {
+            design.variables = Some(v.names().iter().map(|n| n.to_string()).collect());
+            for (n, (lo, hi)) in v.names().iter().zip(v.bounds()) {
+                bounds.insert(n.to_string(), (Some(*lo), Some(*hi)));
+            }
+        }
         Written {
-            vehicle: &self.vehicle,
-            bounds: &self.bounds,
+            vehicle,
+            suspension,
+            design,
+            bounds: car::bounds_table(&bounds),
             road: self.road.to_table(),
             study: &self.study,
             optimize: &self.optimize,
@@ -154,9 +149,12 @@ impl<'de> Deserialize<'de> for Config {
         let s = Sections::deserialize(d)?;
         let road = RoadConfig::from_table(s.road, Path::new("."), "road")
             .map_err(serde::de::Error::custom)?;
+        let model = car::model_of(&s.vehicle, &s.suspension).map_err(serde::de::Error::custom)?;
+        let bounds = car::bounds_of(&s.bounds).map_err(serde::de::Error::custom)?;
         Ok(Config {
-            vehicle: s.vehicle,
-            bounds: s.bounds,
+            model,
+            variables: s.design.variables,
+            bounds,
             road,
             study: s.study,
             optimize: s.optimize,
@@ -212,16 +210,20 @@ impl Config {
             let msg = inner.message().replace('\n', "; ");
             Error::input(format!("{}{key}{msg}", at.unwrap_or_default()))
         })?;
-        let road = RoadConfig::from_table(s.road, base, "road").map_err(|e| match e {
+        let at_line = |e: Error| match e {
             Error::Key { key, message } => match line_of_key(text, &key) {
                 Some(line) => Error::input(format!("line {line}: {message}")),
                 None => Error::input(message),
             },
             e => e,
-        })?;
+        };
+        let road = RoadConfig::from_table(s.road, base, "road").map_err(at_line)?;
+        let model = car::model_of(&s.vehicle, &s.suspension).map_err(at_line)?;
+        let bounds = car::bounds_of(&s.bounds).map_err(at_line)?;
         let c = Config {
-            vehicle: s.vehicle,
-            bounds: s.bounds,
+            model,
+            variables: s.design.variables,
+            bounds,
             road,
             study: s.study,
             optimize: s.optimize,
@@ -229,8 +231,26 @@ impl Config {
             // The current directory is the empty base (as in the default configuration).
             base: if base == Path::new(".") { Default::default() } else { base.to_path_buf() },
         };
-        c.validate()?;
+        c.validate().map_err(at_line)?;
         Ok(c)
+    }
+
+    /// The design variables with their bounds ([`car::variables_of`]).
+    pub fn design_variables(&self) -> Result<DesignVariables> {
+        car::variables_of(self.model.family(), self.variables.as_deref(), &self.bounds)
+    }
+
+    /// The car for evaluating designs of `names` (default: the configuration's variables):
+    /// a `[vehicle]` key without bounds is bounded by its plausible range.
+    pub fn evaluation_car(&self, names: Option<&[String]>) -> Result<Car> {
+        let names = names.or(self.variables.as_deref());
+        let variables = car::evaluation_variables(self.model.family(), names, &self.bounds)?;
+        Ok(Car { model: self.model, variables })
+    }
+
+    /// The car: the model and its design variables.
+    pub fn car(&self) -> Result<Car> {
+        Ok(Car { model: self.model, variables: self.design_variables()? })
     }
 
     /// The study road.
@@ -243,10 +263,10 @@ impl Config {
     /// suits the vehicle (an ideal step with tyre damping) is checked where the road is
     /// used, after a `--road` may have replaced it.
     pub fn validate(&self) -> Result<()> {
-        self.vehicle.validate()?;
-        crate::scenarios::check_seat(&self.vehicle, "vehicle")?;
-        crate::scenarios::check_scenarios(&self.scenarios, &self.vehicle, self.road(), &self.base)?;
-        self.bounds.validate()?;
+        self.model.validate().map_err(|e| Error::input(e.to_string()))?;
+        crate::scenarios::check_seat(&self.model, "vehicle")?;
+        crate::scenarios::check_scenarios(&self.scenarios, &self.model, self.road(), &self.base)?;
+        self.design_variables()?;
         self.road().validate(0.0)?;
         let s = &self.study;
         let study = |key: &str, v: u64, check: fn(u64) -> std::result::Result<u64, String>| {
@@ -291,6 +311,13 @@ impl Config {
     /// Checks the `reproduce` study's pairs and weights: two different metrics per pair,
     /// every metric minimised by some pair (its scale), not every weight of a group zero.
     pub fn validate_paper_study(&self) -> Result<()> {
+        if self.model.family() != ride::model::Family::FullSeat {
+            return Err(Error::input(format!(
+                "vehicle.model = {:?}: reproduce is the paper's study of its full-seat car; run optimize for model {}",
+                self.model.family().name(),
+                self.model.family()
+            )));
+        }
         let s = &self.study;
         if s.pairs.is_empty() {
             return Err(Error::input("study.pairs is empty: expected the double-objective studies, e.g. [[\"SA\", \"TF\"]]"));
@@ -339,27 +366,33 @@ impl Config {
     }
 }
 
-/// The names of the design variables, for messages.
-pub fn design_variables() -> String {
-    DESIGN_VARIABLES.join(", ")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::objectives::Objective;
 
+    /// The printed bounds are given where the built-in default gives none: the car they
+    /// make is the same (the paper's Table 2), and so is everything else.
+    fn same_as_default(c: Config) {
+        let d = Config::default();
+        assert_eq!(c.car().unwrap(), d.car().unwrap());
+        assert_eq!(c.car().unwrap().variables.bounds(), ride::DesignBounds::default().pairs());
+        assert_eq!(c.variables.as_deref(), Some(&ride::DESIGN_VARIABLES.map(String::from)[..]));
+        assert_eq!(Config { bounds: GivenBounds::new(), variables: None, ..c }, d);
+    }
+
     #[test]
     fn the_printed_default_is_the_built_in_default() {
-        assert_eq!(Config::parse(DEFAULT_CONFIG).unwrap(), Config::default());
+        same_as_default(Config::parse(DEFAULT_CONFIG).unwrap());
+        assert_eq!(
+            Config::default().model,
+            Model::paper(&ride::Vehicle::default(), &ride::Design::W)
+        );
     }
 
     #[test]
     fn the_printed_default_study_is_the_built_in_default() {
-        assert_eq!(
-            Config::parse(&format!("{DEFAULT_CONFIG}{DEFAULT_STUDY}")).unwrap(),
-            Config::default()
-        );
+        same_as_default(Config::parse(&format!("{DEFAULT_CONFIG}{DEFAULT_STUDY}")).unwrap());
     }
 
     #[test]
@@ -372,9 +405,16 @@ mod tests {
         let mut c = Config::default();
         c.study.seed = 7;
         c.road.road = AnyRoad::Time(ride::Road::paper_bumps_high());
-        assert_eq!(Config::parse(&c.to_toml()).unwrap(), c);
+        c.model = Model::with(ride::model::Family::Half, &[("b_rear", 30.0)]).unwrap();
+        c.variables = Some(vec!["c_front".into(), "b_rear".into()]);
+        c.bounds.insert("b_rear".into(), (Some(10.0), None));
+        // Written with every variable's bounds in full: the same car, and a fixed point.
+        let back = Config::parse(&c.to_toml()).unwrap();
+        assert_eq!(back.car().unwrap(), c.car().unwrap());
+        assert_eq!(back.to_toml(), c.to_toml());
+        assert_eq!(Config { bounds: c.bounds.clone(), ..back.clone() }, c);
         let json = serde_json::to_string(&c).unwrap();
-        assert_eq!(serde_json::from_str::<Config>(&json).unwrap(), c);
+        assert_eq!(serde_json::from_str::<Config>(&json).unwrap(), back);
     }
 
     #[test]
@@ -383,6 +423,14 @@ mod tests {
         assert!(e.contains("line 2: vehicle.sprung_mas"), "{e}");
         let e = Config::parse("[vehicle]\nsprung_mass = \"abc\"\n").unwrap_err().to_string();
         assert!(e.contains("vehicle.sprung_mass") && !e.contains('\n'), "{e}");
+        let e = Config::parse("[vehicle]\nmodel = \"quarter\"\n\n[suspension]\nk_seat = 1.0\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 5: suspension.k_seat") && e.contains("model quarter"), "{e}");
+        let e = Config::parse("[design]\nvariables = [\"k_front\", \"sprung_mass\"]\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("bounds.sprung_mass") && e.contains("no default bounds"), "{e}");
     }
 
     #[test]
@@ -391,8 +439,7 @@ mod tests {
             "[bounds]\nk_front = { lower = 80000.0 }\n[study]\nweights = { SA = 2.0 }\n",
         )
         .unwrap();
-        assert_eq!(c.bounds.k_front.lower, 80000.0);
-        assert_eq!(c.bounds.k_front.upper, 100000.0);
+        assert_eq!(c.car().unwrap().variables.bounds()[0], (80000.0, 100000.0));
         assert_eq!(c.study.weights.SA, 2.0);
         assert_eq!(c.study.weights.PA, 1.0);
     }

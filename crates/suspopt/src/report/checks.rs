@@ -101,11 +101,12 @@ pub fn settings_agree(dir: &StudyDir, summary: &Summary) -> Result<()> {
 pub fn agree(
     dir: &StudyDir,
     summary: &Summary,
+    car: &crate::config::Car,
     studies: &[Study],
     points: &[Point],
     weighting: Option<&Weighting>,
 ) -> Result<()> {
-    let bounds = summary.config.bounds.to_array();
+    let bounds = car.variables.bounds();
     for (st, s) in studies.iter().zip(&summary.studies) {
         let path = dir.front(&st.name);
         if st.front.rows.len() != s.front_size {
@@ -121,18 +122,16 @@ pub fn agree(
             ));
         }
         for (k, row) in st.front.rows.iter().enumerate() {
-            for ((name, v), r) in
-                st.front.variables().iter().zip(row.design.to_array()).zip(&bounds)
-            {
-                if !(r.lower..=r.upper).contains(&v) {
+            for ((name, &v), r) in st.front.variables.iter().zip(&row.design).zip(bounds) {
+                if !(r.0..=r.1).contains(&v) {
                     return Err(Error::damaged(
                         &path,
                         format!(
                             "design {} (line {}): {name} = {v} lies outside the study's bounds [{}, {}]",
                             k + 1,
                             k + 2,
-                            r.lower,
-                            r.upper
+                            r.0,
+                            r.1
                         ),
                     ));
                 }

@@ -53,7 +53,8 @@ fn number(v: f64) -> Value {
 /// besides the design to measure it as the study did.
 fn hints(s: &Summary) -> Value {
     let default = crate::config::Config::default();
-    let config = s.config.vehicle != default.vehicle
+    let config = s.config.model != default.model
+        || s.config.design_variables().ok() != default.design_variables().ok()
         || s.config.road != default.road
         || !s.config.scenarios.is_empty();
     let mut lines = Vec::new();
@@ -114,17 +115,15 @@ pub fn data(
             let header = st.front.header();
             let text = st.front.to_csv();
             let rows: Vec<&str> = text.lines().skip(1).collect();
-            let variables = st.front.variables();
+            let variables = &st.front.variables;
             let w_objectives = summary
                 .studies
                 .iter()
                 .find(|s| s.study == st.name)
                 .and_then(|s| s.w_objectives.clone());
-            let w_design = ride::Design::W.to_array();
-            let w_variables = variables.iter().map(|v| {
-                let k = ride::DESIGN_VARIABLES.iter().position(|d| d == v);
-                k.map_or(Value::Null, |k| number(w_design[k]))
-            });
+            let model = summary.config.model;
+            let w_variables =
+                variables.iter().map(|v| model.get(v).map_or(Value::Null, number));
             let w_values = st
                 .front
                 .columns
@@ -140,7 +139,7 @@ pub fn data(
             let w: Vec<Value> = w_variables.chain(w_values).collect();
             let units: Vec<String> = variables
                 .iter()
-                .map(|v| ride::DESIGN_UNITS[ride::DESIGN_VARIABLES.iter().position(|d| d == v).unwrap_or(0)].to_string())
+                .map(|v| model.family().spec(v).map_or("", |p| p.unit).to_string())
                 .chain(st.front.columns.iter().map(|c| c.quantity.unit().to_string()))
                 .collect();
             let chosen: Vec<Value> = chosen(points, &st.name, &st.objectives)

@@ -4,7 +4,6 @@
 
 use std::fmt::Write as _;
 
-use ride::modal::FULL_CAR_MODE_LABELS;
 use ride::Metric;
 
 use crate::objectives::Objective;
@@ -27,7 +26,7 @@ pub struct Tables {
 }
 
 impl Tables {
-    pub fn new(s: &Summary, points: &[Point], paper: bool) -> Self {
+    pub fn new(s: &Summary, car: &crate::config::Car, points: &[Point], paper: bool) -> Self {
         // The paper's tables need the six peak metrics of the study road (a reproduce run
         // always has them).
         let w = (s.command == RunKind::Reproduce).then(|| peak_metrics(&s.columns, &s.w)).flatten();
@@ -44,7 +43,7 @@ impl Tables {
             points.iter().filter_map(|p| p.value(&s.columns, &sa).map(|v| (p, v))).collect();
         Self {
             paper,
-            t3: tables::table3(points, &s.columns),
+            t3: tables::table3(points, car, &s.columns),
             t4,
             t5: w.map(|w| tables::table5(&w, &with_sa)),
             t6: s
@@ -215,10 +214,12 @@ fn run_section(h: &mut String, s: &Summary) {
     kv(h, "knee method", s.knee_method.name().into());
     let several = s.scenarios.len() > 1;
     kv(h, if several { "study road" } else { "road" }, s.road.clone());
-    if several || s.scenarios.iter().any(|sc| sc.vehicle != s.config.vehicle) {
+    let base = crate::config::model_tables(&s.config.model).0;
+    kv(h, "model", s.config.model.family().name().into());
+    if several || s.scenarios.iter().any(|sc| sc.vehicle != base) {
         let _ = write!(h, "<tr><th>scenarios</th><td><ul class=\"scenarios\">");
         for sc in &s.scenarios {
-            let changes = vehicle_changes(&s.config.vehicle, &sc.vehicle);
+            let changes = vehicle_changes(&base, &sc.vehicle);
             let _ = write!(
                 h,
                 "<li><b>{}</b>: {}{}{}</li>",
@@ -257,12 +258,12 @@ fn run_section(h: &mut String, s: &Summary) {
 }
 
 /// The vehicle keys of `scenario` that differ from `base`: `key value (base value)`.
-fn vehicle_changes(base: &ride::Vehicle, scenario: &ride::Vehicle) -> Vec<String> {
-    let (Ok(a), Ok(b)) = (serde_json::to_value(base), serde_json::to_value(scenario)) else {
-        return Vec::new();
+fn vehicle_changes(a: &toml::Table, b: &toml::Table) -> Vec<String> {
+    let shown = |v: &toml::Value| match v {
+        toml::Value::Float(x) => format!("{x}"),
+        toml::Value::String(s) => s.clone(),
+        v => v.to_string(),
     };
-    let (Some(a), Some(b)) = (a.as_object(), b.as_object()) else { return Vec::new() };
-    let shown = |v: &serde_json::Value| v.as_f64().map_or(v.to_string(), |x| format!("{x}"));
     b.iter()
         .filter(|(k, v)| a.get(*k) != Some(v))
         .map(|(k, v)| {
@@ -275,7 +276,8 @@ fn vehicle_changes(base: &ride::Vehicle, scenario: &ride::Vehicle) -> Vec<String
 /// --design w` lists its modes (in modes.csv's order where W is missing). One column per
 /// mode for every design: another design's own order can differ where two modes are close.
 fn mode_order(modes: &[DesignModes]) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..FULL_CAR_MODE_LABELS.len()).collect();
+    let n = modes.first().map_or(0, |d| d.modes.len());
+    let mut order: Vec<usize> = (0..n).collect();
     if let Some(w) = modes.iter().find(|d| d.name == "W") {
         order.sort_by(|&a, &b| w.modes[a][0].total_cmp(&w.modes[b][0]));
     }
@@ -288,12 +290,13 @@ fn modes_vehicle(s: &Summary) -> String {
     let base: Vec<&str> = s
         .scenarios
         .iter()
-        .filter(|sc| sc.vehicle == s.config.vehicle)
+        .filter(|sc| sc.vehicle == crate::config::model_tables(&s.config.model).0)
         .map(|sc| sc.name.as_str())
         .collect();
     let mut others: Vec<(Vec<&str>, Vec<String>)> = Vec::new();
-    for sc in s.scenarios.iter().filter(|sc| sc.vehicle != s.config.vehicle) {
-        let changes = vehicle_changes(&s.config.vehicle, &sc.vehicle);
+    let base_table = crate::config::model_tables(&s.config.model).0;
+    for sc in s.scenarios.iter().filter(|sc| sc.vehicle != base_table) {
+        let changes = vehicle_changes(&base_table, &sc.vehicle);
         match others.iter_mut().find(|o| o.1 == changes) {
             Some(o) => o.0.push(&sc.name),
             None => others.push((vec![&sc.name], changes)),
@@ -325,7 +328,8 @@ fn modes_section(h: &mut String, s: &Summary, modes: &[DesignModes]) {
     );
     let order = mode_order(modes);
     let mut header = vec!["point".to_string()];
-    header.extend(order.iter().map(|&k| FULL_CAR_MODE_LABELS[k].to_string()));
+    let labels = s.config.model.family().mode_labels();
+    header.extend(order.iter().map(|&k| labels.get(k).copied().unwrap_or("?").to_string()));
     // One study: its points by label alone.
     let prefix = match s.studies.as_slice() {
         [one] => format!("{} ", one.study),

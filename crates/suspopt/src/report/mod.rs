@@ -23,8 +23,6 @@ mod spectrum_plots;
 mod study;
 pub mod tables;
 
-use ride::Vehicle;
-
 use crate::config::PAPER_PAIRS;
 use crate::error::Result;
 use crate::objectives::{Objective, Weighting};
@@ -41,7 +39,8 @@ use study::Study;
 /// as the paper.
 pub fn is_paper_study(s: &Summary) -> bool {
     s.command == RunKind::Reproduce
-        && s.config.vehicle == Vehicle::default()
+        && s.config.model == ride::model::Model::default()
+        && s.config.variables.as_deref().is_none_or(|v| v == ride::DESIGN_VARIABLES)
         && is_paper_step(s.config.road())
         && s.config.study.pairs == PAPER_PAIRS
 }
@@ -51,6 +50,10 @@ pub fn write(dir: &StudyDir) -> Result<()> {
     checks::no_links(dir)?;
     let summary = Summary::read(&dir.summary())?;
     checks::settings_agree(dir, &summary)?;
+    let car = summary
+        .config
+        .car()
+        .map_err(|e| crate::error::Error::damaged(&dir.summary(), e.to_string()))?;
     let studies = summary
         .studies
         .iter()
@@ -58,21 +61,21 @@ pub fn write(dir: &StudyDir) -> Result<()> {
             Ok(Study {
                 name: s.study.clone(),
                 objectives: s.objectives.clone(),
-                front: Front::read(&dir.front(&s.study), &s.objectives[..2])?,
+                front: Front::read(&dir.front(&s.study), car.names(), &s.objectives[..2])?,
                 history: studydir::history::read(&dir.history(&s.study), &s.objectives)?,
             })
         })
         .collect::<Result<Vec<_>>>()?;
     let names: Vec<(String, Vec<Objective>)> =
         summary.studies.iter().map(|s| (s.study.clone(), s.objectives.clone())).collect();
-    let points = studydir::points::read(&dir.points(), &names, &summary.columns)?;
+    let points = studydir::points::read(&dir.points(), &names, car.names(), &summary.columns)?;
     let mut designs: Vec<String> =
         points.iter().map(|p| format!("{} {}", p.study, p.label)).collect();
     designs.push("W".into());
-    let modes = studydir::modes::read(&dir.modes(), &designs)?;
+    let modes = studydir::modes::read(&dir.modes(), &designs, car.model.family().mode_labels())?;
     let paper = is_paper_study(&summary);
     let weighting = summary.scales.map(|scales| Weighting { scales, weights: summary.weights });
-    checks::agree(dir, &summary, &studies, &points, weighting.as_ref())?;
+    checks::agree(dir, &summary, &car, &studies, &points, weighting.as_ref())?;
     let mut figs = figures::fronts(&studies, &points, &summary, weighting.as_ref(), paper)?;
     if let Some(rp) = &summary.response_point {
         let label = rp.point.as_str();
@@ -101,7 +104,7 @@ pub fn write(dir: &StudyDir) -> Result<()> {
     figs.extend(many::many_objective(&studies, &points, &summary)?);
     figs.extend(scenarios::figures(&points, &summary)?);
     figs.push(convergence::convergence(&studies, &summary)?);
-    let tables = html::Tables::new(&summary, &points, paper);
+    let tables = html::Tables::new(&summary, &car, &points, paper);
     for (n, text) in tables.markdown(&summary) {
         write_atomic(&dir.table(n), text.as_bytes())?;
     }

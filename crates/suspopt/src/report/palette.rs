@@ -7,7 +7,6 @@
 //! seventh objective brown, pink, olive, cyan and dark grey; the front's designs light grey.
 
 use plotters::style::RGBColor;
-use ride::Design;
 
 use crate::objectives::Objective;
 use crate::studydir::{Point, PointLabel};
@@ -81,15 +80,15 @@ pub struct Chosen<'a> {
 /// The chosen points of `study` (with `objectives`), identical designs merged, in the order
 /// of their first label.
 pub fn chosen<'a>(points: &'a [Point], study: &str, objectives: &[Objective]) -> Vec<Chosen<'a>> {
-    let mut out: Vec<(Design, Chosen<'a>)> = Vec::new();
+    let mut out: Vec<(&'a [f64], Chosen<'a>)> = Vec::new();
     for p in points.iter().filter(|p| p.study == study) {
-        match out.iter_mut().find(|(d, _)| *d == p.design) {
+        match out.iter_mut().find(|(d, _)| *d == p.design.as_slice()) {
             Some((_, c)) => {
                 c.label.push_str(", ");
                 c.label.push_str(&p.label.to_string());
             }
             None => out.push((
-                p.design,
+                p.design.as_slice(),
                 Chosen { label: p.label.to_string(), colour: of(&p.label, objectives), point: p },
             )),
         }

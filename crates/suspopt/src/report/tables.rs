@@ -2,7 +2,7 @@
 //! report) from the same content.
 
 use ride::comfort::{COMFORT_CODES, COMFORT_UNITS};
-use ride::{Metric, RideMetrics, DESIGN_UNITS, DESIGN_VARIABLES, PAPER_TABLE_4};
+use ride::{Metric, RideMetrics, PAPER_TABLE_4};
 
 use crate::objectives::Objective;
 use crate::output::{html_escape, sig};
@@ -225,24 +225,33 @@ fn metric_headers() -> impl Iterator<Item = String> {
 
 /// Table 3: F1..Fm, the design (whole N/m and N·s/m) and the measured `columns` of every
 /// point.
-pub fn table3(points: &[Point], columns: &[Objective]) -> Cells {
+pub fn table3(points: &[Point], car: &crate::config::Car, columns: &[Objective]) -> Cells {
+    let family = car.model.family();
+    let variables: Vec<(&str, &str)> =
+        car.names().iter().map(|n| (*n, family.spec(n).map_or("", |p| p.unit))).collect();
     let m = points.iter().map(|p| p.f.len()).max().unwrap_or(2);
     let mut header: Vec<String> = vec!["study".into(), "point".into()];
     header.extend((1..=m).map(|k| format!("F{k}")));
-    header.extend(DESIGN_VARIABLES.iter().zip(DESIGN_UNITS).map(|(n, u)| format!("{n} [{u}]")));
+    header.extend(variables.iter().map(|(n, u)| format!("{n} [{u}]")));
     header.extend(columns.iter().map(|c| format!("{} [{}]", c.code(), c.quantity.unit())));
     let rows = points
         .iter()
         .map(|p| {
             let mut r = vec![p.study.clone(), p.label.to_string()];
             r.extend((0..m).map(|k| p.f.get(k).map_or(String::new(), |&v| sig(v, 5))));
-            r.extend(p.design.to_array().iter().map(|v| format!("{v:.0}")));
+            r.extend(p.design.iter().map(|&v| {
+                if v.abs() >= 100.0 {
+                    format!("{v:.0}")
+                } else {
+                    sig(v, 5)
+                }
+            }));
             r.extend(p.values.iter().map(|&v| sig(v, 5)));
             r
         })
         .collect();
     // Groups: the objectives, the design, then the values of each scenario.
-    let mut groups = vec![2, 2 + m, 2 + m + 6];
+    let mut groups = vec![2, 2 + m, 2 + m + variables.len()];
     for (k, pair) in columns.windows(2).enumerate() {
         if pair[0].at != pair[1].at {
             groups.push(2 + m + 6 + k + 1);

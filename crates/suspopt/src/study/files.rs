@@ -1,10 +1,7 @@
 //! Writing a run's results into its study directory: each study's front and history, the
 //! chosen points and their modes.
 
-use ride::modal::{modes, FULL_CAR_MODE_LABELS};
-use ride::models::FullCar;
-use ride::{Design, Vehicle};
-
+use crate::config::Car;
 use crate::error::{Error, Result};
 use crate::objectives::Objective;
 use crate::study::run::StudyResult;
@@ -18,9 +15,13 @@ pub fn provenance(r: &StudyResult) -> String {
 /// `fronts/<name>.csv` (the study's columns: every metric of every scenario, then the
 /// objectives that are not among them) and `history/<name>.csv`.
 pub fn write_study(dir: &StudyDir, r: &StudyResult) -> Result<()> {
-    let rows =
-        r.front.iter().map(|p| FrontRow { design: p.design, values: p.values.clone() }).collect();
-    Front { columns: r.columns.clone(), rows }.write(&dir.front(&r.name))?;
+    let rows = r
+        .front
+        .iter()
+        .map(|p| FrontRow { design: p.design.clone(), values: p.values.clone() })
+        .collect();
+    let variables = r.variables.iter().map(|v| v.to_string()).collect();
+    Front { variables, columns: r.columns.clone(), rows }.write(&dir.front(&r.name))?;
     studydir::history::write(
         &dir.history(&r.name),
         &provenance(r),
@@ -31,25 +32,25 @@ pub fn write_study(dir: &StudyDir, r: &StudyResult) -> Result<()> {
 }
 
 /// `points.csv` (with the run's measured `columns`) and `modes.csv` (the modes of every
-/// point and of W, on the configuration's vehicle).
+/// point and of W, on the configuration's car).
 pub fn write_points(
     dir: &StudyDir,
-    vehicle: &Vehicle,
+    car: &Car,
     points: &[Point],
     columns: &[Objective],
 ) -> Result<()> {
-    studydir::points::write(&dir.points(), points, columns)?;
-    let mut designs: Vec<(String, Design)> =
-        points.iter().map(|p| (format!("{} {}", p.study, p.label), p.design)).collect();
-    designs.push(("W".into(), Design::W));
+    studydir::points::write(&dir.points(), points, car.names(), columns)?;
+    let mut designs: Vec<(String, Vec<f64>)> =
+        points.iter().map(|p| (format!("{} {}", p.study, p.label), p.design.clone())).collect();
+    designs.push(("W".into(), car.reference()));
+    let labels = car.model.family().mode_labels();
     let all = designs
         .into_iter()
         .map(|(name, d)| {
-            let car = FullCar::new(vehicle, &d)?;
-            let m = modes(&car.mechanism, &FULL_CAR_MODE_LABELS)
-                .map_err(|e| Error::model(format!("modes of {name}"), e))?;
-            Ok(DesignModes::new(name, &m))
+            let what = |e| Error::model(format!("modes of {name}"), e);
+            let m = car.with(&d).and_then(|m| m.modes()).map_err(what)?;
+            Ok(DesignModes::new(name, labels, &m))
         })
         .collect::<Result<Vec<_>>>()?;
-    studydir::modes::write(&dir.modes(), &all)
+    studydir::modes::write(&dir.modes(), labels, &all)
 }

@@ -21,7 +21,7 @@ pub fn choose_points(results: &[StudyResult], measured: usize) -> Vec<Point> {
                 study: r.name.clone(),
                 label,
                 f: p.f.clone(),
-                design: p.design,
+                design: p.design.clone(),
                 values: p.values[..measured.min(p.values.len())].to_vec(),
             });
         }

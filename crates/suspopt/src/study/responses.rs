@@ -4,26 +4,25 @@
 //! (ISO 2631-1 VDV, MTVV: shocks are what they are for). The files' names and columns are
 //! [`crate::studydir::responses`]'s.
 
-use ride::{Design, FullCarHistory, Metric, RideOutput, Road, SimOptions, Vehicle};
+use ride::model::{Model, ModelHistory, PeakMetric, Signal};
+use ride::{Metric, Road, SimOptions};
+
+use crate::config::Car;
 
 use crate::error::{Error, Result};
 use crate::roads::describe_time as describe;
 use crate::studydir::responses::{bump_columns, study_road_columns, BUMP_ROADS, STUDY_ROAD};
 use crate::studydir::summary::{BumpPeak, BumpRoads};
 use crate::studydir::{Series, StudyDir};
-
-fn history(
-    vehicle: &Vehicle,
-    d: &Design,
-    road: &Road,
-    sample: f64,
-    duration: f64,
-) -> Result<(FullCarHistory, f64)> {
+/// A model's history on a road and its peak seat acceleration.
+fn history(m: &Model, road: &Road, sample: f64, duration: f64) -> Result<(ModelHistory, f64)> {
     let what = |e| Error::model(format!("responses on {}", describe(road)), e);
-    let sim = ride::simulator(vehicle, d, SimOptions::default()).map_err(what)?;
-    let input = road.input(vehicle);
-    let h = sim.history(&input, sample, duration).map_err(what)?;
-    let sa = sim.peaks(&input).map_err(what)?.peaks[RideOutput::SeatAcc.index()].value;
+    let h = m.history(road, sample, duration).map_err(what)?;
+    let sa = m
+        .peaks(road, SimOptions::default())
+        .map_err(what)?
+        .metric(PeakMetric::SeatAcceleration)
+        .unwrap_or(f64::NAN);
     Ok((h, sa))
 }
 
@@ -31,21 +30,23 @@ fn history(
 /// (named `label`) and W; returns the bump roads' peak seat accelerations.
 pub fn write(
     dir: &StudyDir,
-    vehicle: &Vehicle,
+    car: &Car,
     road: &Road,
     label: &str,
-    point: &Design,
+    point: &[f64],
 ) -> Result<BumpRoads> {
-    let designs = [*point, Design::W];
+    let what = |e| Error::model(format!("{label} on the responses' roads"), e);
+    let designs = [car.with(point).map_err(what)?, car.with(&car.reference()).map_err(what)?];
     let mut series = Series { time: Vec::new(), columns: Vec::new() };
     let mut names = study_road_columns(label).into_iter();
     for d in &designs {
-        let (h, _) = history(vehicle, d, road, 0.001, 3.0)?;
+        let (h, _) = history(d, road, 0.001, 3.0)?;
         for (m, name) in Metric::ALL.into_iter().zip(names.by_ref()) {
-            let values = (0..h.time.len()).map(|k| h.quantity(k, m)).collect();
+            let values =
+                (0..h.len()).map(|k| h.quantity(k, m.into()).unwrap_or(f64::NAN)).collect();
             series.columns.push((name, values));
         }
-        series.time = h.time;
+        series.time = (0..h.len()).map(|k| h.time(k)).collect();
     }
     series.write(
         &dir.response(STUDY_ROAD),
@@ -65,17 +66,21 @@ pub fn write(
         let mut sa = Vec::new();
         let mut comfort = Vec::new();
         for (d, seat_column) in designs.iter().zip([&point_sa, &w_sa]) {
-            let c = ride::comfort::seat_comfort(vehicle, d, &road, sample)
+            let c = d
+                .comfort(&road, sample)
                 .map_err(|e| Error::model(format!("comfort on {}", describe(&road)), e))?;
-            comfort.push(c.to_array());
-            let (h, peak) = history(vehicle, d, &road, sample, duration)?;
+            comfort.push(c.values.to_array());
+            let (h, peak) = history(d, &road, sample, duration)?;
             if s.columns.is_empty() {
-                let front_right = ride::Wheel::FrontRight.index();
-                s.columns.push((input.clone(), h.road.iter().map(|r| r[front_right]).collect()));
+                // The front right wheel's road input: column r1, after time and the
+                // coordinates.
+                let r1 = 1 + d.family().dof();
+                s.columns.push((input.clone(), (0..h.len()).map(|k| h.row(k)[r1]).collect()));
             }
-            let seat = (0..h.time.len()).map(|k| h.ride(k, RideOutput::SeatAcc)).collect();
+            let seat =
+                (0..h.len()).map(|k| h.output(k, Signal::SeatAcc).unwrap_or(f64::NAN)).collect();
             s.columns.push((seat_column.clone(), seat));
-            s.time = h.time;
+            s.time = (0..h.len()).map(|k| h.time(k)).collect();
             sa.push(peak);
         }
         s.write(

@@ -10,7 +10,6 @@ use moea::indicators::hypervolume;
 use moea::{Algorithm, State};
 use rand::SeedableRng;
 use rayon::prelude::*;
-use ride::Design;
 
 use crate::config::{AlgorithmChoice, Knee, Scheme};
 use crate::error::{Error, Result};
@@ -25,8 +24,8 @@ use crate::studydir::HistoryRow;
 /// A design of a front with its measured values and objective values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrontPoint {
-    /// The design variables.
-    pub design: Design,
+    /// The design variables' values.
+    pub design: Vec<f64>,
     /// The values of the study's columns ([`StudyResult::columns`]), re-measured by the
     /// same functions as `suspopt evaluate`.
     pub values: Vec<f64>,
@@ -41,8 +40,10 @@ pub struct StudyResult {
     pub name: String,
     /// Objectives in order.
     pub objectives: Vec<Objective>,
-    /// The columns of its front file: every metric of every scenario, then the objectives
-    /// that are not among them.
+    /// The design variables, the first columns of its front file.
+    pub variables: Vec<&'static str>,
+    /// The columns of its front file after them: every metric of every scenario, then the
+    /// objectives that are not among them.
     pub columns: Vec<Objective>,
     /// Seed of this study.
     pub seed: u64,
@@ -232,6 +233,7 @@ impl StudyRun {
         Ok(StudyResult {
             name: self.name.clone(),
             objectives: self.problem.objectives().to_vec(),
+            variables: self.problem.variables().names().to_vec(),
             columns: self.problem.columns(),
             unmeasured,
             seed: self.seed,
@@ -241,7 +243,7 @@ impl StudyRun {
             algorithm,
             w_objectives: self
                 .problem
-                .measure(&Design::W)
+                .measure(&self.problem.reference())
                 .ok()
                 .map(|m| self.problem.objective_values(&m)),
             front,
@@ -270,7 +272,8 @@ impl StudyRun {
         let mut value = serde_json::json!({
             "suspopt": env!("CARGO_PKG_VERSION"),
             "scenarios": p.scenarios(),
-            "bounds": p.design_bounds(),
+            "variables": p.variables().names(),
+            "bounds": p.variables().bounds(),
             "objectives": p.objectives(),
             "constraints": p.constraints(),
             "weighting": p.weighting(),
@@ -294,11 +297,7 @@ impl StudyRun {
             state.front().iter().filter(|i| i.is_feasible()).map(|i| i.x.clone()).collect();
         xs.sort_by(|a, b| lexicographic(a, b));
         xs.dedup();
-        let designs: Vec<Design> = xs
-            .iter()
-            .map(|x| Design::try_from(x.as_slice()))
-            .collect::<Result<_, _>>()
-            .map_err(|e| Error::model(self.context(), e))?;
+        let designs = xs;
         let measured: Vec<Vec<Values>> =
             designs.par_iter().map(|d| self.problem.measure(d)).collect::<Result<_, _>>().map_err(
                 |f| Error::model(format!("{}, {}", self.context(), f.scenario), f.error),

@@ -1,8 +1,6 @@
 //! Setting a run's studies up: their names, seeds, budgets and checkpoint files, and what
 //! `summary.json` records of each.
 
-use ride::Design;
-
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::objectives::Objective;
@@ -120,7 +118,7 @@ pub fn study_summary(r: &StudyResult) -> StudySummary {
 /// W's values of the first `measured` columns of a problem (its scenarios' metrics).
 pub fn w_values(problem: &SuspensionProblem, measured: usize) -> Result<Vec<f64>> {
     let m = problem
-        .measure(&Design::W)
+        .measure(&problem.reference())
         .map_err(|f| Error::model(format!("design W, {}", f.scenario), f.error))?;
     let mut values = problem.plan().column_values(&m);
     values.truncate(measured);
@@ -171,7 +169,7 @@ pub fn run_summary(
                 name: s.name.clone(),
                 road: describe(&s.road),
                 weight: s.weight,
-                vehicle: s.vehicle,
+                vehicle: crate::config::model_tables(&s.model).0,
             })
             .collect(),
         constraints: extras.constraints,

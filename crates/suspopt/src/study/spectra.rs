@@ -4,11 +4,12 @@
 //! for the summary — so that the report draws them without model work. The file's name
 //! and columns are [`crate::studydir::spectra`]'s.
 
-use ride::spectral::{stochastic, RandomRoad};
-use ride::{Design, Vehicle};
+use ride::model::{Model, RmsMetric};
+use ride::spectral::RandomRoad;
 
+use crate::config::Car;
 use crate::error::{Error, Result};
-use crate::spectra::{log_grid, seat_spectra};
+use crate::spectra::{comfort_spectra, log_grid};
 use crate::studydir::spectra::{design_columns, FREQUENCY, SPECTRA};
 use crate::studydir::summary::RandomRoadResponses;
 use crate::studydir::{Series, StudyDir};
@@ -21,31 +22,36 @@ pub fn grid() -> Vec<f64> {
 /// Writes the spectra of `designs` (named; W is added last) on `road`.
 pub fn write(
     dir: &StudyDir,
-    vehicle: &Vehicle,
+    car: &Car,
+    model: &Model,
     road: &RandomRoad,
     road_name: &str,
-    designs: &[(String, Design)],
+    designs: &[(String, Vec<f64>)],
 ) -> Result<RandomRoadResponses> {
     let mut all = designs.to_vec();
-    all.push(("W".into(), Design::W));
+    all.push(("W".into(), car.reference()));
     let f = grid();
     let mut series = Series { time: f.clone(), columns: Vec::new() };
     let (mut aw, mut av) = (Vec::new(), Vec::new());
     for (name, d) in &all {
-        let model = |e| Error::model(format!("spectra of {name} on {road_name}"), e);
-        let (t, wpsd) = seat_spectra(vehicle, d, road, &f)?;
+        let what = |e| Error::model(format!("spectra of {name} on {road_name}"), e);
+        let m = car.variables.with(model, d).map_err(what)?;
+        let (t, wpsd) = comfort_spectra(&m, road, &f)?;
         let [t_name, wpsd_name] = design_columns(name);
         series.columns.push((t_name, t));
         series.columns.push((wpsd_name, wpsd));
-        let m = stochastic(vehicle, d, road).map_err(model)?.metrics;
-        aw.push(m.aw_SA);
-        av.push(m.av);
+        let st = m.stochastic(road).map_err(what)?;
+        let weighted =
+            if m.family().has_seat() { RmsMetric::WeightedSeat } else { RmsMetric::WeightedBody };
+        aw.push(st.metric(weighted).unwrap_or(f64::NAN));
+        av.push(st.metric(RmsMetric::ComfortTotal).unwrap_or(f64::NAN));
     }
     series.write_axis(
         &dir.response(SPECTRA),
         &format!(
-            "suspopt {}: seat heave transmissibility |z̈p/z̈_road| (all wheels together) and Wk-weighted seat-acceleration PSD [(m/s²)²/Hz] on {road_name}",
-            env!("CARGO_PKG_VERSION")
+            "suspopt {}: {} heave transmissibility (all wheels together) and its Wk-weighted acceleration PSD [(m/s²)²/Hz] on {road_name}",
+            env!("CARGO_PKG_VERSION"),
+            if model.family().has_seat() { "seat" } else { "body" }
         ),
         FREQUENCY,
         None,

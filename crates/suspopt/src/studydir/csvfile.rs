@@ -5,7 +5,6 @@
 use std::path::{Path, PathBuf};
 
 use ride::error::csv_message;
-use ride::{Design, DESIGN_VARIABLES};
 
 use crate::error::{Error, Result};
 
@@ -46,6 +45,11 @@ impl CsvFile {
     /// order (for files of a million designs). Checks and errors as [`CsvFile::read`]; the
     /// file returned holds the header alone.
     pub fn stream(path: &Path, mut each: impl FnMut(&Row<'_>) -> Result<()>) -> Result<Self> {
+        Self::walk(path, |row| each(row).map(|()| true))
+    }
+
+    /// [`CsvFile::stream`], stopping after a row for which `each` gives `false`.
+    fn walk(path: &Path, mut each: impl FnMut(&Row<'_>) -> Result<bool>) -> Result<Self> {
         let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
             std::io::ErrorKind::NotFound => Error::damaged(path, "the file is missing"),
             _ => Error::io("read", path, e),
@@ -102,7 +106,9 @@ impl CsvFile {
             let line = record.position().map_or(0, |p| p.line() as usize);
             cells.clear();
             cells.extend(record.iter().map(|c| c.trim().to_string()));
-            each(&Row { file: &file, line, cells: &cells })?;
+            if !each(&Row { file: &file, line, cells: &cells })? {
+                break;
+            }
         }
         Ok(file)
     }
@@ -215,12 +221,8 @@ impl Row<'_> {
         })
     }
 
-    /// The six design variables, by their column names.
-    pub fn design(&self) -> Result<Design> {
-        let mut x = [0.0; 6];
-        for (k, name) in DESIGN_VARIABLES.iter().enumerate() {
-            x[k] = self.number_of(name)?;
-        }
-        Ok(Design::from_array(x))
+    /// The design variables `names`, by their column names, in that order.
+    pub fn design(&self, names: &[&str]) -> Result<Vec<f64>> {
+        names.iter().map(|name| self.number_of(name)).collect()
     }
 }

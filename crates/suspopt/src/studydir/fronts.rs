@@ -3,8 +3,6 @@
 
 use std::path::Path;
 
-use ride::{Design, DESIGN_VARIABLES};
-
 use crate::error::Result;
 use crate::objectives::Objective;
 use crate::output::{exact, write_atomic};
@@ -13,8 +11,8 @@ use crate::studydir::csvfile::CsvFile;
 /// One design of a front and its values, in the order of [`Front::columns`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrontRow {
-    /// The design variables.
-    pub design: Design,
+    /// The design variables' values, in [`Front::variables`]' order.
+    pub design: Vec<f64>,
     /// Its values.
     pub values: Vec<f64>,
 }
@@ -22,6 +20,8 @@ pub struct FrontRow {
 /// A front file: which values it carries, and its rows.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Front {
+    /// The design variables' names, the first columns.
+    pub variables: Vec<String>,
     /// The value columns after the design variables.
     pub columns: Vec<Objective>,
     /// The designs, sorted by the study's first objective.
@@ -31,14 +31,9 @@ pub struct Front {
 impl Front {
     /// The header line (SPEC §6).
     pub fn header(&self) -> String {
-        let mut h = self.variables();
+        let mut h = self.variables.clone();
         h.extend(self.columns.iter().map(|c| c.code().to_string()));
         h.join(",")
-    }
-
-    /// The design-variable columns, before the value columns.
-    pub fn variables(&self) -> Vec<String> {
-        DESIGN_VARIABLES.iter().map(|s| s.to_string()).collect()
     }
 
     /// The column of objective `o`, if the front carries it.
@@ -51,8 +46,7 @@ impl Front {
         let mut text = self.header();
         text.push('\n');
         for r in &self.rows {
-            let cells: Vec<String> =
-                r.design.to_array().iter().chain(&r.values).map(|v| exact(*v)).collect();
+            let cells: Vec<String> = r.design.iter().chain(&r.values).map(|v| exact(*v)).collect();
             text.push_str(&cells.join(","));
             text.push('\n');
         }
@@ -64,16 +58,15 @@ impl Front {
         write_atomic(path, self.to_csv().as_bytes())
     }
 
-    /// Reads a front file; `needed` columns must be present.
-    pub fn read(path: &Path, needed: &[Objective]) -> Result<Self> {
+    /// Reads a front file of the design `variables`; `needed` columns must be present.
+    pub fn read(path: &Path, variables: &[&str], needed: &[Objective]) -> Result<Self> {
         let file = CsvFile::read(path)?;
         let h = file.header();
-        if h.len() < 6 || h[..6] != DESIGN_VARIABLES.map(String::from) {
-            return Err(
-                file.damaged(format!("the header must start with {}", DESIGN_VARIABLES.join(",")))
-            );
+        let n = variables.len();
+        if h.len() < n || h[..n].iter().zip(variables).any(|(a, b)| a != b) {
+            return Err(file.damaged(format!("the header must start with {}", variables.join(","))));
         }
-        let columns = h[6..]
+        let columns = h[n..]
             .iter()
             .map(|c| c.parse::<Objective>().map_err(|e| file.damaged(format!("column {c:?}: {e}"))))
             .collect::<Result<Vec<_>>>()?;
@@ -84,12 +77,13 @@ impl Front {
         }
         let mut rows = Vec::with_capacity(file.len());
         for row in file.rows() {
-            let values = (6..h.len()).map(|c| row.number(c)).collect::<Result<Vec<f64>>>()?;
-            rows.push(FrontRow { design: row.design()?, values });
+            let values = (n..h.len()).map(|c| row.number(c)).collect::<Result<Vec<f64>>>()?;
+            rows.push(FrontRow { design: row.design(variables)?, values });
         }
         if rows.is_empty() {
             return Err(file.damaged("no designs"));
         }
-        Ok(Self { columns, rows })
+        let variables = variables.iter().map(|v| v.to_string()).collect();
+        Ok(Self { variables, columns, rows })
     }
 }

@@ -4,8 +4,6 @@ use std::fmt;
 use std::path::Path;
 use std::str::FromStr;
 
-use ride::{Design, DESIGN_VARIABLES};
-
 use crate::error::{Error, Result};
 use crate::objectives::Objective;
 use crate::output::{exact, write_atomic};
@@ -104,8 +102,8 @@ pub struct Point {
     pub label: PointLabel,
     /// The study's objective values F1..Fm.
     pub f: Vec<f64>,
-    /// The design.
-    pub design: Design,
+    /// The design: the values of the run's design variables, in order.
+    pub design: Vec<f64>,
     /// Its values of the run's measured columns (the metrics of its scenarios).
     pub values: Vec<f64>,
 }
@@ -117,24 +115,29 @@ impl Point {
     }
 }
 
-fn header(m: usize, columns: &[Objective]) -> Vec<String> {
+fn header(m: usize, variables: &[&str], columns: &[Objective]) -> Vec<String> {
     let mut h = vec!["study".to_string(), "point".to_string()];
     h.extend((1..=m).map(|k| format!("F{k}")));
-    h.extend(DESIGN_VARIABLES.iter().map(|s| s.to_string()));
+    h.extend(variables.iter().map(|s| s.to_string()));
     h.extend(columns.iter().map(|c| c.code()));
     h
 }
 
-/// Writes `points.csv`: study, point, F1..Fm, the design and the run's measured `columns`,
-/// full precision.
-pub fn write(path: &Path, points: &[Point], columns: &[Objective]) -> Result<()> {
+/// Writes `points.csv`: study, point, F1..Fm, the design (its `variables`) and the run's
+/// measured `columns`, full precision.
+pub fn write(
+    path: &Path,
+    points: &[Point],
+    variables: &[&str],
+    columns: &[Objective],
+) -> Result<()> {
     let m = points.iter().map(|p| p.f.len()).max().unwrap_or(2);
-    let mut csv = header(m, columns).join(",");
+    let mut csv = header(m, variables, columns).join(",");
     csv.push('\n');
     for p in points {
         let mut cells = vec![p.study.clone(), p.label.to_string()];
         cells.extend((0..m).map(|k| p.f.get(k).map_or(String::new(), |v| exact(*v))));
-        cells.extend(p.design.to_array().iter().map(|v| exact(*v)));
+        cells.extend(p.design.iter().map(|v| exact(*v)));
         cells.extend(p.values.iter().map(|v| exact(*v)));
         csv.push_str(&cells.join(","));
         csv.push('\n');
@@ -143,10 +146,11 @@ pub fn write(path: &Path, points: &[Point], columns: &[Objective]) -> Result<()>
 }
 
 /// Reads `points.csv` back: exactly the points of [`labels`] for `studies` (name and
-/// objectives), in order, with the run's measured `columns`.
+/// objectives), in order, with the run's design `variables` and measured `columns`.
 pub fn read(
     path: &Path,
     studies: &[(String, Vec<Objective>)],
+    variables: &[&str],
     columns: &[Objective],
 ) -> Result<Vec<Point>> {
     let file = CsvFile::read(path)?;
@@ -155,7 +159,7 @@ pub fn read(
         .iter()
         .filter(|h| h.strip_prefix('F').is_some_and(|k| k.parse::<usize>().is_ok()))
         .count();
-    file.expect_header(&header(m, columns))?;
+    file.expect_header(&header(m, variables, columns))?;
     let objectives: Vec<Vec<Objective>> = studies.iter().map(|s| s.1.clone()).collect();
     let expected: Vec<(&str, PointLabel)> = studies
         .iter()
@@ -184,7 +188,7 @@ pub fn read(
         let f = (0..m).map(|k| row.number(2 + k)).collect::<Result<Vec<f64>>>()?;
         let values =
             columns.iter().map(|c| row.number_of(&c.code())).collect::<Result<Vec<f64>>>()?;
-        out.push(Point { study, label, f, design: row.design()?, values });
+        out.push(Point { study, label, f, design: row.design(variables)?, values });
     }
     Ok(out)
 }

@@ -16,7 +16,7 @@ use crate::output::{read_limited, write_atomic};
 pub const MAX_SUMMARY_BYTES: u64 = 64 << 20;
 
 /// The version of the `summary.json` format this program writes and reads.
-pub const SUMMARY_FORMAT: u32 = 3;
+pub const SUMMARY_FORMAT: u32 = 4;
 
 /// Which command made the directory.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -75,8 +75,8 @@ pub struct ScenarioSummary {
     pub road: String,
     /// Its weight in `@mean`.
     pub weight: f64,
-    /// Its vehicle.
-    pub vehicle: ride::Vehicle,
+    /// Its vehicle: the model's `[vehicle]` table (its `model` and vehicle keys).
+    pub vehicle: toml::Table,
 }
 
 /// The peak seat acceleration of the response point and of W on one bump road.

@@ -19,8 +19,8 @@ pub fn column_value(
         return values.get(k).copied().unwrap_or(f64::NAN);
     }
     match (o.quantity, &o.at, peak_metrics(columns, values), w) {
-        (Quantity::Snc, At::Only, Some(m), Some(w)) => w.snc(&m),
-        (Quantity::Sns, At::Only, Some(m), Some(w)) => w.sns(&m),
+        (Quantity::Snc, At::Only, Some(m), Some(w)) => w.snc(|q| m.get(q)),
+        (Quantity::Sns, At::Only, Some(m), Some(w)) => w.sns(|q| m.get(q)),
         _ => f64::NAN,
     }
 }
@@ -47,7 +47,7 @@ mod tests {
         assert_eq!(m.to_array(), values);
         let w = Weighting { scales: RideMetrics::splat(2.0), weights: RideMetrics::splat(1.0) };
         let snc: Objective = "SNC".parse().unwrap();
-        assert_eq!(column_value(&snc, &columns, &values, Some(&w)), w.snc(&m));
+        assert_eq!(column_value(&snc, &columns, &values, Some(&w)), w.snc(|q| m.get(q)));
         assert!(column_value(&snc, &columns, &values, None).is_nan());
         let tf: Objective = "TF".parse().unwrap();
         assert_eq!(column_value(&tf, &columns, &values, None), 4.0);
