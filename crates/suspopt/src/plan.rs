@@ -52,8 +52,29 @@ impl Plan {
                 return Err(Error::input(format!("objectives: {o} is repeated")));
             }
         }
-        let used: Vec<&Objective> =
-            objectives.iter().chain(constraints.iter().map(|c| &c.objective)).collect();
+        check_constraints(&constraints)?;
+        let scenarios = Scenarios::new(scenarios, variables)?;
+        let resolve = |o: &Objective| scenarios.resolve(o);
+        let objectives = objectives.iter().map(resolve).collect::<Result<Vec<_>>>()?;
+        for (i, a) in objectives.iter().enumerate() {
+            if let Some(b) = objectives[..i].iter().find(|b| scenarios.equivalent(a, b)) {
+                return Err(Error::input(format!(
+                    "objectives: {} and {} are the same objective (the same quantity of the same vehicle on the same road): list it once",
+                    b.objective(),
+                    a.objective()
+                )));
+            }
+        }
+        let constraints = constraints
+            .into_iter()
+            .map(|c| Ok((resolve(&c.objective)?, c)))
+            .collect::<Result<Vec<_>>>()?;
+        // Whether SNC and SNS can be weighed, once the models are known to have their metrics.
+        let used: Vec<&Objective> = objectives
+            .iter()
+            .map(|r| r.objective())
+            .chain(constraints.iter().map(|c| &c.1.objective))
+            .collect();
         if weighting.is_none() && used.iter().any(|o| o.is_weighted()) {
             return Err(Error::input(
                 "SNC and SNS need scales: give [optimize] scales = { SA = …, PA = …, RA = …, TF = …, TV = …, SD = … } in --config (reproduce writes them to summary.json)",
@@ -75,23 +96,6 @@ impl Plan {
                 }
             }
         }
-        check_constraints(&constraints)?;
-        let scenarios = Scenarios::new(scenarios, variables)?;
-        let resolve = |o: &Objective| scenarios.resolve(o);
-        let objectives = objectives.iter().map(resolve).collect::<Result<Vec<_>>>()?;
-        for (i, a) in objectives.iter().enumerate() {
-            if let Some(b) = objectives[..i].iter().find(|b| scenarios.equivalent(a, b)) {
-                return Err(Error::input(format!(
-                    "objectives: {} and {} are the same objective (the same quantity of the same vehicle on the same road): list it once",
-                    b.objective(),
-                    a.objective()
-                )));
-            }
-        }
-        let constraints = constraints
-            .into_iter()
-            .map(|c| Ok((resolve(&c.objective)?, c)))
-            .collect::<Result<Vec<_>>>()?;
         // Every metric of every scenario, then any objective or constrained value that is
         // not one of them (aggregates, SNC, SNS).
         let mut codes = scenarios.columns();

@@ -1,0 +1,319 @@
+//! Models as data from the command line: every family evaluates, optimizes and reports with
+//! its own codes and design variables; a study of any variables re-evaluates bit for bit;
+//! every model-shaped bad input is one clear error.
+
+use std::path::{Path, PathBuf};
+use std::process::Output;
+
+mod common;
+
+use common::bin;
+
+fn run(args: &[&str], dir: &Path) -> Output {
+    bin().args(args).current_dir(dir).output().expect("suspopt runs")
+}
+
+fn ok(args: &[&str], dir: &Path) -> String {
+    let o = run(args, dir);
+    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// The header and rows of CSV text (comment lines skipped).
+fn table(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    (header, lines.map(|l| l.split(',').map(String::from).collect()).collect())
+}
+
+fn model(dir: &Path, family: &str) -> String {
+    let name = format!("{family}.toml");
+    write(dir, &name, &format!("[vehicle]\nmodel = \"{family}\"\n"));
+    name
+}
+
+#[test]
+fn every_family_evaluates_its_reference_design_with_its_own_codes() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path();
+    for (family, header) in [
+        ("quarter", "k,c,TF,TV,SD,BA"),
+        ("half", "k_front,k_rear,c_front,c_rear,PA,TF,TV,SD,BA"),
+        ("full", "k_front,k_rear,c_front,c_rear,PA,RA,TF,TV,SD,BA"),
+        ("full-seat", "k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD,BA"),
+    ] {
+        let cfg = model(d, family);
+        let out = ok(&["evaluate", "--config", &cfg, "--design", "w", "--format", "csv"], d);
+        let (h, rows) = table(&out);
+        assert_eq!(h.join(","), header, "{family}");
+        let values: Vec<f64> = rows[0].iter().map(|c| c.parse().unwrap()).collect();
+        assert!(values.iter().all(|v| v.is_finite() && *v > 0.0), "{family}: {values:?}");
+        // On the ideal step the first wheel's tyre force jumps to k_t·h = 200 000 × 0.05 N
+        // before the wheel moves: the quarter car's whole TF, whatever its design.
+        if family == "quarter" {
+            let tf = h.iter().position(|c| c == "TF").unwrap();
+            assert_eq!(values[tf], 10_000.0);
+        }
+        let random = ok(
+            &[
+                "evaluate",
+                "--config",
+                &cfg,
+                "--design",
+                "w",
+                "--road",
+                "iso8608:C",
+                "--format",
+                "csv",
+            ],
+            d,
+        );
+        let (h, _) = table(&random);
+        for code in ["av", "rms_TF", "aw_BA", "P_LO", "N_SD", "P_D"] {
+            assert!(h.iter().any(|c| c == code), "{family}: no {code} in {h:?}");
+        }
+        assert_eq!(h.iter().any(|c| c == "aw_SA"), family == "full-seat", "{family}");
+        // The other single-design commands take the family too.
+        ok(&["modes", "--config", &cfg, "--design", "w"], d);
+        let frf = format!("{family}-frf.csv");
+        ok(&["frf", "--config", &cfg, "--design", "w", "--points", "5", "--out", &frf], d);
+        let sim = format!("{family}-sim.csv");
+        ok(
+            &["simulate", "--config", &cfg, "--design", "w", "--road", "bumps-low", "--out", &sim],
+            d,
+        );
+        let (h, _) = table(&std::fs::read_to_string(d.join(&sim)).unwrap());
+        assert_eq!(h.last().unwrap(), "BA", "{family}: {h:?}");
+    }
+}
+
+#[test]
+fn set_changes_one_parameter_of_the_reference_design() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path();
+    let cfg = model(d, "quarter");
+    let w = ok(&["evaluate", "--config", &cfg, "--design", "w", "--format", "csv"], d);
+    let with =
+        ok(&["evaluate", "--config", &cfg, "--design", "w", "--set", "b=50", "--format", "csv"], d);
+    let (_, a) = table(&w);
+    let (_, b) = table(&with);
+    assert_eq!(a[0][..2], b[0][..2], "k and c stay W's");
+    assert_ne!(a[0][2..], b[0][2..], "an inerter changes the response");
+    // --set on a design variable is that design.
+    let k = ok(
+        &["evaluate", "--config", &cfg, "--design", "w", "--set", "k=80000", "--format", "csv"],
+        d,
+    );
+    assert_eq!(table(&k).1[0][0], "80000.0");
+}
+
+#[test]
+fn a_study_of_any_variables_re_evaluates_bit_for_bit() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path();
+    let cfg = write(
+        d,
+        "study.toml",
+        "[design]\nvariables = [\"k_front\", \"c_front\", \"b_front\", \"tyre_stiffness\"]\n\n\
+         [bounds]\ntyre_stiffness = { lower = 150000.0, upper = 250000.0 }\n",
+    );
+    let cfg = cfg.to_str().unwrap();
+    ok(
+        &[
+            "optimize",
+            "--config",
+            cfg,
+            "--objectives",
+            "aw_SA,rms_TF",
+            "--road",
+            "iso8608:C",
+            "--pop",
+            "12",
+            "--generations",
+            "3",
+            "--out",
+            "out",
+            "--quiet",
+        ],
+        d,
+    );
+    let front = d.join("out/fronts/aw_SA-rms_TF.csv");
+    let (h, rows) = table(&std::fs::read_to_string(&front).unwrap());
+    assert_eq!(h[..4].join(","), "k_front,c_front,b_front,tyre_stiffness");
+    assert_eq!(h[4], "aw_SA");
+    assert!(h.iter().any(|c| c == "P_LO"), "{h:?}");
+    assert!(!rows.is_empty());
+    for r in &rows {
+        let k_t: f64 = r[3].parse().unwrap();
+        assert!((150_000.0..=250_000.0).contains(&k_t), "{r:?}");
+    }
+    let front_s = front.to_str().unwrap();
+    // The configuration names the variables ...
+    let again = ok(
+        &[
+            "evaluate",
+            "--config",
+            cfg,
+            "--designs",
+            front_s,
+            "--road",
+            "iso8608:C",
+            "--format",
+            "csv",
+        ],
+        d,
+    );
+    let (h2, rows2) = table(&again);
+    assert_eq!(h2, h[..h2.len()]);
+    for (a, b) in rows.iter().zip(&rows2) {
+        assert_eq!(a[..b.len()], b[..], "a front row re-evaluates to other bits");
+    }
+    // ... or --variables does, in any order: the same values under its columns.
+    let reordered = ok(
+        &[
+            "evaluate",
+            "--designs",
+            front_s,
+            "--road",
+            "iso8608:C",
+            "--format",
+            "csv",
+            "--variables",
+            "tyre_stiffness,b_front,k_front,c_front",
+        ],
+        d,
+    );
+    let (h3, rows3) = table(&reordered);
+    assert_eq!(h3[..4].join(","), "tyre_stiffness,b_front,k_front,c_front");
+    for (a, b) in rows.iter().zip(&rows3) {
+        assert_eq!([&a[3], &a[2], &a[0], &a[1]], [&b[0], &b[1], &b[2], &b[3]]);
+        assert_eq!(a[4..b.len()], b[4..]);
+    }
+    // The points carry the same variables, and the report is written.
+    let (ph, _) = table(&std::fs::read_to_string(d.join("out/points.csv")).unwrap());
+    assert_eq!(ph[4..8].join(","), "k_front,c_front,b_front,tyre_stiffness");
+    assert!(d.join("out/report.html").is_file());
+}
+
+#[test]
+fn a_quarter_car_study_writes_its_own_columns_and_modes() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path();
+    let cfg = model(d, "quarter");
+    ok(
+        &[
+            "optimize",
+            "--config",
+            &cfg,
+            "--objectives",
+            "BA,SD",
+            "--road",
+            "bumps-low",
+            "--pop",
+            "8",
+            "--generations",
+            "2",
+            "--out",
+            "q",
+            "--quiet",
+        ],
+        d,
+    );
+    let (h, _) = table(&std::fs::read_to_string(d.join("q/fronts/BA-SD.csv")).unwrap());
+    assert_eq!(h.join(","), "k,c,TF,TV,SD,BA");
+    let modes = std::fs::read_to_string(d.join("q/modes.csv")).unwrap();
+    let w: Vec<&str> = modes.lines().filter(|l| l.starts_with("W,")).collect();
+    assert_eq!(w.len(), 2, "the quarter car has two modes: {modes}");
+    assert!(d.join("q/report.html").is_file());
+}
+
+#[test]
+fn model_shaped_bad_input_is_one_line_exit_2_and_nothing_written() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path();
+    write(d, "van.toml", "[vehicle]\nmodel = \"van\"\n");
+    write(d, "seat.toml", "[vehicle]\nmodel = \"quarter\"\n\n[suspension]\nk_seat = 1.0e5\n");
+    write(d, "arb.toml", "[vehicle]\nmodel = \"half\"\n\n[suspension]\nk_arb_front = 1000.0\n");
+    write(d, "neg.toml", "[suspension]\nb_front = -1.0\n");
+    write(d, "rattle.toml", "[vehicle]\nrattle_space = 0.0\n");
+    write(d, "q.toml", "[vehicle]\nmodel = \"quarter\"\n");
+    write(d, "two.csv", "k_front,c_front\n80000,1500\n");
+    write(d, "extra.csv", "k_front,c_front,k_rear\n80000,1500,50000\n");
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["evaluate", "--config", "van.toml", "--design", "w"],
+            &["vehicle.model", "unknown model", "quarter, half, full, full-seat"],
+        ),
+        (
+            &["evaluate", "--config", "seat.toml", "--design", "w"],
+            &["suspension.k_seat", "model quarter", "k, c, b"],
+        ),
+        (
+            &["evaluate", "--config", "arb.toml", "--design", "w"],
+            &["suspension.k_arb_front", "model half"],
+        ),
+        (&["evaluate", "--config", "neg.toml", "--design", "w"], &["suspension.b_front", "-1"]),
+        (&["evaluate", "--config", "rattle.toml", "--design", "w"], &["vehicle.rattle_space", "0"]),
+        (&["evaluate", "--design", "w", "--set", "b_front=-1"], &["b_front", "-1"]),
+        (&["evaluate", "--design", "w", "--set", "k=1"], &["--set", "model full-seat", "k_front"]),
+        (&["evaluate", "--design", "w", "--set", "k_front"], &["--set", "KEY=VALUE"]),
+        (&["evaluate", "--designs", "two.csv"], &["two.csv", "no column", "k_rear"]),
+        (
+            &["evaluate", "--designs", "extra.csv", "--variables", "k_front,c_front"],
+            &["extra.csv", "k_rear", "not a design variable"],
+        ),
+        (
+            &[
+                "evaluate",
+                "--config",
+                "q.toml",
+                "--design",
+                "w",
+                "--road",
+                "iso8608:C",
+                "--coherence",
+                "identical",
+            ],
+            &["--coherence", "model quarter"],
+        ),
+        (
+            &["optimize", "--variables", "k_front,sprung_mass", "--out", "o"],
+            &["bounds.sprung_mass", "no default bounds"],
+        ),
+        (
+            &["optimize", "--variables", "k_front,k_front", "--out", "o"],
+            &["k_front", "listed twice"],
+        ),
+        (
+            &["optimize", "--variables", "k_front,k_seat2", "--out", "o"],
+            &["k_seat2", "model full-seat"],
+        ),
+        (
+            &["optimize", "--config", "q.toml", "--objectives", "SA,TF", "--out", "o"],
+            &["SA", "model quarter", "BA"],
+        ),
+        (
+            &["optimize", "--config", "q.toml", "--objectives", "SNC,TF", "--out", "o"],
+            &["SNC", "model quarter"],
+        ),
+        (&["optimize", "--objectives", "P_LO,BA", "--out", "o"], &["P_LO", "random road"]),
+        (&["reproduce", "--config", "q.toml", "--out", "o"], &["reproduce", "quarter"]),
+    ];
+    for (args, needles) in cases {
+        let o = run(args, d);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: one error line: {err:?}");
+        for n in *needles {
+            assert!(err.contains(n), "{args:?}: {err:?} does not name {n:?}");
+        }
+        assert!(o.stdout.is_empty(), "{args:?} printed {:?}", String::from_utf8_lossy(&o.stdout));
+        assert!(!d.join("o").exists(), "{args:?} created its --out directory");
+    }
+}
