@@ -4,6 +4,7 @@
 //! A Rust panic never crosses into the interpreter: it becomes a `RuntimeError`.
 
 mod calls;
+mod models;
 mod request;
 mod study;
 
@@ -118,6 +119,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(version, m)?)?;
     m.add_function(wrap_pyfunction!(_check_panic_guard, m)?)?;
     calls::register(m)?;
+    models::register(m)?;
     study::register(m)?;
     Ok(())
 }

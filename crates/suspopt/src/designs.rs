@@ -52,6 +52,14 @@ fn check_header(path: &Path, header: &[String], car: &Car) -> Result<()> {
             )));
         }
     }
+    let elsewhere = |h: &str| ride::model::Family::ALL.iter().any(|f| f.spec(h).is_some());
+    if let Some(h) = header.iter().find(|h| family.spec(h).is_none() && elsewhere(h)) {
+        return Err(Error::input(format!(
+            "{}: column {h:?} is a parameter of another model, not of model {family} (its parameters: {}): is the file for model {family}?",
+            path.display(),
+            family.parameter_list()
+        )));
+    }
     if let Some(h) =
         header.iter().find(|h| family.spec(h).is_some() && !car.names().contains(&h.as_str()))
     {

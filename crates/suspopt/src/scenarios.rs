@@ -94,8 +94,24 @@ pub fn vehicle_with(base: &Model, overrides: &toml::Table, prefix: &str) -> Resu
 pub fn check_road(model: &Model, road: &AnyRoad) -> Result<()> {
     let damping = model.value(Parameter::TyreDamping).unwrap_or(0.0);
     road.validate(damping)?;
-    if let AnyRoad::Time(r) = road {
-        model.road_input(r).map_err(|e| Error::input(e.to_string()))?;
+    let family = model.family();
+    match road {
+        AnyRoad::Time(r) => {
+            model
+                .road_input(r)
+                .map_err(|e| Error::input(format!("road {}: {e}", crate::roads::describe(road))))?;
+        }
+        AnyRoad::Random(r)
+            if family.tracks() == 1
+                && r.spectrum.coherence != ride::spectral::Coherence::Isotropic =>
+        {
+            return Err(Error::input(format!(
+                "road {}: coherence = {}: model {family} drives one track, so the coherence of two has no effect: leave it out",
+                crate::roads::describe(road),
+                r.spectrum.coherence.name()
+            )));
+        }
+        AnyRoad::Random(_) => {}
     }
     Ok(())
 }

@@ -245,6 +245,21 @@ fn model_shaped_bad_input_is_one_line_exit_2_and_nothing_written() {
     write(d, "q.toml", "[vehicle]\nmodel = \"quarter\"\n");
     write(d, "two.csv", "k_front,c_front\n80000,1500\n");
     write(d, "extra.csv", "k_front,c_front,k_rear\n80000,1500,50000\n");
+    write(d, "sm.toml", "[[scenario]]\nname = \"a\"\nvehicle = { model = \"banana\" }\n");
+    write(d, "sv.toml", "[[scenario]]\nname = \"a\"\nvehicle = { sprung_mass = -1.0 }\n");
+    write(d, "p2.csv", "distance,left,right\n0,0,0\n10,0.01,0.02\n");
+    write(
+        d,
+        "qc.toml",
+        "[vehicle]\nmodel = \"quarter\"\n[road]\nkind = \"iso8608\"\nclass = \"C\"\ncoherence = \"identical\"\n",
+    );
+    write(
+        d,
+        "qb.toml",
+        "[vehicle]\nmodel = \"quarter\"\n[bounds]\nb = { lower = 400.0, upper = 100.0 }\n",
+    );
+    write(d, "six.csv", "k_front,k_rear,c_front,c_rear,k_seat,c_seat\n8e4,5e4,2e3,2e3,9e4,600\n");
+    write(d, "h.toml", "[vehicle]\nmodel = \"half\"\n");
     let cases: &[(&[&str], &[&str])] = &[
         (
             &["evaluate", "--config", "van.toml", "--design", "w"],
@@ -304,6 +319,52 @@ fn model_shaped_bad_input_is_one_line_exit_2_and_nothing_written() {
         ),
         (&["optimize", "--objectives", "P_LO,BA", "--out", "o"], &["P_LO", "random road"]),
         (&["reproduce", "--config", "q.toml", "--out", "o"], &["reproduce", "quarter"]),
+        // Found by a hostile sweep of these inputs:
+        (
+            &["evaluate", "--config", "sm.toml", "--design", "w"],
+            &["scenario[0]", "vehicle.model", "keeps the study's model"],
+        ),
+        (
+            &["evaluate", "--config", "sv.toml", "--design", "w"],
+            &["scenario[0] (\"a\").vehicle.sprung_mass", "-1"],
+        ),
+        (
+            &["evaluate", "--config", "q.toml", "--design", "w", "--road", "p2.csv"],
+            &["two-track profile", "model quarter drives one track"],
+        ),
+        (
+            &["evaluate", "--config", "qc.toml", "--design", "w"],
+            &["coherence = identical", "model quarter"],
+        ),
+        (&["evaluate", "--design", "w", "--set", "k_front =9e4"], &["--set", "\"k_front \""]),
+        (
+            &["evaluate", "--design", "w", "--set", "k_front=9e4", "--set", "k_front=8e4"],
+            &["k_front is set twice"],
+        ),
+        (
+            &["evaluate", "--config", "qb.toml", "--design", "w"],
+            &["bounds.b.lower = 400", "bounds.b.upper = 100"],
+        ),
+        (
+            &["evaluate", "--config", "q.toml", "--k-front", "80000"],
+            &["six variables", "model quarter", "--set"],
+        ),
+        (
+            &["evaluate", "--config", "h.toml", "--designs", "six.csv"],
+            &["six.csv", "k_seat", "another model", "model half"],
+        ),
+        (
+            &["evaluate", "--designs", "six.csv", "--set", "k_front=9e4"],
+            &["--set k_front", "design variable"],
+        ),
+        (
+            &["evaluate", "--design", "w", "--variables", "k_front", "--variables", "c_front"],
+            &["--variables", "multiple times"],
+        ),
+        (
+            &["evaluate", "--design", "w", "--variables", "k_front, c_front"],
+            &["--variables", "\" c_front\""],
+        ),
     ];
     for (args, needles) in cases {
         let o = run(args, d);

@@ -22,7 +22,8 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Evaluate the ride metrics of one design or of many (in parallel, in input order): the
-    /// six peak metrics, or the ten random-road metrics on a random road.
+    /// model's peak metrics, or its random-road metrics on a random road (the paper's car:
+    /// SA PA RA TF TV SD BA; `suspopt models MODEL` lists a model's codes).
     ///
     /// Peak metrics, maxima over time on a road of a given shape: SA seat acceleration
     /// max|z̈p| (m/s²), PA body pitch and RA body roll acceleration (rad/s²); TF dynamic tyre
@@ -187,8 +188,8 @@ pub struct OptimizeArgs {
     pub constraint: Vec<String>,
     /// The design variables, comma-separated parameter names (default: the config's
     /// [design] variables, else the model's); e.g. k_front,c_front,b_front,k_arb_front.
-    #[arg(long, value_name = "NAMES", value_delimiter = ',')]
-    pub variables: Option<Vec<String>>,
+    #[arg(long, value_name = "NAMES")]
+    pub variables: Option<String>,
     #[command(flatten)]
     /// The road.
     pub road: RoadArgs,
@@ -208,7 +209,8 @@ pub struct ConfigFile {
     pub config: Option<PathBuf>,
 }
 
-/// One design, by name or by its six variables.
+/// One design: the model's reference design W (with `--set` changes), or the paper's car's
+/// six variables.
 #[derive(Debug, Args, Default)]
 pub struct DesignArgs {
     /// A named design: `w`, the model's reference design (its [suspension] values; for the
@@ -216,9 +218,9 @@ pub struct DesignArgs {
     #[arg(long, value_name = "NAME")]
     pub design: Option<String>,
     /// The design variables, comma-separated parameter names (default: the config's
-    /// [design] variables, else the model's; with --designs, the header's parameters).
-    #[arg(long, value_name = "NAMES", value_delimiter = ',')]
-    pub variables: Option<Vec<String>>,
+    /// [design] variables, else the model's); with --designs, the header must name them.
+    #[arg(long, value_name = "NAMES")]
+    pub variables: Option<String>,
     /// Set a parameter of the model for this design: KEY=VALUE, repeatable (any [vehicle]
     /// or [suspension] key, e.g. --set b_front=100 --set k_arb_front=20000).
     #[arg(long = "set", value_name = "KEY=VALUE")]
@@ -291,7 +293,8 @@ pub struct EvaluateArgs {
     #[command(flatten)]
     /// The design.
     pub design: DesignArgs,
-    /// Evaluate every design of a CSV file (header: the six design-variable names).
+    /// Evaluate every design of a CSV file whose header names the design variables (any
+    /// order; other columns, such as a front's metrics, are ignored).
     #[arg(
         long,
         value_name = "FILE",
@@ -305,8 +308,8 @@ pub struct EvaluateArgs {
     #[command(flatten)]
     /// The configuration file.
     pub config: ConfigFile,
-    /// Output format (`csv`: the six design variables, then the metrics, header
-    /// k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD, or the random-road
+    /// Output format (`csv`: the design variables, then the metrics; for the paper's car
+    /// k_front,k_rear,c_front,c_rear,k_seat,c_seat,SA,PA,RA,TF,TV,SD,BA, or the random-road
     /// codes).
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
@@ -316,6 +319,11 @@ pub struct EvaluateArgs {
     /// max|a_w|/aw_SA (roads of a given shape only).
     #[arg(long)]
     pub comfort: bool,
+    /// Also the static equilibrium under gravity (g = 9.81 m/s²): per wheel the static tyre
+    /// load F_s1… (N) and the static strut deflection delta_s1… (m, compression negative),
+    /// measured from the unloaded springs.
+    #[arg(long = "static")]
+    pub statics: bool,
     /// Worker threads, 1 to 256 (default: one per core); results do not depend on it.
     #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = values::threads)]
     pub threads: Option<usize>,
@@ -346,6 +354,11 @@ pub struct SimulateArgs {
     /// appended to the car's: exact at every sample.
     #[arg(long)]
     pub comfort: bool,
+    /// Also the static equilibrium under gravity (g = 9.81 m/s²): per wheel the static tyre
+    /// load F_s1… (N) and the static strut deflection delta_s1… (m, compression negative),
+    /// measured from the unloaded springs.
+    #[arg(long = "static")]
+    pub statics: bool,
 }
 
 /// `suspopt road`.

@@ -33,6 +33,15 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
                 crate::cli::args::DesignArgs { set: a.design.set.clone(), ..Default::default() };
             args.variables = a.design.variables.clone();
             let car = design_car(&args, &config)?;
+            if let Some(k) = crate::cli::inputs::set_keys(&a.design)?
+                .into_iter()
+                .find(|k| car.names().contains(&k.as_str()))
+            {
+                return Err(Error::input(format!(
+                    "--set {k}: {k} is a design variable, a column of {}: leave it out of --set (or of --variables)",
+                    path.display()
+                )));
+            }
             let d = designs::read_csv(path, &car)?;
             (None, car, d)
         }
@@ -55,7 +64,7 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
         }
     };
     let signal = crate::spectra::comfort_signal(car.model.family()).code();
-    let extra: Vec<(String, &str)> = match comfort_road {
+    let mut extra: Vec<(String, &str)> = match comfort_road {
         Some(_) => ["aw", "VDV", "MTVV", "CF"]
             .iter()
             .map(|c| format!("{c}_{signal}"))
@@ -63,6 +72,11 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
             .collect(),
         None => Vec::new(),
     };
+    if a.statics {
+        let wheels = car.model.family().wheels();
+        extra.extend((1..=wheels).map(|i| (format!("F_s{i}"), "N")));
+        extra.extend((1..=wheels).map(|i| (format!("delta_s{i}"), "m")));
+    }
     let width = columns.len() + extra.len();
     let pool = thread_pool(a.threads)?;
     let mut values: Vec<f64> = Vec::with_capacity(designs.len() * width);
@@ -85,6 +99,13 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
                             |e| Error::user_design(format!("{}, comfort run", what()), e),
                         )?;
                         v.extend(c.values.to_array());
+                    }
+                    if a.statics {
+                        let s = car.with(d).and_then(|m| m.statics()).map_err(|e| {
+                            Error::user_design(format!("{}, static equilibrium", what()), e)
+                        })?;
+                        v.extend(&s.tyre_loads);
+                        v.extend(&s.strut_deflections);
                     }
                     Ok(v)
                 })

@@ -24,27 +24,50 @@ pub fn load_config(c: &ConfigFile) -> Result<Config> {
     }
 }
 
-/// The `--set KEY=VALUE` pairs, each value a number.
+/// `--variables NAMES`: comma-separated names, each written exactly (no spaces).
+pub fn variable_list(text: &str) -> Result<Vec<String>> {
+    let names: Vec<String> = text.split(',').map(String::from).collect();
+    if let Some(n) = names.iter().find(|n| n.is_empty() || n.trim() != n.as_str()) {
+        return Err(Error::input(format!(
+            "--variables {}: {:?} is not a parameter name (expected names separated by commas, without spaces, e.g. k_front,c_front)",
+            crate::output::excerpt(text),
+            crate::output::excerpt(n)
+        )));
+    }
+    Ok(names)
+}
+
+/// The `--set KEY=VALUE` pairs, each value a number and each key given once.
 fn settings(a: &DesignArgs) -> Result<Vec<(String, f64)>> {
-    a.set
-        .iter()
-        .map(|kv| {
-            let (k, v) = kv.split_once('=').ok_or_else(|| {
-                Error::input(format!(
-                    "--set {}: expected KEY=VALUE, e.g. --set b_front=100",
-                    crate::output::excerpt(kv)
-                ))
-            })?;
-            let x: f64 = v.trim().parse().map_err(|_| {
-                Error::input(format!(
-                    "--set {}: {:?} is not a number",
-                    crate::output::excerpt(kv),
-                    crate::output::excerpt(v)
-                ))
-            })?;
-            Ok((k.trim().to_string(), x))
-        })
-        .collect()
+    let mut out: Vec<(String, f64)> = Vec::new();
+    for kv in &a.set {
+        let (k, v) = kv.split_once('=').ok_or_else(|| {
+            Error::input(format!(
+                "--set {}: expected KEY=VALUE, e.g. --set b_front=100",
+                crate::output::excerpt(kv)
+            ))
+        })?;
+        let x: f64 = v.parse().map_err(|_| {
+            Error::input(format!(
+                "--set {}: {:?} is not a number",
+                crate::output::excerpt(kv),
+                crate::output::excerpt(v)
+            ))
+        })?;
+        if out.iter().any(|(o, _)| o == k) {
+            return Err(Error::input(format!(
+                "--set {}: {k} is set twice: give each parameter once",
+                crate::output::excerpt(kv)
+            )));
+        }
+        out.push((k.to_string(), x));
+    }
+    Ok(out)
+}
+
+/// The `--set` keys, for the commands that check them against other inputs.
+pub fn set_keys(a: &DesignArgs) -> Result<Vec<String>> {
+    Ok(settings(a)?.into_iter().map(|(k, _)| k).collect())
 }
 
 /// The car of a command on one design or many: the configuration's model with `--set`
@@ -65,7 +88,8 @@ pub fn design_car(a: &DesignArgs, config: &Config) -> Result<Car> {
     }
     crate::scenarios::check_seat(&model, "--set")?;
     let config = Config { model, ..config.clone() };
-    config.evaluation_car(a.variables.as_deref()).map_err(|e| match &a.variables {
+    let names = a.variables.as_deref().map(variable_list).transpose()?;
+    config.evaluation_car(names.as_deref()).map_err(|e| match &a.variables {
         Some(_) => Error::input(format!("--variables: {e}")),
         None => e,
     })
@@ -100,6 +124,12 @@ pub fn single_design(a: &DesignArgs, config: &Config) -> Result<(String, Car, Ve
         }
         return Err(Error::input("no design: give --design w (optionally with --set KEY=VALUE), or all six of --k-front --k-rear --c-front --c-rear --k-seat --c-seat"));
     }
+    if config.model.family() != ride::model::Family::FullSeat {
+        return Err(Error::input(format!(
+            "--k-front … --c-seat are the paper's car's six variables; model {} takes --design w with --set KEY=VALUE",
+            config.model.family()
+        )));
+    }
     let mut x = [0.0; 6];
     for (k, f) in flags.iter().enumerate() {
         x[k] = f.ok_or_else(|| {
@@ -108,12 +138,6 @@ pub fn single_design(a: &DesignArgs, config: &Config) -> Result<(String, Car, Ve
                 DESIGN_VARIABLES[k].replace('_', "-")
             ))
         })?;
-    }
-    if config.model.family() != ride::model::Family::FullSeat {
-        return Err(Error::input(format!(
-            "--k-front … --c-seat are the paper's car's six variables; model {} takes --design w with --set KEY=VALUE",
-            config.model.family()
-        )));
     }
     let d = Design::from_array(x);
     d.validate()?;

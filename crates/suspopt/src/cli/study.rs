@@ -133,7 +133,8 @@ fn finish<T>(taken: &Taken, command: RunKind, outcome: Result<T>) -> Result<T> {
 pub fn optimize(a: &OptimizeArgs) -> Result<()> {
     let mut config = with_road(study_config(&a.study)?, &a.road)?;
     if let Some(v) = &a.variables {
-        config = crate::request::Overrides { variables: Some(v.clone()), ..Default::default() }
+        let v = crate::cli::inputs::variable_list(v)?;
+        config = crate::request::Overrides { variables: Some(v), ..Default::default() }
             .apply(config)
             .map_err(|e| Error::input(format!("--variables: {e}")))?;
     }

@@ -112,10 +112,16 @@ pub fn set_parameters(
 ) -> Result<()> {
     let family = model.family();
     for (k, v) in table {
-        if kind == ParamKind::Vehicle && k == "model" {
-            continue;
-        }
         let key = format!("{section}.{}", excerpt(k));
+        if kind == ParamKind::Vehicle && k == "model" {
+            if section == "vehicle" {
+                continue;
+            }
+            return Err(Error::key(
+                &key,
+                format!("{key}: a scenario keeps the study's model ([vehicle] model = \"{family}\"); give it vehicle keys only"),
+            ));
+        }
         match family.spec(k) {
             Some(p) if p.kind == kind => {}
             Some(p) => {
@@ -142,21 +148,12 @@ pub fn set_parameters(
             }
         }
         let x = number(&key, v)?;
-        model.set(k, x).map_err(|e| Error::key(&key, prefixed(section, &e.to_string())))?;
+        model.set(k, x).map_err(|e| {
+            let own = format!("{}.{k}", kind.section());
+            Error::key(&key, e.to_string().replacen(&own, &key, 1))
+        })?;
     }
     Ok(())
-}
-
-/// A model message under a section prefix that is not its own (`scenario[0].vehicle`).
-fn prefixed(section: &str, message: &str) -> String {
-    for own in ["vehicle.", "suspension."] {
-        if let Some(rest) = message.strip_prefix(own) {
-            if section != own.trim_end_matches('.') {
-                return format!("{section}.{rest}");
-            }
-        }
-    }
-    message.to_string()
 }
 
 /// The model of a `[vehicle]` and a `[suspension]` table.
@@ -240,6 +237,42 @@ pub fn variables_of(
                     family.parameter_list()
                 ),
             ));
+        }
+    }
+    for (name, &(lo, hi)) in bounds {
+        let spec = family.spec(name).expect("checked above");
+        let default = spec.bounds;
+        let lower = lo.or(default.map(|d| d.0));
+        let upper = hi.or(default.map(|d| d.1));
+        let at = |end: &str| format!("bounds.{name}.{end}");
+        for (end, v) in [("lower", lower), ("upper", upper)] {
+            if let Some(v) =
+                v.filter(|v| !(v.is_finite() && (spec.range.0..=spec.range.1).contains(v)))
+            {
+                let e = ride::RideError::InvalidParameter {
+                    name: at(end),
+                    value: v,
+                    expected: format!(
+                        "{} to {} {}",
+                        crate::output::shown(spec.range.0),
+                        crate::output::shown(spec.range.1),
+                        spec.unit
+                    ),
+                };
+                return Err(Error::key(at(end), e.to_string()));
+            }
+        }
+        if let (Some(lo), Some(hi)) = (lower, upper) {
+            if lo > hi {
+                return Err(Error::key(
+                    at("lower"),
+                    format!(
+                        "bounds.{name}.lower = {}: expected at most bounds.{name}.upper = {}",
+                        crate::output::shown(lo),
+                        crate::output::shown(hi)
+                    ),
+                ));
+            }
         }
     }
     let names: Vec<&str> = match names {

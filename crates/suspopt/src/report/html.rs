@@ -23,6 +23,7 @@ pub struct Tables {
     t5: Option<Cells>,
     t6: Option<Cells>,
     t7: Option<Cells>,
+    t8: Option<Cells>,
 }
 
 impl Tables {
@@ -52,6 +53,7 @@ impl Tables {
                 .zip(s.bump_roads.as_ref())
                 .and_then(|(rp, b)| tables::comfort_table(rp.point.as_str(), b)),
             t7: crate::report::scenarios::table(points, s),
+            t8: tables::holding(points, s),
         }
     }
 
@@ -96,10 +98,15 @@ impl Tables {
         if let Some(t7) = &self.t7 {
             out.push((7, format!("# {T7_TITLE}\n\n{T7_NOTE}\n\n{}{footer}", t7.markdown())));
         }
+        if let Some(t8) = &self.t8 {
+            out.push((8, format!("# {T8_TITLE}\n\n{T8_NOTE}\n\n{}{footer}", t8.markdown())));
+        }
         out
     }
 }
 
+const T8_TITLE: &str = "Table 8: road holding, rattle space and damper power on the random road";
+const T8_NOTE: &str = "For the chosen points and W, exact for the linear model on the random road: P_LO the probability that the worst wheel's tyre leaves the road, Φ(−F_s/σ_TF) with F_s its static load; N_SD the expected rate at which the worst strut's deflection leaves ±rattle_space (Rice's formula); P_D the mean power the dampers dissipate.";
 const T7_TITLE: &str = "Table 7: the objectives in every scenario";
 const T7_NOTE: &str = "Each objective's quantity in each scenario for the chosen points and W: where each design is weakest. @max objectives take the largest of a row's values, @mean their weighted mean.";
 const T6_TITLE: &str = "Table 6: time-domain comfort on the paper's bump roads (ISO 2631-1)";
@@ -157,6 +164,9 @@ pub fn page(
     }
     if let Some(t7) = &tables.t7 {
         section(&mut h, "table7", T7_TITLE, &format!("<p>{}</p>", esc(T7_NOTE)), t7);
+    }
+    if let Some(t8) = &tables.t8 {
+        section(&mut h, "table8", T8_TITLE, &format!("<p>{}</p>", esc(T8_NOTE)), t8);
     }
     h.push_str(explorer::SECTION);
     h.push_str("<section id=\"figures\"><h2>Figures</h2>\n");

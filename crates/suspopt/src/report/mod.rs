@@ -100,6 +100,10 @@ pub fn write(dir: &StudyDir) -> Result<()> {
         let spectra = studydir::spectra::read(dir, &rr.designs)?;
         let objectives = studies.first().map_or(&[][..], |s| &s.objectives[..]);
         figs.extend(spectra::random_road(&spectra, rr, objectives)?);
+        if !rr.lift_off.is_empty() {
+            let lift = studydir::spectra::read_lift_off(dir, &rr.lift_off)?;
+            figs.push(spectra::lift_off(&lift, rr, objectives)?);
+        }
     }
     figs.extend(many::many_objective(&studies, &points, &summary)?);
     figs.extend(scenarios::figures(&points, &summary)?);

@@ -89,23 +89,26 @@ pub fn random_road(
     let top = drawn.iter().flat_map(|d| d.wpsd.iter().map(|p| p.1)).fold(0.0, f64::max);
     let floor = top * 10f64.powf(-PSD_DECADES);
     let cut = drawn.iter().map(|d| share_below(&d.wpsd, floor)).fold(0.0, f64::max);
+    let seat = rr.output == "SA";
+    let (who, accel) = if seat { ("Seat", "z̈p") } else { ("Body", "z̈") };
+    let aw_code = format!("aw_{}", rr.output);
     let mut out = vec![
         Figure::plain(
             "seat-transmissibility.svg",
             spectrum_plots::log_lines(
-                "Seat heave transmissibility",
+                &format!("{who} heave transmissibility"),
                 "frequency [Hz]",
-                "|z̈p / z̈road|",
+                &format!("|{accel} / z̈road|"),
                 &lines(|d| &d.t),
                 true,
                 Some(T_DECADES),
             )?,
-            format!("Seat heave transmissibility |z̈p/z̈_road| of the chosen points and W, all four wheels moving together (log–log; the axis ends {T_DECADES} decades below the highest value)."),
+            format!("{who} heave transmissibility |{accel}/z̈_road| of the chosen points and W, all wheels moving together (log–log; the axis ends {T_DECADES} decades below the highest value)."),
         ),
         Figure::plain(
             "weighted-seat-psd.svg",
             spectrum_plots::log_lines(
-                "Wk-weighted seat acceleration PSD",
+                &format!("Wk-weighted {} acceleration PSD", who.to_lowercase()),
                 "frequency [Hz]",
                 "PSD [(m/s²)²/Hz]",
                 &lines(|d| &d.wpsd),
@@ -113,7 +116,8 @@ pub fn random_road(
                 Some(PSD_DECADES),
             )?,
             format!(
-                "Wk-weighted seat-acceleration PSD on {} (log–log); its integral over the band is aw_SA²: {} m/s². The axis ends {PSD_DECADES} decades below the highest value ({} (m/s²)²/Hz): the parts of the spectra below it hold at most {} % of a design's aw_SA².",
+                "Wk-weighted {}-acceleration PSD on {} (log–log); its integral over the band is {aw_code}²: {} m/s². The axis ends {PSD_DECADES} decades below the highest value ({} (m/s²)²/Hz): the parts of the spectra below it hold at most {} % of a design's {aw_code}².",
+                who.to_lowercase(),
                 rr.road,
                 aw.join(", "),
                 sig(floor, 2),
@@ -133,12 +137,68 @@ pub fn random_road(
         "comfort-bands.svg",
         spectrum_plots::comfort_bands("Comfort on the study's random road (ISO 2631-1)", &marks)?,
         format!(
-            "aw_SA and av of the chosen points and W on {} against the reaction bands of ISO 2631-1 Annex C, shaded behind the designs where they overlap as in the standard, each band's range a bar of its colour beside its name. {}.",
+            "{aw_code} and av of the chosen points and W on {} against the reaction bands of ISO 2631-1 Annex C, shaded behind the designs where they overlap as in the standard, each band's range a bar of its colour beside its name. {}.",
             rr.road,
             reactions.join("; ")
         ),
     ));
     Ok(out)
+}
+
+/// Decades of P_LO shown below the highest value.
+const P_LO_DECADES: f64 = 12.0;
+
+/// The lift-off probability of Z and W against speed on the study's random road
+/// (`responses/lift_off.csv`).
+pub fn lift_off(
+    series: &Series,
+    rr: &RandomRoadResponses,
+    objectives: &[Objective],
+) -> Result<Figure> {
+    let columns = rr
+        .lift_off
+        .iter()
+        .map(|n| {
+            series
+                .points(&crate::studydir::spectra::lift_off_column(n))
+                .map(|p| (n, p))
+                .ok_or_else(|| Error::Failed(format!("responses/lift_off.csv lacks {n}")))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let lines: Vec<Line<'_>> = columns
+        .iter()
+        .map(|(n, p)| Line {
+            name: n.to_string(),
+            points: p,
+            colour: palette::of_name(n, objectives),
+        })
+        .collect();
+    let at = |v: f64| {
+        columns
+            .iter()
+            .filter_map(|(n, p)| {
+                p.iter().find(|q| q.0 == v).map(|q| format!("{n} {}", sig(q.1, 3)))
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    Ok(Figure::plain(
+        "lift-off.svg",
+        spectrum_plots::log_lines(
+            "Probability of lift-off against speed",
+            "speed [m/s]",
+            "P_LO",
+            &lines,
+            true,
+            Some(P_LO_DECADES),
+        )?,
+        format!(
+            "P_LO, the probability that the worst wheel's tyre leaves the road (its dynamic load below minus its static load), of Z and W on the study's road spectrum ({}) driven at 10 to 40 m/s (log–log; the axis ends {P_LO_DECADES} decades below the highest value). At 20 m/s: {}; at 40 m/s: {}.",
+            rr.road,
+            at(20.0),
+            at(40.0)
+        ),
+    ))
 }
 
 #[cfg(test)]

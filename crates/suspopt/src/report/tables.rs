@@ -318,6 +318,43 @@ pub fn comfort_table(label: &str, bumps: &BumpRoads) -> Option<Cells> {
     Some(Cells::new(header, rows).with_labels(2))
 }
 
+/// Table 8: the road holding of the chosen points against W on the run's random roads —
+/// every `P_LO`, `N_SD` and `P_D` column of the summary — if it has any.
+pub fn holding(points: &[Point], s: &crate::studydir::Summary) -> Option<Cells> {
+    use crate::objectives::Quantity;
+    use ride::model::RmsMetric::{DamperPower, LiftOffProbability, RattleExceedanceRate};
+    let columns: Vec<usize> = (0..s.columns.len())
+        .filter(|&k| {
+            matches!(
+                s.columns[k].quantity,
+                Quantity::Stochastic(LiftOffProbability | RattleExceedanceRate | DamperPower)
+            )
+        })
+        .collect();
+    if columns.is_empty() {
+        return None;
+    }
+    let mut header = vec!["study".to_string(), "point".to_string()];
+    header.extend(
+        columns
+            .iter()
+            .map(|&k| format!("{} [{}]", s.columns[k].code(), s.columns[k].quantity.unit())),
+    );
+    let cell = |v: Option<f64>| v.map_or(String::new(), |v| sig(v, 4));
+    let mut rows: Vec<Vec<String>> = points
+        .iter()
+        .map(|p| {
+            let mut r = vec![p.study.clone(), p.label.to_string()];
+            r.extend(columns.iter().map(|&k| cell(p.values.get(k).copied())));
+            r
+        })
+        .collect();
+    let mut w = vec![String::new(), "W".to_string()];
+    w.extend(columns.iter().map(|&k| cell(s.w.get(k).copied())));
+    rows.push(w);
+    Some(Cells::new(header, rows).with_labels(2))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

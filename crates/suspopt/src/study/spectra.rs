@@ -10,7 +10,9 @@ use ride::spectral::RandomRoad;
 use crate::config::Car;
 use crate::error::{Error, Result};
 use crate::spectra::{comfort_spectra, log_grid};
-use crate::studydir::spectra::{design_columns, FREQUENCY, SPECTRA};
+use crate::studydir::spectra::{
+    design_columns, lift_off_column, lift_off_speeds, FREQUENCY, LIFT_OFF, SPECTRA, SPEED,
+};
 use crate::studydir::summary::RandomRoadResponses;
 use crate::studydir::{Series, StudyDir};
 
@@ -56,10 +58,40 @@ pub fn write(
         FREQUENCY,
         None,
     )?;
+    // P_LO against speed for the knee Z and W: how much margin the design keeps.
+    let chosen: Vec<&(String, Vec<f64>)> =
+        all.iter().filter(|(n, _)| n == "Z" || n == "W").collect();
+    let speeds = lift_off_speeds();
+    let mut lift = Series { time: speeds.clone(), columns: Vec::new() };
+    for (name, d) in &chosen {
+        let what = |e| Error::model(format!("lift-off of {name} on {road_name}"), e);
+        let m = car.variables.with(model, d).map_err(what)?;
+        let p = speeds
+            .iter()
+            .map(|&v| {
+                let r = RandomRoad { speed: v, ..*road };
+                m.stochastic(&r)
+                    .map(|s| s.metric(RmsMetric::LiftOffProbability).unwrap_or(f64::NAN))
+            })
+            .collect::<std::result::Result<Vec<f64>, _>>()
+            .map_err(what)?;
+        lift.columns.push((lift_off_column(name), p));
+    }
+    lift.write_axis(
+        &dir.response(LIFT_OFF),
+        &format!(
+            "suspopt {}: P_LO, the worst wheel's probability of lift-off, against speed on {road_name} at other speeds",
+            env!("CARGO_PKG_VERSION")
+        ),
+        SPEED,
+        Some(0),
+    )?;
     Ok(RandomRoadResponses {
         road: road_name.to_string(),
-        designs: all.into_iter().map(|(n, _)| n).collect(),
+        designs: all.iter().map(|(n, _)| n.clone()).collect(),
         aw_sa: aw,
         av,
+        output: crate::spectra::comfort_signal(model.family()).code(),
+        lift_off: chosen.iter().map(|(n, _)| n.clone()).collect(),
     })
 }

@@ -28,3 +28,26 @@ pub fn read(dir: &StudyDir, designs: &[String]) -> Result<Series> {
     let columns: Vec<&str> = names.iter().map(String::as_str).collect();
     Series::read_axis(&dir.response(SPECTRA), FREQUENCY, &columns)
 }
+
+/// File stem of the lift-off probabilities against speed (`responses/lift_off.csv`).
+pub const LIFT_OFF: &str = "lift_off";
+
+/// Name of the lift-off file's first column: the speed, m/s.
+pub const SPEED: &str = "speed_m_s";
+
+/// The speeds of the lift-off file: 10 to 40 m/s in steps of 1.
+pub fn lift_off_speeds() -> Vec<f64> {
+    (10..=40).map(f64::from).collect()
+}
+
+/// A design's column of the lift-off file: `<name>_P_LO`.
+pub fn lift_off_column(name: &str) -> String {
+    format!("{name}_P_LO")
+}
+
+/// Reads `responses/lift_off.csv` of `designs` (the summary's `random_road.lift_off`).
+pub fn read_lift_off(dir: &StudyDir, designs: &[String]) -> Result<Series> {
+    let names: Vec<String> = designs.iter().map(|d| lift_off_column(d)).collect();
+    let columns: Vec<&str> = names.iter().map(String::as_str).collect();
+    Series::read_axis(&dir.response(LIFT_OFF), SPEED, &columns)
+}

@@ -110,6 +110,17 @@ pub struct RandomRoadResponses {
     pub aw_sa: Vec<f64>,
     /// Their stochastic `av`, m/s².
     pub av: Vec<f64>,
+    /// The comfort output of the spectra: `SA` (the seat) or, for a model without a seat,
+    /// `BA` (the body's heave acceleration).
+    #[serde(default = "seat")]
+    pub output: String,
+    /// The designs of `responses/lift_off.csv` (the knee Z and W): P_LO against speed.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lift_off: Vec<String>,
+}
+
+fn seat() -> String {
+    "SA".into()
 }
 
 /// The paper's two bump roads (SPEC §2).
