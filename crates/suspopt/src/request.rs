@@ -102,7 +102,15 @@ impl Overrides {
                 config.model.family()
             )));
         }
-        crate::scenarios::check_road(&config.model, &road)?;
+        crate::scenarios::check_road(&config.model, &road).map_err(|e| {
+            match (&self.road, &config.road.file) {
+                (Some(RoadChoice::Spelling(spec)), _) => {
+                    Error::input(format!("--road {spec}: {e}"))
+                }
+                (None, Some(file)) => Error::input(format!("road.file = {}: {e}", file.display())),
+                _ => e,
+            }
+        })?;
         Ok(road)
     }
 

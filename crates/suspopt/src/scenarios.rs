@@ -202,7 +202,8 @@ pub fn check_scenarios(
             Some(spec) => {
                 let road = scenario_road(spec, speed, base)
                     .map_err(|e| Error::input(format!("{at}.road: {e}")))?;
-                check_road(&model, &road).map_err(|e| Error::input(format!("{at}: {e}")))?;
+                check_road(&model, &road)
+                    .map_err(|e| Error::input(format!("{at}.road = {spec:?}: {e}")))?;
             }
             None => road
                 .at_speed(speed)
@@ -246,7 +247,10 @@ pub fn resolve(
                 .map_err(|e| Error::input(format!("{at}.road: {e}")))?,
         };
         let model = vehicle_with(model, &s.vehicle, &format!("{at}.vehicle"))?;
-        check_road(&model, &road).map_err(|e| Error::input(format!("{at}: {e}")))?;
+        check_road(&model, &road).map_err(|e| match &s.road {
+            Some(spec) => Error::input(format!("{at}.road = {spec:?}: {e}")),
+            None => Error::input(format!("{at}: {e}")),
+        })?;
         out.push(Scenario { name: s.name.clone(), model, road, weight, declared: true });
     }
     if out.is_empty() {

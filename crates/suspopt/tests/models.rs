@@ -260,6 +260,16 @@ fn model_shaped_bad_input_is_one_line_exit_2_and_nothing_written() {
     );
     write(d, "six.csv", "k_front,k_rear,c_front,c_rear,k_seat,c_seat\n8e4,5e4,2e3,2e3,9e4,600\n");
     write(d, "h.toml", "[vehicle]\nmodel = \"half\"\n");
+    write(
+        d,
+        "qi.toml",
+        "[vehicle]\nmodel = \"quarter\"\n[road]\nkind = \"iso8608\"\nclass = \"C\"\ncoherence = \"isotropic\"\n",
+    );
+    write(
+        d,
+        "qf.toml",
+        "[vehicle]\nmodel = \"quarter\"\n[road]\nkind = \"profile\"\nfile = \"p2.csv\"\n",
+    );
     let cases: &[(&[&str], &[&str])] = &[
         (
             &["evaluate", "--config", "van.toml", "--design", "w"],
@@ -334,7 +344,7 @@ fn model_shaped_bad_input_is_one_line_exit_2_and_nothing_written() {
         ),
         (
             &["evaluate", "--config", "qc.toml", "--design", "w"],
-            &["coherence = identical", "model quarter"],
+            &["road.coherence", "model quarter"],
         ),
         (&["evaluate", "--design", "w", "--set", "k_front =9e4"], &["--set", "\"k_front \""]),
         (
@@ -365,6 +375,20 @@ fn model_shaped_bad_input_is_one_line_exit_2_and_nothing_written() {
             &["evaluate", "--design", "w", "--variables", "k_front, c_front"],
             &["--variables", "\" c_front\""],
         ),
+        (
+            &["evaluate", "--config", "qi.toml", "--design", "w"],
+            &["line 6: road.coherence", "model quarter"],
+        ),
+        (
+            &["evaluate", "--config", "qf.toml", "--design", "w"],
+            &["road.file", "p2.csv", "one track"],
+        ),
+        (&["frf", "--config", "qf.toml", "--design", "w", "--out", "o"], &["p2.csv", "one track"]),
+        (
+            &["optimize", "--config", "q.toml", "--road", "p2.csv", "--out", "o"],
+            &["--road p2.csv", "one track"],
+        ),
+        (&["evaluate", "--config", "q.toml"], &["no design", "model quarter"]),
     ];
     for (args, needles) in cases {
         let o = run(args, d);
@@ -376,5 +400,11 @@ fn model_shaped_bad_input_is_one_line_exit_2_and_nothing_written() {
         }
         assert!(o.stdout.is_empty(), "{args:?} printed {:?}", String::from_utf8_lossy(&o.stdout));
         assert!(!d.join("o").exists(), "{args:?} created its --out directory");
+        if args.iter().any(|a| a.starts_with('q')) {
+            assert!(
+                !err.contains("--k-seat"),
+                "{args:?}: a quarter car is not told of seats: {err}"
+            );
+        }
     }
 }

@@ -242,6 +242,10 @@ impl Model {
 
 /// A value against its spec's range.
 fn check(spec: &ParamSpec, value: f64) -> Result<(), RideError> {
+    // The name is formatted only for a value out of range (designs are read by the million).
+    if value.is_finite() && (spec.range.0..=spec.range.1).contains(&value) {
+        return Ok(());
+    }
     let name = format!("{}.{}", spec.kind.section(), spec.name);
     in_range(&name, value, spec.range.0, spec.range.1, spec.unit)
 }

@@ -21,6 +21,18 @@ pub fn run(a: &FrfArgs) -> Result<()> {
         let r = road(&a.road, &config)?;
         r.random().copied().map(|rr| (rr, describe(&r)))
     } else {
+        // The configuration's road of a given shape is not used, but one the model cannot
+        // drive (two tracks under a one-track model) is still refused.
+        if let ride::AnyRoad::Time(r) = config.road() {
+            config.model.road_input(r).map_err(|e| {
+                let at = config
+                    .road
+                    .file
+                    .as_ref()
+                    .map_or(String::new(), |f| format!("road.file = {}: ", f.display()));
+                crate::error::Error::input(format!("{at}road {}: {e}", describe(config.road())))
+            })?;
+        }
         None
     };
     let grid = log_grid(a.fmin, a.fmax, a.points)?;

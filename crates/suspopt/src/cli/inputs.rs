@@ -122,6 +122,12 @@ pub fn single_design(a: &DesignArgs, config: &Config) -> Result<(String, Car, Ve
             let x = car.reference();
             return Ok(("custom".into(), car, x));
         }
+        if config.model.family() != ride::model::Family::FullSeat {
+            return Err(Error::input(format!(
+                "no design: give --design w (model {}'s reference design), optionally with --set KEY=VALUE",
+                config.model.family()
+            )));
+        }
         return Err(Error::input("no design: give --design w (optionally with --set KEY=VALUE), or all six of --k-front --k-rear --c-front --c-rear --k-seat --c-seat"));
     }
     if config.model.family() != ride::model::Family::FullSeat {

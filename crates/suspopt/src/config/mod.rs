@@ -217,8 +217,18 @@ impl Config {
             },
             e => e,
         };
+        let coherence_given = s.road.contains_key("coherence");
         let road = RoadConfig::from_table(s.road, base, "road").map_err(at_line)?;
         let model = car::model_of(&s.vehicle, &s.suspension).map_err(at_line)?;
+        if coherence_given && model.family().tracks() == 1 {
+            return Err(at_line(Error::key(
+                "road.coherence",
+                format!(
+                    "road.coherence: model {} drives one track, so the coherence of two has no effect: leave it out",
+                    model.family()
+                ),
+            )));
+        }
         let bounds = car::bounds_of(&s.bounds).map_err(at_line)?;
         let c = Config {
             model,
