@@ -336,7 +336,7 @@ fn a_digit_moved_in_an_example_output_fails() {
     assert!(findings[0].message.contains("test.md:2: $ suspopt evaluate --design w"));
     let (span, fix) = findings[0].fix.clone().unwrap();
     assert_eq!(span, 2..5);
-    assert!(fix[2].ends_with("0.17598"), "the fix is what it printed: {fix:?}");
+    assert!(fix[2].contains("0.17598 "), "the fix is what it printed: {fix:?}");
     // Wildcards: a wall time, and lines not shown.
     assert!(check_text("```console\n$ echo took 1.25 s; echo a; echo b\ntook [..] s\n...\n```\n")
         .is_empty());
