@@ -408,3 +408,78 @@ fn model_shaped_bad_input_is_one_line_exit_2_and_nothing_written() {
         }
     }
 }
+
+#[test]
+fn static_loads_carry_the_weight_and_compress_the_springs() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path();
+    let q = model(d, "quarter");
+    let out = ok(&["evaluate", "--config", &q, "--design", "w", "--static", "--format", "csv"], d);
+    let (h, rows) = table(&out);
+    let col =
+        |name: &str| -> f64 { rows[0][h.iter().position(|c| c == name).unwrap()].parse().unwrap() };
+    // The quarter car's tyre carries body and wheel; its spring, the body alone.
+    let (ms, mu, g, k) = (2160.0 * 1.156 / (2.0 * 2.68), 85.0, 9.81, 96_861.0);
+    assert!((col("F_s1") / ((ms + mu) * g) - 1.0).abs() < 1e-12, "{}", col("F_s1"));
+    assert!((col("delta_s1") / (-ms * g / k) - 1.0).abs() < 1e-12, "{}", col("delta_s1"));
+    // The paper's car: the four tyres carry its whole weight.
+    let out = ok(&["evaluate", "--design", "w", "--static", "--format", "csv"], d);
+    let (h, rows) = table(&out);
+    let total: f64 = (1..=4)
+        .map(|i| {
+            rows[0][h.iter().position(|c| *c == format!("F_s{i}")).unwrap()].parse::<f64>().unwrap()
+        })
+        .sum();
+    let weight = (2160.0 + 100.0 + 2.0 * 85.0 + 2.0 * 60.0) * g;
+    assert!((total / weight - 1.0).abs() < 1e-12, "{total} vs {weight}");
+}
+
+#[test]
+fn a_random_road_study_reports_road_holding_against_w_and_speed() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path();
+    let q = model(d, "quarter");
+    ok(
+        &[
+            "optimize",
+            "--config",
+            &q,
+            "--objectives",
+            "aw_BA,P_LO",
+            "--road",
+            "iso8608:D",
+            "--constraint",
+            "N_SD<=0.01",
+            "--pop",
+            "12",
+            "--generations",
+            "3",
+            "--out",
+            "h",
+            "--quiet",
+        ],
+        d,
+    );
+    let t8 = std::fs::read_to_string(d.join("h/table8.md")).unwrap();
+    assert!(t8.contains("| P_LO [1] | N_SD [1/s] | P_D [W] |") && t8.contains("|  | W |"), "{t8}");
+    assert!(d.join("h/figures/lift-off.svg").is_file());
+    let html = std::fs::read_to_string(d.join("h/report.html")).unwrap();
+    assert!(html.contains("id=\"table8\"") && html.contains("lift-off.svg"));
+    let (h, rows) = table(&std::fs::read_to_string(d.join("h/responses/lift_off.csv")).unwrap());
+    assert_eq!(h, ["speed_m_s", "Z_P_LO", "W_P_LO"]);
+    assert_eq!(rows.len(), 31);
+    // W's P_LO at 20 m/s is what evaluate prints for W on class D, and it rises with speed.
+    let w: Vec<f64> = rows.iter().map(|r| r[2].parse().unwrap()).collect();
+    assert!(w.windows(2).all(|p| p[1] > p[0]), "{w:?}");
+    let e = ok(
+        &["evaluate", "--config", &q, "--design", "w", "--road", "iso8608:D", "--format", "csv"],
+        d,
+    );
+    let (eh, er) = table(&e);
+    let p_lo: f64 = er[0][eh.iter().position(|c| c == "P_LO").unwrap()].parse().unwrap();
+    assert!((w[10] / p_lo - 1.0).abs() < 1e-12, "{} vs {p_lo}", w[10]);
+    // The constraint holds on the front.
+    let (fh, fr) = table(&std::fs::read_to_string(d.join("h/fronts/aw_BA-P_LO.csv")).unwrap());
+    let n_sd = fh.iter().position(|c| c == "N_SD").unwrap();
+    assert!(fr.iter().all(|r| r[n_sd].parse::<f64>().unwrap() <= 0.01));
+}
