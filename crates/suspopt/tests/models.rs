@@ -463,6 +463,10 @@ fn a_random_road_study_reports_road_holding_against_w_and_speed() {
     let t8 = std::fs::read_to_string(d.join("h/table8.md")).unwrap();
     assert!(t8.contains("| P_LO [1] | N_SD [1/s] | P_D [W] |") && t8.contains("|  | W |"), "{t8}");
     assert!(d.join("h/figures/lift-off.svg").is_file());
+    // A car without a seat is judged by its body, and its figures say so.
+    let body = std::fs::read_to_string(d.join("h/figures/body-transmissibility.svg")).unwrap();
+    assert!(body.contains("Body heave transmissibility") && !body.contains("Seat"));
+    assert!(d.join("h/figures/weighted-body-psd.svg").is_file());
     let html = std::fs::read_to_string(d.join("h/report.html")).unwrap();
     assert!(html.contains("id=\"table8\"") && html.contains("lift-off.svg"));
     let (h, rows) = table(&std::fs::read_to_string(d.join("h/responses/lift_off.csv")).unwrap());

@@ -162,7 +162,7 @@ pub fn data(
                         figs.extend(figures.iter().filter(|f| f.file.starts_with("study-road-") || f.file.starts_with("bumps-")).map(|f| f.file.clone()));
                     }
                     if spectra {
-                        figs.extend(["seat-transmissibility.svg", "weighted-seat-psd.svg", "comfort-bands.svg"].iter().filter(|f| has(f)).map(|f| f.to_string()));
+                        figs.extend(["seat-transmissibility.svg", "weighted-seat-psd.svg", "body-transmissibility.svg", "weighted-body-psd.svg", "comfort-bands.svg", "lift-off.svg"].iter().filter(|f| has(f)).map(|f| f.to_string()));
                     }
                     json!({
                         "label": c.label,

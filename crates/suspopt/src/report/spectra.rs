@@ -94,7 +94,7 @@ pub fn random_road(
     let aw_code = format!("aw_{}", rr.output);
     let mut out = vec![
         Figure::plain(
-            "seat-transmissibility.svg",
+            if seat { "seat-transmissibility.svg" } else { "body-transmissibility.svg" },
             spectrum_plots::log_lines(
                 &format!("{who} heave transmissibility"),
                 "frequency [Hz]",
@@ -106,7 +106,7 @@ pub fn random_road(
             format!("{who} heave transmissibility |{accel}/z̈_road| of the chosen points and W, all wheels moving together (log–log; the axis ends {T_DECADES} decades below the highest value)."),
         ),
         Figure::plain(
-            "weighted-seat-psd.svg",
+            if seat { "weighted-seat-psd.svg" } else { "weighted-body-psd.svg" },
             spectrum_plots::log_lines(
                 &format!("Wk-weighted {} acceleration PSD", who.to_lowercase()),
                 "frequency [Hz]",
