@@ -135,7 +135,11 @@ pub fn random_road(
         .collect();
     out.push(Figure::plain(
         "comfort-bands.svg",
-        spectrum_plots::comfort_bands("Comfort on the study's random road (ISO 2631-1)", &marks)?,
+        spectrum_plots::comfort_bands(
+            "Comfort on the study's random road (ISO 2631-1)",
+            &marks,
+            seat,
+        )?,
         format!(
             "{aw_code} and av of the chosen points and W on {} against the reaction bands of ISO 2631-1 Annex C, shaded behind the designs where they overlap as in the standard, each band's range a bar of its colour beside its name. {}.",
             rr.road,

@@ -114,15 +114,18 @@ fn name_rows(mids: &[i32], top: i32, gap: i32) -> Vec<i32> {
     rows
 }
 
-/// `aw_SA` (dots) and `av` (open triangles) per design over the ISO 2631-1 Annex C
-/// reaction bands: shaded behind the designs (overlapping as in the standard), and to
-/// their right each band's range as a bar in a lane of its own, with its name.
-pub fn comfort_bands(title: &str, marks: &[ComfortMark]) -> Result<String> {
+/// `aw_SA` (or, for a car without a seat, `aw_BA`: `seat` false) as dots and `av` as open
+/// triangles per design over the ISO 2631-1 Annex C reaction bands: shaded behind the
+/// designs (overlapping as in the standard), and to their right each band's range as a bar
+/// in a lane of its own, with its name.
+pub fn comfort_bands(title: &str, marks: &[ComfortMark], seat: bool) -> Result<String> {
     let top = marks.iter().map(|m| m.aw.max(m.av)).fold(0.7, f64::max) * 1.15;
-    let keys = [
-        Key::new("aw_SA (seat, Wk): dots", Swatch::Dot(BLACK)),
-        Key::new("av (seat, pitch, roll): open triangles", Swatch::OpenTriangle(BLACK)),
-    ];
+    let (aw, av) = if seat {
+        ("aw_SA (seat, Wk): dots", "av (seat, pitch, roll): open triangles")
+    } else {
+        ("aw_BA (body, Wk): dots", "av (body, and pitch, roll where it has them): open triangles")
+    };
+    let keys = [Key::new(aw, Swatch::Dot(BLACK)), Key::new(av, Swatch::OpenTriangle(BLACK))];
     with_strip(SIZE, &keys, |root| {
         let n = marks.len().max(1) as f64;
         // The plot's width (the figure's less its margins and y labels) split between the
@@ -249,7 +252,7 @@ mod tests {
                 colour: plotters::style::RGBColor(200, 30, 30),
             })
             .collect();
-        let svg = super::comfort_bands("comfort", &marks).unwrap();
+        let svg = super::comfort_bands("comfort", &marks, true).unwrap();
         assert!(svg.contains("av (seat, pitch, roll): open triangles"));
         assert!(!svg.contains("<polygon"), "a filled triangle");
         // One format on the y axis: 1.20, 1.00, 0.80, not 1.2, 1.0, 0.80.
