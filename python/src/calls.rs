@@ -61,6 +61,19 @@ pub(crate) fn call_config(
     Ok((cfg, o))
 }
 
+/// The car of a call that takes no road: `config` with the `vehicle`, `model` and
+/// `variables` keywords, its variables bounded for evaluation (a vehicle key by its range).
+pub(crate) fn call_car(
+    vehicle: Option<&Bound<'_, PyAny>>,
+    config: Option<&str>,
+    model: Option<&Bound<'_, PyAny>>,
+    variables: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Car> {
+    let kw = Keywords { vehicle, model, variables, ..Keywords::default() };
+    let (cfg, _) = call_config(config, &kw)?;
+    cfg.evaluation_car(None).map_err(value_error)
+}
+
 /// The values of every column for every design on one road, in input order (the CLI's
 /// `evaluate`, bit for bit).
 fn measure_all(
@@ -215,14 +228,7 @@ fn modes(
     model: Option<Bound<'_, PyAny>>,
     variables: Option<Bound<'_, PyAny>>,
 ) -> PyResult<Vec<(String, f64, f64, f64)>> {
-    let kw = Keywords {
-        vehicle: vehicle.as_ref(),
-        model: model.as_ref(),
-        variables: variables.as_ref(),
-        ..Keywords::default()
-    };
-    let (cfg, _) = call_config(config, &kw)?;
-    let car = cfg.evaluation_car(None).map_err(value_error)?;
+    let car = call_car(vehicle.as_ref(), config, model.as_ref(), variables.as_ref())?;
     let d = design(&d, &car)?;
     let m = car.with(&d).and_then(|m| m.modes()).map_err(value_error)?;
     Ok(m.into_iter()

@@ -3,8 +3,7 @@
 
 use pyo3::prelude::*;
 
-use crate::calls::call_config;
-use crate::request::Keywords;
+use crate::calls::call_car;
 use crate::value_error;
 
 /// The design variables, peak codes and random-road codes of a call's car: its model
@@ -19,14 +18,7 @@ fn layout(
     model: Option<Bound<'_, PyAny>>,
     variables: Option<Bound<'_, PyAny>>,
 ) -> PyResult<(String, Vec<String>, Vec<String>, Vec<String>)> {
-    let kw = Keywords {
-        vehicle: vehicle.as_ref(),
-        model: model.as_ref(),
-        variables: variables.as_ref(),
-        ..Keywords::default()
-    };
-    let (cfg, _) = call_config(config, &kw)?;
-    let car = cfg.evaluation_car(None).map_err(value_error)?;
+    let car = call_car(vehicle.as_ref(), config, model.as_ref(), variables.as_ref())?;
     let f = car.model.family();
     let codes = |c: Vec<&str>| c.into_iter().map(String::from).collect::<Vec<_>>();
     Ok((
@@ -47,14 +39,7 @@ fn reference(
     model: Option<Bound<'_, PyAny>>,
     variables: Option<Bound<'_, PyAny>>,
 ) -> PyResult<Vec<f64>> {
-    let kw = Keywords {
-        vehicle: vehicle.as_ref(),
-        model: model.as_ref(),
-        variables: variables.as_ref(),
-        ..Keywords::default()
-    };
-    let (cfg, _) = call_config(config, &kw)?;
-    Ok(cfg.evaluation_car(None).map_err(value_error)?.reference())
+    Ok(call_car(vehicle.as_ref(), config, model.as_ref(), variables.as_ref())?.reference())
 }
 
 /// The names of the model families.

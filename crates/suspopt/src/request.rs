@@ -129,7 +129,7 @@ impl Overrides {
         }
         if !self.suspension.is_empty() {
             let t = table(&self.suspension);
-            crate::config::set_parameters(
+            crate::config::car::set_parameters(
                 &mut config.model,
                 &t,
                 ParamKind::Suspension,

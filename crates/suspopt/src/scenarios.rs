@@ -66,7 +66,7 @@ impl Serialize for Scenario {
     /// Name, road, weight and the whole model (for fingerprints and records).
     fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
-        let (vehicle, suspension) = crate::config::model_tables(&self.model);
+        let (vehicle, suspension) = crate::config::car::tables_of(&self.model);
         let mut st = s.serialize_struct("Scenario", 6)?;
         st.serialize_field("name", &self.name)?;
         st.serialize_field("vehicle", &vehicle)?;
@@ -83,7 +83,7 @@ impl Serialize for Scenario {
 /// `scenario[0].vehicle`).
 pub fn vehicle_with(base: &Model, overrides: &toml::Table, prefix: &str) -> Result<Model> {
     let mut m = *base;
-    crate::config::set_parameters(&mut m, overrides, ParamKind::Vehicle, prefix)
+    crate::config::car::set_parameters(&mut m, overrides, ParamKind::Vehicle, prefix)
         .map_err(|e| Error::input(e.to_string()))?;
     check_seat(&m, prefix)?;
     Ok(m)

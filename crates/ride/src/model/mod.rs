@@ -43,11 +43,12 @@ pub use family::{Axle, Family, MAX_WHEELS};
 pub use history::ModelHistory;
 pub use params::{
     ParamKind, ParamSpec, Parameter, ANTI_ROLL_BOUNDS, ANTI_ROLL_RANGE, INERTANCE_BOUNDS,
-    INERTANCE_RANGE, QUARTER_SPRUNG_MASS, RATTLE_SPACE, RATTLE_SPACE_RANGE,
+    INERTANCE_RANGE,
 };
 pub use response::ResponseTable;
 pub use signals::{PeakMetric, RmsMetric, Signal};
 pub use statics::{Statics, GRAVITY};
+pub use tables::{QUARTER_SPRUNG_MASS, RATTLE_SPACE, RATTLE_SPACE_RANGE};
 
 use crate::error::{in_range, RideError};
 use crate::vehicle::{Design, Vehicle};

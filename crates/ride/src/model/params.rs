@@ -9,11 +9,6 @@
 //! are design W's values (the quarter car's `k`, `c` the front ones); inerters and anti-roll
 //! bars default to 0, so every family's default model is its reference design W.
 
-use crate::model::tables::{FULL, FULL_SEAT, HALF, QUARTER};
-use crate::model::Family;
-
-pub use crate::model::tables::{QUARTER_SPRUNG_MASS, RATTLE_SPACE, RATTLE_SPACE_RANGE};
-
 /// A model parameter by what it is, whatever the family calls it (the quarter car's `k` is
 /// [`Parameter::FrontStiffness`], its `wheel_mass` [`Parameter::FrontWheelMass`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -100,75 +95,3 @@ pub const INERTANCE_BOUNDS: (f64, f64) = (0.0, 500.0);
 pub const ANTI_ROLL_RANGE: (f64, f64) = (0.0, 1e6);
 /// Default bounds of an anti-roll bar's roll stiffness as a design variable, N·m/rad.
 pub const ANTI_ROLL_BOUNDS: (f64, f64) = (0.0, 60_000.0);
-
-impl Family {
-    /// Every parameter of the family, vehicle keys first, in file order.
-    pub fn parameters(self) -> &'static [ParamSpec] {
-        match self {
-            Family::Quarter => &QUARTER,
-            Family::Half => &HALF,
-            Family::Full => &FULL,
-            Family::FullSeat => &FULL_SEAT,
-        }
-    }
-
-    /// The parameter a family calls `name`, if it has one.
-    pub fn spec(self, name: &str) -> Option<&'static ParamSpec> {
-        self.parameters().iter().find(|p| p.name == name)
-    }
-
-    /// The spec of a parameter in this family, if it has it.
-    pub fn spec_of(self, parameter: Parameter) -> Option<&'static ParamSpec> {
-        self.parameters().iter().find(|p| p.parameter == parameter)
-    }
-
-    /// The default bounds of parameter `name` as a design variable: SPEC §8's for element
-    /// parameters, `None` for a vehicle key (bounds must be given) or an unknown name.
-    pub fn default_bounds(self, name: &str) -> Option<(f64, f64)> {
-        self.spec(name).and_then(|p| p.bounds)
-    }
-
-    /// The parameters' keys, comma-separated (for messages).
-    pub fn parameter_list(self) -> String {
-        self.parameters().iter().map(|p| p.name).collect::<Vec<_>>().join(", ")
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_family_table_names_each_parameter_once_within_its_range() {
-        for f in Family::ALL {
-            let ps = f.parameters();
-            for (i, p) in ps.iter().enumerate() {
-                assert!(ps[..i].iter().all(|q| q.name != p.name && q.parameter != p.parameter));
-                assert!(p.range.0 <= p.default && p.default <= p.range.1, "{f} {}", p.name);
-                if let Some((lo, hi)) = p.bounds {
-                    assert!(p.range.0 <= lo && lo <= hi && hi <= p.range.1, "{f} {}", p.name);
-                }
-                assert_eq!(p.bounds.is_some(), p.kind == ParamKind::Suspension);
-            }
-            // Vehicle keys first.
-            let first = ps.iter().position(|p| p.kind == ParamKind::Suspension).unwrap();
-            assert!(ps[first..].iter().all(|p| p.kind == ParamKind::Suspension));
-        }
-        assert_eq!(FULL_SEAT.len(), Parameter::COUNT);
-    }
-
-    #[test]
-    fn the_derived_defaults_are_the_papers_car_shared_out() {
-        // m_s·b/(2(a+b)) = 2160·1.156/(2·2.68) = 465.8507… kg.
-        assert!((QUARTER_SPRUNG_MASS - 465.850_746_268_656_7).abs() < 1e-12);
-        assert_eq!(Family::Half.spec("sprung_mass").unwrap().default, 1080.0);
-        assert_eq!(Family::Half.spec("pitch_inertia").unwrap().default, 2070.0);
-        assert_eq!(Family::Quarter.spec("wheel_mass").unwrap().default, 85.0);
-        assert_eq!(Family::Quarter.default_bounds("k"), Some((75_000.0, 100_000.0)));
-        assert_eq!(Family::Quarter.default_bounds("c"), Some((875.0, 3000.0)));
-        assert_eq!(Family::Full.default_bounds("b_rear"), Some((0.0, 500.0)));
-        assert_eq!(Family::FullSeat.default_bounds("k_arb_front"), Some((0.0, 60_000.0)));
-        assert_eq!(Family::FullSeat.default_bounds("sprung_mass"), None);
-        assert_eq!(Family::Half.spec("k_arb_front"), None);
-    }
-}

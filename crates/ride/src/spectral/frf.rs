@@ -27,6 +27,9 @@ use crate::spectral::output_form::OutputForm;
 /// coordinates, the half car's two); a larger core is solved by the dense fallback.
 pub(super) const MAX_CORE: usize = 3;
 
+/// The frequency response of the full car's fifteen ride outputs to its four wheels.
+pub type FullCarResponse = FrequencyResponse<8, { crate::outputs::RIDE_OUTPUTS }, 4>;
+
 /// The frequency response of `O` outputs of a mechanism with `N` coordinates to its `W`
 /// road inputs.
 #[derive(Debug, Clone)]

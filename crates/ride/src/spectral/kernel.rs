@@ -7,14 +7,14 @@
 
 use crate::spectral::band::{band_integral_ln_driving, in_ln_f_scaled};
 use crate::spectral::frf::FrequencyResponse;
+#[cfg(test)]
+use crate::spectral::frf::FullCarResponse;
 use crate::spectral::lanes::Lanes;
 #[cfg(test)]
 use crate::spectral::layouts::PaperLayout;
 use crate::spectral::layouts::{Layout, Policy, Weight};
 use crate::spectral::prepared::PreparedRoad;
 use crate::spectral::quadrature::Integral;
-#[cfg(test)]
-use crate::spectral::stochastic::FullCarResponse;
 
 /// `$body` for every `$k` in `0..$n` (at most 32), unrolled: each `$k` a constant.
 macro_rules! unrolled {

@@ -20,7 +20,15 @@ use num_complex::Complex64;
 
 use crate::model::{Family, Signal};
 use crate::spectral::lanes::Lanes;
-use crate::spectral::stochastic::VARIANCE_TOLERANCE;
+
+/// The quadrature's stopping rule: the summed `|K − G|` of every variance at most this
+/// fraction of it. That bounds the Gauss estimates (0.75 % of an RMS value); the Kronrod
+/// estimate returned is of far higher order, and its error is what the tests
+/// measure: at most 1.1·10⁻⁴ of an RMS value over 1000 random designs and roads (the
+/// `stochastic_accuracy` example; SPEC §7 asks 10⁻³), the same at 1 % (which made 39 % of
+/// the designs on a class-C front split the panel above the wheel hop for the roll
+/// acceleration's 1.1–1.4 %: 177 instead of 165 frequencies per design).
+pub const VARIANCE_TOLERANCE: f64 = 1.5e-2;
 
 /// The ISO 2631-1 weighting of an integrand.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -13,7 +13,7 @@ use crate::outputs::RIDE_OUTPUTS;
 use crate::road::spectrum::{Coherence, RandomRoad, N0};
 use crate::spectral::band::pole_in_ln_f;
 use crate::spectral::coherence::{isotropic_table, IsotropicTable};
-use crate::spectral::stochastic::FullCarResponse;
+use crate::spectral::frf::FullCarResponse;
 use crate::vehicle::Vehicle;
 use crate::weighting::{PowerForm, Weighting};
 

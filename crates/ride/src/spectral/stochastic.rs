@@ -45,8 +45,8 @@ pub use crate::spectral::prepared::PreparedRoad;
 use crate::spectral::quadrature::Integral;
 use crate::vehicle::{Design, Vehicle};
 
-/// The frequency response of the full car's fifteen ride outputs to its four wheels.
-pub type FullCarResponse = FrequencyResponse<8, RIDE_OUTPUTS, 4>;
+pub use crate::spectral::frf::FullCarResponse;
+pub use crate::spectral::layouts::VARIANCE_TOLERANCE;
 
 impl FullCar {
     /// The frequency response of this car's fifteen ride outputs ([`RideOutput::ALL`]).
@@ -70,15 +70,6 @@ pub struct StochasticEvaluation {
     /// Frequencies at which the response was evaluated.
     pub frequencies: usize,
 }
-
-/// The quadrature's stopping rule: the summed `|K − G|` of every variance at most this
-/// fraction of it. That bounds the Gauss estimates (0.75 % of an RMS value); the Kronrod
-/// estimate returned is of far higher order, and its error is what the tests
-/// measure: at most 1.1·10⁻⁴ of an RMS value over 1000 random designs and roads (the
-/// `stochastic_accuracy` example; SPEC §7 asks 10⁻³), the same at 1 % (which made 39 % of
-/// the designs on a class-C front split the panel above the wheel hop for the roll
-/// acceleration's 1.1–1.4 %: 177 instead of 165 frequencies per design).
-pub const VARIANCE_TOLERANCE: f64 = 1.5e-2;
 
 /// The ten stochastic metrics of a design on a random road (SPEC §7).
 ///

@@ -6,7 +6,7 @@
 //! the file, the line and the key. [`DEFAULT_CONFIG`] and [`DEFAULT_STUDY`] parse to
 //! [`Config::default`] (tested).
 
-mod car;
+pub mod car;
 mod defaults;
 mod lines;
 mod settings;
@@ -18,7 +18,7 @@ use ride::model::{DesignVariables, Model};
 use ride::{AnyRoad, Metric};
 use serde::{Deserialize, Deserializer, Serialize};
 
-pub use car::{family_names, number, set_parameters, tables_of as model_tables, Car, GivenBounds};
+pub use car::{family_names, Car, GivenBounds};
 pub use defaults::{DEFAULT_CONFIG, DEFAULT_STUDY};
 pub use settings::{
     check_generations, check_partitions, check_population, check_seed, AlgorithmChoice, Knee,

@@ -224,7 +224,7 @@ fn run_section(h: &mut String, s: &Summary) {
     kv(h, "knee method", s.knee_method.name().into());
     let several = s.scenarios.len() > 1;
     kv(h, if several { "study road" } else { "road" }, s.road.clone());
-    let base = crate::config::model_tables(&s.config.model).0;
+    let base = crate::config::car::tables_of(&s.config.model).0;
     kv(h, "model", s.config.model.family().name().into());
     if several || s.scenarios.iter().any(|sc| sc.vehicle != base) {
         let _ = write!(h, "<tr><th>scenarios</th><td><ul class=\"scenarios\">");
@@ -300,11 +300,11 @@ fn modes_vehicle(s: &Summary) -> String {
     let base: Vec<&str> = s
         .scenarios
         .iter()
-        .filter(|sc| sc.vehicle == crate::config::model_tables(&s.config.model).0)
+        .filter(|sc| sc.vehicle == crate::config::car::tables_of(&s.config.model).0)
         .map(|sc| sc.name.as_str())
         .collect();
     let mut others: Vec<(Vec<&str>, Vec<String>)> = Vec::new();
-    let base_table = crate::config::model_tables(&s.config.model).0;
+    let base_table = crate::config::car::tables_of(&s.config.model).0;
     for sc in s.scenarios.iter().filter(|sc| sc.vehicle != base_table) {
         let changes = vehicle_changes(&base_table, &sc.vehicle);
         match others.iter_mut().find(|o| o.1 == changes) {

@@ -169,7 +169,7 @@ pub fn run_summary(
                 name: s.name.clone(),
                 road: describe(&s.road),
                 weight: s.weight,
-                vehicle: crate::config::model_tables(&s.model).0,
+                vehicle: crate::config::car::tables_of(&s.model).0,
             })
             .collect(),
         constraints: extras.constraints,
