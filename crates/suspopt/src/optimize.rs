@@ -36,6 +36,9 @@ pub fn problem(config: &Config, goals: &Goals) -> Result<SuspensionProblem> {
         config.optimize.scales.map(|scales| Weighting { scales, weights: config.study.weights });
     let codes: Vec<&Objective> =
         objectives.iter().chain(constraints.iter().map(|c| &c.objective)).collect();
+    if config.scenarios.is_empty() {
+        config.check_study_road()?;
+    }
     let scenarios =
         scenarios::resolve(&config.scenarios, &config.model, config.road(), &codes, &config.base)?;
     SuspensionProblem::new(scenarios, config.car()?, objectives, constraints, weighting)

@@ -57,6 +57,7 @@ fn paper_scenario(config: &Config) -> Result<Vec<Scenario>> {
             describe(config.road())
         )));
     }
+    config.check_study_road()?;
     scenarios::resolve(&[], &config.model, config.road(), &[], &config.base)
 }
 

@@ -384,6 +384,7 @@ fn model_shaped_bad_input_is_one_line_exit_2_and_nothing_written() {
             &["road.file", "p2.csv", "one track"],
         ),
         (&["frf", "--config", "qf.toml", "--design", "w", "--out", "o"], &["p2.csv", "one track"]),
+        (&["optimize", "--config", "qf.toml", "--out", "o"], &["road.file = p2.csv", "one track"]),
         (
             &["optimize", "--config", "q.toml", "--road", "p2.csv", "--out", "o"],
             &["--road p2.csv", "one track"],

@@ -268,6 +268,15 @@ impl Config {
         &self.road.road
     }
 
+    /// Checks that the model can drive the study road ([`crate::scenarios::check_road`]),
+    /// naming its file where it was read from one.
+    pub fn check_study_road(&self) -> Result<()> {
+        crate::scenarios::check_road(&self.model, self.road()).map_err(|e| match &self.road.file {
+            Some(f) => Error::input(format!("road.file = {}: {e}", f.display())),
+            None => e,
+        })
+    }
+
     /// Checks the vehicle, the bounds, the road, the scenarios (their names, weights, roads
     /// and vehicles) and the study settings, whatever the command. Whether the study road
     /// suits the vehicle (an ideal step with tyre damping) is checked where the road is
