@@ -6,8 +6,9 @@ pub const DEFAULT_CONFIG: &str = r#"# suspopt configuration: the paper's car (Ta
 # Every key is optional; a missing key keeps the value shown here. SI units throughout.
 
 [vehicle]
-model = "full-seat"             # "quarter", "half", "full" (no seat) or "full-seat";
-                                # `suspopt models MODEL` lists its keys
+model = "full-seat"             # "quarter", "half", "full" (no seat) or "full-seat"; another
+                                # model has keys of its own (`suspopt models MODEL`): start
+                                # its file from this line, as docs/examples/quarter.toml does
 track_width = 1.45              # d, m (wheels at ±d/2)
 cg_to_front_axle = 1.524        # a, m
 cg_to_rear_axle = 1.156         # b, m
