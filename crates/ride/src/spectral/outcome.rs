@@ -9,6 +9,7 @@ use crate::model::{Family, RmsMetric, Signal, MAX_WHEELS};
 use crate::outputs::{RideOutput, RIDE_OUTPUTS};
 use crate::spectral::layouts::{Integrand, Layout, Weight};
 use crate::spectral::metrics::{StochasticMetrics, AV_FACTORS};
+use crate::spectral::quadrature::Integral;
 
 /// One wheel's RMS values on a random road.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -41,8 +42,9 @@ pub struct ModelStochastic {
 }
 
 impl ModelStochastic {
-    /// From the variances of a layout's integrands.
-    pub(crate) fn from_variances<
+    /// From the band integrals of a layout's integrands: their variances, the quadrature's
+    /// error measure and the frequencies it evaluated.
+    pub(crate) fn from_integral<
         Lay: Layout<N, O, W, P, K>,
         const N: usize,
         const O: usize,
@@ -50,10 +52,9 @@ impl ModelStochastic {
         const P: usize,
         const K: usize,
     >(
-        value: &[f64; K],
-        relative_error: f64,
-        frequencies: usize,
+        r: &Integral<K>,
     ) -> Self {
+        let (value, relative_error, frequencies) = (&r.value, r.relative_error, r.evaluations);
         let f = Lay::FAMILY;
         let mut wheels = [WheelRms::default(); MAX_WHEELS];
         let mut seat_deflection_velocity = None;

@@ -87,18 +87,7 @@ pub fn stochastic_reference(
     car: &FullCar,
 ) -> Result<StochasticEvaluation, RideError> {
     let r = reference_integrals::<FullSeatLayout, 8, 17, 4, 2, 25>(road, &car.mechanism)?;
-    let model = ModelStochastic::from_variances::<FullSeatLayout, 8, 17, 4, 2, 25>(
-        &r.value,
-        r.relative_error,
-        r.evaluations,
-    );
-    let (metrics, rms) = model.paper().expect("a full-seat model");
-    Ok(StochasticEvaluation {
-        metrics,
-        rms,
-        relative_error: r.relative_error,
-        frequencies: r.evaluations,
-    })
+    Ok(super::stochastic::paper_evaluation(&r))
 }
 
 impl Model {
@@ -120,12 +109,8 @@ impl Model {
         ) -> Result<ModelStochastic, RideError> {
             let r = reference_integrals::<Lay, N, O, W, P, K>(road, mech)?;
             let loads = static_tyre_loads::<N>(mech, Lay::FAMILY, None)?;
-            Ok(ModelStochastic::from_variances::<Lay, N, O, W, P, K>(
-                &r.value,
-                r.relative_error,
-                r.evaluations,
-            )
-            .with_holding(&loads, rattle, mech))
+            Ok(ModelStochastic::from_integral::<Lay, N, O, W, P, K>(&r)
+                .with_holding(&loads, rattle, mech))
         }
         let rattle = self.value(Parameter::RattleSpace).expect("every family has it");
         by_layout!(self.family(), run(&road, &self.mechanism(), rattle))

@@ -100,18 +100,20 @@ pub fn stochastic_on(
     car: &FullCar,
 ) -> Result<StochasticEvaluation, RideError> {
     let r = integrals_of::<FullSeatLayout, 8, 17, 4, 2, 25>(road, &car.mechanism)?;
-    let model = ModelStochastic::from_variances::<FullSeatLayout, 8, 17, 4, 2, 25>(
-        &r.value,
-        r.relative_error,
-        r.evaluations,
-    );
+    Ok(paper_evaluation(&r))
+}
+
+/// The paper's car's evaluation from the band integrals of its layout: its ten SPEC §7
+/// metrics and fifteen outputs' RMS values.
+pub(crate) fn paper_evaluation(r: &Integral<25>) -> StochasticEvaluation {
+    let model = ModelStochastic::from_integral::<FullSeatLayout, 8, 17, 4, 2, 25>(r);
     let (metrics, rms) = model.paper().expect("a full-seat model");
-    Ok(StochasticEvaluation {
+    StochasticEvaluation {
         metrics,
         rms,
         relative_error: r.relative_error,
         frequencies: r.evaluations,
-    })
+    }
 }
 
 /// The band integrals of a layout's integrands for a mechanism of its family on a prepared
@@ -245,12 +247,8 @@ impl Model {
             let (r, k) =
                 integrals_with::<Lay, N, O, W, P, K, _>(road, mech, |frf| frf.stiffness())?;
             let loads = static_tyre_loads::<N>(mech, Lay::FAMILY, Some(&k))?;
-            Ok(ModelStochastic::from_variances::<Lay, N, O, W, P, K>(
-                &r.value,
-                r.relative_error,
-                r.evaluations,
-            )
-            .with_holding(&loads, rattle, mech))
+            Ok(ModelStochastic::from_integral::<Lay, N, O, W, P, K>(&r)
+                .with_holding(&loads, rattle, mech))
         }
         let rattle = self.value(Parameter::RattleSpace).expect("every family has it");
         by_layout!(self.family(), run(&road, &self.mechanism(), rattle))
