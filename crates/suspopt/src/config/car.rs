@@ -239,11 +239,15 @@ pub fn variables_of(
             ));
         }
     }
-    for (name, &(lo, hi)) in bounds {
+    // A bound given, its missing end the parameter's default (a vehicle key has none).
+    let resolved = |name: &str| {
+        let (lo, hi) = bounds.get(name).copied().unwrap_or((None, None));
+        let default = family.default_bounds(name);
+        (lo.or(default.map(|d| d.0)), hi.or(default.map(|d| d.1)))
+    };
+    for name in bounds.keys() {
         let spec = family.spec(name).expect("checked above");
-        let default = spec.bounds;
-        let lower = lo.or(default.map(|d| d.0));
-        let upper = hi.or(default.map(|d| d.1));
+        let (lower, upper) = resolved(name);
         let at = |end: &str| format!("bounds.{name}.{end}");
         for (end, v) in [("lower", lower), ("upper", upper)] {
             if let Some(v) =
@@ -306,8 +310,7 @@ pub fn variables_of(
             ));
         }
         let spec = family.spec(n).expect("checked");
-        let given = bounds.get(*n).copied().unwrap_or((None, None));
-        if spec.bounds.is_none() && (given.0.is_none() || given.1.is_none()) {
+        if let (None, _) | (_, None) = resolved(n) {
             return Err(Error::key(
                 format!("bounds.{n}"),
                 format!(
@@ -317,13 +320,9 @@ pub fn variables_of(
             ));
         }
     }
-    DesignVariables::new(family, &names, |n| {
-        let (lo, hi) = bounds.get(n).copied().unwrap_or((None, None));
-        let default = family.default_bounds(n);
-        match (lo.or(default.map(|d| d.0)), hi.or(default.map(|d| d.1))) {
-            (Some(lo), Some(hi)) => Some((lo, hi)),
-            _ => None,
-        }
+    DesignVariables::new(family, &names, |n| match resolved(n) {
+        (Some(lo), Some(hi)) => Some((lo, hi)),
+        _ => None,
     })
     .map_err(|e| Error::key("bounds", e.to_string()))
 }
