@@ -89,7 +89,7 @@ pub fn history(
     };
     let mut columns = ModelHistory::columns(model.family());
     if weighted.is_some() {
-        columns.push(format!("{}_Wk", crate::spectra::comfort_signal(model.family()).code()));
+        columns.push(format!("{}_Wk", model.family().comfort_signal().code()));
     }
     let rows = (0..h.len())
         .map(|k| {

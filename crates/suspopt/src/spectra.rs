@@ -95,17 +95,7 @@ pub fn frf_table(model: &Model, road: Option<&RandomRoad>, grid: &[f64]) -> Resu
         .collect())
 }
 
-/// The output a model's comfort is judged by: the seat's acceleration where it has a seat,
-/// else the body's heave acceleration.
-pub fn comfort_signal(family: Family) -> Signal {
-    if family.has_seat() {
-        Signal::SeatAcc
-    } else {
-        Signal::BodyAcc
-    }
-}
-
-/// The heave transmissibility of a model's comfort output ([`comfort_signal`]) — its
+/// The heave transmissibility of a model's comfort output ([`Family::comfort_signal`]) — its
 /// acceleration over the road's, all wheels driven together, `|Σ_w H_w| / ω²` — and its
 /// Wk-weighted PSD on `road`, on a grid (Hz).
 pub fn comfort_spectra(
@@ -118,7 +108,7 @@ pub fn comfort_spectra(
     let o = family
         .outputs()
         .iter()
-        .position(|s| *s == comfort_signal(family))
+        .position(|s| *s == family.comfort_signal())
         .expect("every family has its comfort output");
     Ok(grid
         .iter()

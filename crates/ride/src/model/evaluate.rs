@@ -161,7 +161,12 @@ impl ModelComfort {
     /// The codes of [`TimeComfort::to_array`]'s values for this signal: `aw_SA`, `VDV_SA`,
     /// `MTVV_SA`, `CF_SA` (or `_BA`).
     pub fn codes(&self) -> [String; 4] {
-        ["aw", "VDV", "MTVV", "CF"].map(|c| format!("{c}_{}", self.signal.code()))
+        Self::codes_of(self.signal)
+    }
+
+    /// The codes of a run's comfort values for the weighted acceleration `signal`.
+    pub fn codes_of(signal: PeakMetric) -> [String; 4] {
+        ["aw", "VDV", "MTVV", "CF"].map(|c| format!("{c}_{}", signal.code()))
     }
 }
 
@@ -237,7 +242,7 @@ impl Model {
         t_end: f64,
     ) -> Result<Vec<f64>, RideError> {
         let f = self.family;
-        let signal = if f.has_seat() { Signal::SeatAcc } else { Signal::BodyAcc };
+        let signal = f.comfort_signal();
         let output = f.outputs().iter().position(|s| *s == signal).expect("every family has BA");
         fn run<const N: usize, const S: usize, const O: usize, const W: usize>(
             f: Family,
@@ -261,11 +266,7 @@ impl Model {
     pub fn comfort(&self, road: &Road, sample: f64) -> Result<ModelComfort, RideError> {
         let input = self.prepared(road)?;
         let a = self.weighted_on(&input, sample, input.last_event() + COMFORT_TAIL)?;
-        let signal = if self.family.has_seat() {
-            PeakMetric::SeatAcceleration
-        } else {
-            PeakMetric::BodyAcceleration
-        };
+        let signal = self.family.comfort_signal().metric().expect("an acceleration's metric");
         Ok(ModelComfort { signal, values: TimeComfort::of_samples(&a, sample)? })
     }
 }

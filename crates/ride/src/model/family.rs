@@ -153,6 +153,16 @@ impl Family {
         self == Family::FullSeat
     }
 
+    /// The output its ride comfort is judged by: the seat's acceleration where it has a seat,
+    /// else the body's heave acceleration (its `aw_*`, time-domain comfort and spectra).
+    pub fn comfort_signal(self) -> Signal {
+        if self.has_seat() {
+            Signal::SeatAcc
+        } else {
+            Signal::BodyAcc
+        }
+    }
+
     /// The index of the first wheel's coordinate (after heave, pitch and roll).
     pub fn first_wheel(self) -> usize {
         1 + self.has_pitch() as usize + self.has_roll() as usize

@@ -7,6 +7,7 @@
 
 use rayon::prelude::*;
 use ride::comfort::COMFORT_UNITS;
+use ride::model::ModelComfort;
 
 use crate::cli::args::{EvaluateArgs, Format};
 use crate::cli::inputs::{design_car, load_config, road, single_design, thread_pool};
@@ -63,13 +64,9 @@ pub fn run(a: &EvaluateArgs) -> Result<()> {
             )))
         }
     };
-    let signal = crate::spectra::comfort_signal(car.model.family()).code();
+    let signal = car.model.family().comfort_signal().metric().expect("an acceleration's metric");
     let mut extra: Vec<(String, &str)> = match comfort_road {
-        Some(_) => ["aw", "VDV", "MTVV", "CF"]
-            .iter()
-            .map(|c| format!("{c}_{signal}"))
-            .zip(COMFORT_UNITS)
-            .collect(),
+        Some(_) => ModelComfort::codes_of(signal).into_iter().zip(COMFORT_UNITS).collect(),
         None => Vec::new(),
     };
     if a.statics {

@@ -91,7 +91,7 @@ pub fn write(
         designs: all.iter().map(|(n, _)| n.clone()).collect(),
         aw_sa: aw,
         av,
-        output: crate::spectra::comfort_signal(model.family()).code(),
+        output: model.family().comfort_signal().code(),
         lift_off: chosen.iter().map(|(n, _)| n.clone()).collect(),
     })
 }
