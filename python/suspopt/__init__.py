@@ -141,10 +141,8 @@ def _reference(names: Sequence[str], model: str, vehicle: Any, config: Optional[
     """The model's reference design W over ``names`` (None: the paper's W)."""
     if tuple(names) == DESIGN_VARIABLES and model == "full-seat" and config is None and vehicle is None:
         return None
-    table = {p["name"]: p["default"] for p in parameters(model)["parameters"]}
-    # A configuration's own values are the CLI's --design w: evaluate through the core.
-    return _core.reference(vehicle, config, model, list(names)) if config is not None or vehicle is not None \
-        else [table[n] for n in names]
+    # The CLI's --design w: the configuration's values, from the core.
+    return _core.reference(vehicle, config, model, list(names))
 
 
 def evaluate(X: Designs, road: Optional[str] = None, speed: Optional[float] = None,
